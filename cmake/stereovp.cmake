@@ -1,0 +1,27 @@
+# Helpers used by every component's CMakeLists.txt, defined once here.
+
+set(STEREOVP_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+
+# stereovp_add_component(NAME SOURCES ... [DEPS ...])
+# A static library stereovp_<NAME> rooted at the repository top, so includes
+# read "models/cpu/cpu.h" wherever they are used.
+function(stereovp_add_component name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(stereovp_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(stereovp_${name} PUBLIC ${PROJECT_SOURCE_DIR} ${STEREOVP_GEN_CXX_DIR})
+  target_compile_options(stereovp_${name} PRIVATE ${STEREOVP_WARNINGS})
+  target_link_libraries(stereovp_${name} PUBLIC ${ARG_DEPS})
+  add_dependencies(stereovp_${name} stereovp_gen_cxx)
+endfunction()
+
+# stereovp_add_gtest(NAME SOURCES ... [DEPS ...] [LABELS ...])
+function(stereovp_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${STEREOVP_GEN_CXX_DIR})
+  target_compile_options(${name} PRIVATE ${STEREOVP_WARNINGS})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+include(GoogleTest)

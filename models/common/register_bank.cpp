@@ -1,0 +1,108 @@
+#include "models/common/register_bank.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace stereovp {
+
+RegisterBank::RegisterBank(std::string name, const RegisterSpec* specs, std::size_t count) : name_(std::move(name)) {
+    for (std::size_t i = 0; i < count; ++i) {
+        for (uint32_t e = 0; e < specs[i].count; ++e) slots_.push_back({&specs[i], e, specs[i].reset});
+    }
+    auto address = [](const Slot& s) { return uint64_t{s.spec->offset} + uint64_t{s.index} * s.spec->stride; };
+    std::sort(slots_.begin(), slots_.end(), [&](const Slot& a, const Slot& b) { return address(a) < address(b); });
+}
+
+void RegisterBank::reset() {
+    for (auto& s : slots_) s.value = s.spec->reset;
+}
+
+const RegisterBank::Slot* RegisterBank::find(uint64_t offset) const {
+    const uint64_t aligned = offset & ~uint64_t{3};
+    auto it = std::lower_bound(slots_.begin(), slots_.end(), aligned, [](const Slot& s, uint64_t a) {
+        return uint64_t{s.spec->offset} + uint64_t{s.index} * s.spec->stride < a;
+    });
+    if (it == slots_.end() || uint64_t{it->spec->offset} + uint64_t{it->index} * it->spec->stride != aligned)
+        return nullptr;
+    return &*it;
+}
+
+RegisterBank::Slot* RegisterBank::find(uint64_t offset) {
+    return const_cast<Slot*>(static_cast<const RegisterBank*>(this)->find(offset));
+}
+
+const RegisterBank::Slot& RegisterBank::slot(uint32_t spec_offset, uint32_t index) const {
+    for (const auto& s : slots_)
+        if (s.spec->offset == spec_offset && s.index == index) return s;
+    throw std::logic_error(name_ + ": no register at offset " + std::to_string(spec_offset));
+}
+
+RegisterBank::Slot& RegisterBank::slot(uint32_t spec_offset, uint32_t index) {
+    return const_cast<Slot&>(static_cast<const RegisterBank*>(this)->slot(spec_offset, index));
+}
+
+uint32_t RegisterBank::get(uint32_t spec_offset, uint32_t index) const { return slot(spec_offset, index).value; }
+void RegisterBank::set(uint32_t spec_offset, uint32_t value, uint32_t index) { slot(spec_offset, index).value = value; }
+void RegisterBank::set_bits(uint32_t spec_offset, uint32_t bits, uint32_t index) { slot(spec_offset, index).value |= bits; }
+void RegisterBank::clear_bits(uint32_t spec_offset, uint32_t bits, uint32_t index) {
+    slot(spec_offset, index).value &= ~bits;
+}
+
+void RegisterBank::on_write(uint32_t spec_offset, WriteHook hook) {
+    write_hooks_.emplace_back(slot(spec_offset, 0).spec, std::move(hook));
+}
+
+void RegisterBank::on_read(uint32_t spec_offset, ReadHook hook) {
+    read_hooks_.emplace_back(slot(spec_offset, 0).spec, std::move(hook));
+}
+
+namespace {
+// Byte-lane mask and shifted data for an access of `length` bytes at `offset`.
+bool lanes(uint64_t offset, unsigned length, uint32_t& mask, unsigned& shift) {
+    if (length != 1 && length != 2 && length != 4) return false;
+    shift = static_cast<unsigned>(offset & 3) * 8;
+    if (shift / 8 + length > 4 || (offset % length) != 0) return false;
+    mask = (length == 4 ? 0xFFFFFFFFu : ((1u << (length * 8)) - 1)) << shift;
+    return true;
+}
+}  // namespace
+
+RegisterBank::Status RegisterBank::read(uint64_t offset, uint8_t* data, unsigned length) {
+    uint32_t mask;
+    unsigned shift;
+    if (!lanes(offset, length, mask, shift)) return Status::bad_size;
+    Slot* s = find(offset);
+    if (!s) return Status::unmapped;
+    for (auto& [spec, hook] : read_hooks_)
+        if (spec == s->spec) hook(s->index);
+    const uint32_t visible = s->value & ~s->spec->wo;
+    s->value &= ~s->spec->rc;
+    const uint32_t lane_value = (visible & mask) >> shift;
+    for (unsigned i = 0; i < length; ++i) data[i] = static_cast<uint8_t>(lane_value >> (8 * i));
+    return Status::ok;
+}
+
+RegisterBank::Status RegisterBank::write(uint64_t offset, const uint8_t* data, unsigned length) {
+    uint32_t mask;
+    unsigned shift;
+    if (!lanes(offset, length, mask, shift)) return Status::bad_size;
+    Slot* s = find(offset);
+    if (!s) return Status::unmapped;
+    uint32_t raw = 0;
+    for (unsigned i = 0; i < length; ++i) raw |= uint32_t{data[i]} << (8 * i);
+    const uint32_t written = (raw << shift) & mask;
+    const RegisterSpec& sp = *s->spec;
+    const uint32_t old = s->value;
+    uint32_t v = old;
+    v = (v & ~(sp.rw & mask)) | (written & sp.rw);
+    v &= ~(written & sp.w1c);
+    v |= written & sp.w1s;
+    v ^= written & sp.tow;
+    v = (v & ~(sp.wo & mask)) | (written & sp.wo);
+    s->value = v;
+    for (auto& [spec, hook] : write_hooks_)
+        if (spec == s->spec) hook(s->index, old, written);
+    return Status::ok;
+}
+
+}  // namespace stereovp

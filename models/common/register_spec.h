@@ -1,0 +1,26 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+namespace stereovp {
+
+/// @brief One 32-bit register as the block catalog (gen/blocks) declares it.
+///
+/// The generator emits a table of these per block type; the masks say how each
+/// bit behaves so that a RegisterBank needs no per-register decode code.
+/// Bits in none of the write masks are read-only.
+struct RegisterSpec {
+    const char* name;
+    uint32_t offset;   ///< byte offset of element 0 in the block's window
+    uint32_t count;    ///< number of elements for register arrays, else 1
+    uint32_t stride;   ///< byte distance between array elements
+    uint32_t reset;    ///< value after reset
+    uint32_t rw;       ///< bits stored as written
+    uint32_t w1c;      ///< bits cleared by writing 1
+    uint32_t w1s;      ///< bits set by writing 1 (e.g. GIC set-enable)
+    uint32_t tow;      ///< bits toggled by writing 1 (HLS ISR)
+    uint32_t wo;       ///< bits that read as 0 (write-only)
+    uint32_t rc;       ///< bits cleared by a read (HLS ap_done)
+};
+
+}  // namespace stereovp
