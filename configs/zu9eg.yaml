@@ -10,6 +10,8 @@ cpu:
   frequency: 1.2GHz
   cpi: 1.0
   quantum: 1us
+  timer_frequency: 100MHz # CNTFRQ_EL0 of the ARM generic timer
+  timer_irq: 30           # non-secure physical timer PPI
   stack_top: ddr          # region whose end the firmware's linker script uses
 
 interconnect:
