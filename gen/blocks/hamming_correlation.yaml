@@ -1,0 +1,27 @@
+# Hamming-distance correlation with winner-take-all, left-to-right and right-to-left.
+type: hamming_correlation
+kind: hls
+c_prefix: HAMMING
+description: >-
+  Compares each left census code with the right codes at disparities 0..max_disparity
+  (and the reverse); emits the winner-take-all disparity of both directions.
+  parallel_units Hamming units evaluate the max_disparity+1 candidates, so they
+  must divide max_disparity+1 and a pixel takes (max_disparity+1)/parallel_units cycles.
+params:
+  max_disparity: {type: int, default: 64, min: 1, max: 254, description: largest disparity D searched (candidates 0..D)}
+  parallel_units: {type: int, default: "max_disparity + 1", min: 1, max: 255, description: Hamming units working in parallel}
+  census_bits: {type: int, default: 48, min: 8, max: 64, description: valid bits of the census code}
+checks:
+  - {key: parallel_units, expr: "(max_disparity + 1) % parallel_units == 0", message: "parallel_units {parallel_units} does not divide the {max_disparity + 1} disparity candidates (max_disparity + 1)"}
+  - {key: ii, expr: "ii >= (max_disparity + 1) // parallel_units", message: "ii {ii} is below the {(max_disparity + 1) // parallel_units} cycles per pixel that {parallel_units} parallel units need"}
+streams:
+  - {name: s_axis_left, dir: in, width: 64}
+  - {name: s_axis_right, dir: in, width: 64}
+  - {name: m_axis_disp_lr, dir: out, width: 8}
+  - {name: m_axis_disp_rl, dir: out, width: 8}
+latency: "max_disparity + 1 + clog2(census_bits) + 2"
+resources:
+  # Code history of the right (and left) image: max_disparity+1 codes in registers, no BRAM.
+  lut: "parallel_units * (census_bits + 2 * census_bits // 3) + 2 * (max_disparity + 1) * 4"
+  ff: "2 * (max_disparity + 1) * census_bits + parallel_units * 16"
+  dsp: "0"

@@ -1,0 +1,24 @@
+# Left-right consistency check: |D_LR(x) - D_RL(x - D_LR(x))| < DELTA keeps D_LR.
+type: lr_check
+kind: hls
+c_prefix: LRCHECK
+description: >-
+  Left-right validation; a pixel whose two disparities differ by DELTA or more
+  becomes invalid = max_disparity + 1.
+params:
+  max_disparity: {type: int, default: 64, min: 1, max: 254, description: largest disparity D; invalid pixels read D+1}
+  disparity_bits: {type: int, default: 8, min: 8, max: 8, description: bits per disparity on the streams}
+checks:
+  - {key: max_disparity, expr: "max_disparity + 1 < (1 << disparity_bits)", message: "invalid value {max_disparity + 1} does not fit {disparity_bits} output bits"}
+registers:
+  - {name: DELTA, reset: 1, description: "threshold: |D_LR - D_RL| < DELTA is consistent", fields: [{name: VALUE, bits: "7:0"}]}
+streams:
+  - {name: s_axis_disp_lr, dir: in, width: 8}
+  - {name: s_axis_disp_rl, dir: in, width: 8}
+  - {name: m_axis, dir: out, width: 8}
+latency: "max_disparity + 3"
+resources:
+  # The right-to-left line is delayed max_disparity+1 pixels: a shift register, no BRAM.
+  lut: "40 + (max_disparity + 1) * disparity_bits // 4"
+  ff: "(max_disparity + 1) * disparity_bits + 48"
+  dsp: "0"
