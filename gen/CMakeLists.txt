@@ -1,1 +1,87 @@
-# filled in by the component
+# Generated sources from the block catalog (gen/blocks) and SoC configs.
+#
+#   STEREOVP_GEN_CXX_DIR          include dir of the generated C++ register headers
+#   stereovp_gen_cxx              target that (re)generates them
+#   stereovp_generate_soc(NAME)   target stereovp_gen_<NAME>: ${CMAKE_BINARY_DIR}/gen/<NAME>/
+#                                 (include/soc.h, include/soc_memory.ld, rtl/, docs/)
+#                                 from configs/<NAME>.yaml; sets STEREOVP_GEN_<NAME>_DIR.
+
+set(_gen_src ${PROJECT_SOURCE_DIR}/gen)
+# Every input of the generator, listed explicitly so a change re-runs it.
+set(STEREOVP_GEN_DEPENDS
+  ${_gen_src}/__init__.py
+  ${_gen_src}/__main__.py
+  ${_gen_src}/catalog.py
+  ${_gen_src}/errors.py
+  ${_gen_src}/expr.py
+  ${_gen_src}/units.py
+  ${_gen_src}/values.py
+  ${_gen_src}/yamlnode.py
+  ${_gen_src}/resources.py
+  ${_gen_src}/config/__init__.py
+  ${_gen_src}/config/__main__.py
+  ${_gen_src}/config/checks.py
+  ${_gen_src}/config/overrides.py
+  ${_gen_src}/config/schema.py
+  ${_gen_src}/generators/__init__.py
+  ${_gen_src}/generators/base.py
+  ${_gen_src}/generators/cxx_regs.py
+  ${_gen_src}/generators/soc_header.py
+  ${_gen_src}/generators/rtl.py
+  ${_gen_src}/generators/docs.py
+  ${_gen_src}/schema/soc.yaml
+  ${_gen_src}/schema/hls.yaml
+  ${_gen_src}/blocks/axi_dma.yaml
+  ${_gen_src}/blocks/cadence_uart.yaml
+  ${_gen_src}/blocks/census_transform.yaml
+  ${_gen_src}/blocks/ddr4.yaml
+  ${_gen_src}/blocks/gic400.yaml
+  ${_gen_src}/blocks/hamming_correlation.yaml
+  ${_gen_src}/blocks/lr_check.yaml
+  ${_gen_src}/blocks/mean_filter.yaml
+  ${_gen_src}/blocks/median_filter.yaml
+  ${_gen_src}/blocks/sram.yaml
+  ${_gen_src}/templates/cxx_regs.h.j2
+  ${_gen_src}/templates/soc.h.j2
+  ${_gen_src}/templates/soc_memory.ld.j2
+  ${_gen_src}/templates/block.v.j2
+  ${_gen_src}/templates/axil_regs.v.j2
+  ${_gen_src}/templates/pl_top.v.j2
+  ${_gen_src}/templates/memory_map.md.j2
+  ${_gen_src}/templates/resources.md.j2
+  CACHE INTERNAL "inputs of the stereovp generator")
+
+# One header per catalog register window (namespace stereovp::regs::<name>).
+set(_cxx_dir ${CMAKE_BINARY_DIR}/gen/cxx)
+set(_cxx_headers)
+foreach(_ns axi_dma cadence_uart census_transform gic400_cpu_interface gic400_distributor
+            hamming_correlation lr_check mean_filter median_filter)
+  list(APPEND _cxx_headers ${_cxx_dir}/stereovp/regs/${_ns}.h)
+endforeach()
+
+add_custom_command(
+  OUTPUT ${_cxx_headers}
+  COMMAND ${Python3_EXECUTABLE} -m gen --cxx-regs ${_cxx_dir}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  DEPENDS ${STEREOVP_GEN_DEPENDS}
+  COMMENT "Generating C++ register definitions from gen/blocks"
+  VERBATIM)
+add_custom_target(stereovp_gen_cxx DEPENDS ${_cxx_headers})
+set(STEREOVP_GEN_CXX_DIR ${_cxx_dir} PARENT_SCOPE)
+
+function(stereovp_generate_soc CONFIG_NAME)
+  set(_config ${PROJECT_SOURCE_DIR}/configs/${CONFIG_NAME}.yaml)
+  set(_out ${CMAKE_BINARY_DIR}/gen/${CONFIG_NAME})
+  add_custom_command(
+    OUTPUT ${_out}/include/soc.h ${_out}/include/soc_memory.ld
+    COMMAND ${Python3_EXECUTABLE} -m gen ${_config} -o ${_out}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DEPENDS ${_config} ${STEREOVP_GEN_DEPENDS}
+    COMMENT "Generating SoC files for configs/${CONFIG_NAME}.yaml"
+    VERBATIM)
+  if(NOT TARGET stereovp_gen_${CONFIG_NAME})
+    add_custom_target(stereovp_gen_${CONFIG_NAME}
+      DEPENDS ${_out}/include/soc.h ${_out}/include/soc_memory.ld)
+  endif()
+  set(STEREOVP_GEN_${CONFIG_NAME}_DIR ${_out} PARENT_SCOPE)
+endfunction()

@@ -61,6 +61,11 @@ class Register:
     description: str = ""
 
     @property
+    def implicit(self) -> bool:
+        """True when the register has no declared fields (one 32-bit field named like it)."""
+        return len(self.fields) == 1 and self.fields[0].name == self.name and self.fields[0].width == 32
+
+    @property
     def end(self) -> int:
         return self.offset + (self.count - 1) * self.stride + 4
 
@@ -163,6 +168,7 @@ def load(directory: str = BLOCKS_DIR) -> Catalog:
         if block.type != name[:-5]:
             errors.add(node.loc, "type", f"type '{block.type}' must match the file name '{name}'")
         blocks[block.type] = block
+    _check_prefixes(blocks, errors)
     errors.raise_if_any()
     return Catalog(blocks)
 
@@ -487,6 +493,17 @@ class _Loader:
             self.err(loc, path, f"expression '{text}' uses unknown parameter '{sorted(unknown)[0]}'")
             return False
         return True
+
+
+def _check_prefixes(blocks: Dict[str, Block], errors: Errors) -> None:
+    """c_prefix names the soc.h macros, so two windows may not share one."""
+    owners: Dict[str, str] = {}
+    for block in blocks.values():
+        for w in block.register_windows():
+            if w.c_prefix in owners:
+                errors.add(Loc(os.path.relpath(block.file), 1, 1), "c_prefix",
+                           f"c_prefix {w.c_prefix} is already used by {owners[w.c_prefix]}")
+            owners[w.c_prefix] = block.type
 
 
 def _parse_bits(bits: Any) -> Optional[Tuple[int, int]]:
