@@ -7,6 +7,22 @@
 #                                 from configs/<NAME>.yaml; sets STEREOVP_GEN_<NAME>_DIR.
 
 set(_gen_src ${PROJECT_SOURCE_DIR}/gen)
+
+# The generator needs PyYAML and Jinja2.  A pyenv/venv interpreter found first
+# on PATH may lack them while Debian's has them (python3-yaml, python3-jinja2),
+# so fall back to /usr/bin/python3 rather than fail half-way through a build.
+set(STEREOVP_GEN_PYTHON ${Python3_EXECUTABLE})
+execute_process(COMMAND ${STEREOVP_GEN_PYTHON} -c "import yaml, jinja2"
+                RESULT_VARIABLE _gen_py_ok OUTPUT_QUIET ERROR_QUIET)
+if(NOT _gen_py_ok EQUAL 0 AND EXISTS /usr/bin/python3)
+  set(STEREOVP_GEN_PYTHON /usr/bin/python3)
+  execute_process(COMMAND ${STEREOVP_GEN_PYTHON} -c "import yaml, jinja2"
+                  RESULT_VARIABLE _gen_py_ok OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(NOT _gen_py_ok EQUAL 0)
+  message(FATAL_ERROR "gen/: no Python 3 with PyYAML and Jinja2 (apt-get install python3-yaml python3-jinja2)")
+endif()
+set(STEREOVP_GEN_PYTHON ${STEREOVP_GEN_PYTHON} CACHE INTERNAL "Python running the generator")
 # Every input of the generator, listed explicitly so a change re-runs it.
 set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/__init__.py
@@ -61,7 +77,7 @@ endforeach()
 
 add_custom_command(
   OUTPUT ${_cxx_headers}
-  COMMAND ${Python3_EXECUTABLE} -m gen --cxx-regs ${_cxx_dir}
+  COMMAND ${STEREOVP_GEN_PYTHON} -m gen --cxx-regs ${_cxx_dir}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   DEPENDS ${STEREOVP_GEN_DEPENDS}
   COMMENT "Generating C++ register definitions from gen/blocks"
@@ -74,7 +90,7 @@ function(stereovp_generate_soc CONFIG_NAME)
   set(_out ${CMAKE_BINARY_DIR}/gen/${CONFIG_NAME})
   add_custom_command(
     OUTPUT ${_out}/include/soc.h ${_out}/include/soc_memory.ld
-    COMMAND ${Python3_EXECUTABLE} -m gen ${_config} -o ${_out}
+    COMMAND ${STEREOVP_GEN_PYTHON} -m gen ${_config} -o ${_out}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DEPENDS ${_config} ${STEREOVP_GEN_DEPENDS}
     COMMENT "Generating SoC files for configs/${CONFIG_NAME}.yaml"

@@ -41,7 +41,11 @@ def convert(spec: Dict[str, Any], value: Any) -> Any:
             hint = did_you_mean(str(value), values) if isinstance(value, str) else ""
             return _raise(f"expected one of {', '.join(values)}, got {describe(value)}{hint}")
         return value
-    if kind in ("string",) + REF_TYPES:
+    if kind == "string":
+        if not isinstance(value, str):
+            raise ValueError(f"expected a string, got {describe(value)}")
+        return value
+    if kind in REF_TYPES:
         if not isinstance(value, str) or value == "":
             raise ValueError(f"expected a name, got {describe(value)}")
         return value
@@ -70,10 +74,9 @@ def range_problem(spec: Dict[str, Any], raw: Any, value: Any) -> Optional[str]:
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         if (lo is not None and (value < lo or (lo_x and value == lo))) or \
                 (hi is not None and value > hi):
-            left = "(" if lo_x else ""
-            lo_text = spec.get("min", "")
-            hi_text = spec.get("max", "")
-            return f"{shown} is out of range {left}{lo_text}..{hi_text}"
+            lo_text, hi_text = spec.get("min", ""), spec.get("max", "")
+            excluded = f" ({lo_text} excluded)" if lo_x else ""
+            return f"{shown} is out of range {lo_text}..{hi_text}{excluded}"
         if spec.get("odd") and value % 2 == 0:
             return f"{shown} must be odd"
         if spec.get("pow2") and (value <= 0 or value & (value - 1)):

@@ -1,0 +1,12 @@
+# The stream source names an instance that does not exist.
+# expect: 11:11: error: streams[0].from: unknown instance 'dma1' (did you mean 'dma0'?)
+platform: {name: bad}
+cpu: {frequency: 1GHz}
+interconnect:
+  ports: {hp0: {}}
+components:
+  ddr: {type: ddr4, base: 0x0, size: 1GiB}
+  dma0: {type: axi_dma, base: 0xA0000000, port: hp0, irq_mm2s: 121, irq_s2mm: 122}
+streams:
+  - from: dma1.m_axis_mm2s
+    to: dma0.s_axis_s2mm

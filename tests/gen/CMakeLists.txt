@@ -1,0 +1,8 @@
+# The generator's pytest suite (config validation, catalog, generated C/C++,
+# RTL with verilator/iverilog/yosys).  Registered by tests/CMakeLists.txt.
+# STEREOVP_GEN_PYTHON is ${Python3_EXECUTABLE} unless that lacks yaml/jinja2
+# (see gen/CMakeLists.txt).
+add_test(NAME gen_pytest
+  COMMAND ${STEREOVP_GEN_PYTHON} -m pytest -q ${PROJECT_SOURCE_DIR}/tests/gen
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(gen_pytest PROPERTIES LABELS "gen" TIMEOUT 600)

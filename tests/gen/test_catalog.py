@@ -1,0 +1,77 @@
+"""Block catalog: the shipped entries load, register facts, every catalog error kind."""
+import glob
+import os
+
+import pytest
+
+from conftest import ROOT
+
+from gen import catalog as cat
+from gen.errors import GenError
+from gen.resources import bram18k
+
+BAD = sorted(glob.glob(os.path.join(os.path.dirname(__file__), "bad_catalog", "*")))
+
+
+def reg(block, name, window=0):
+    return next(r for r in block.register_windows()[window].registers if r.name == name)
+
+
+def test_shipped_catalog_types(catalog):
+    assert {b.type for b in catalog} == {
+        "ddr4", "sram", "cadence_uart", "gic400", "axi_dma", "mean_filter",
+        "census_transform", "hamming_correlation", "lr_check", "median_filter"}
+
+
+def test_uart_registers(catalog):
+    uart = catalog.get("cadence_uart")
+    cr = reg(uart, "CR")
+    assert (cr.offset, cr.reset) == (0x00, 0x128)
+    assert reg(uart, "BAUDGEN").reset == 0x28B and reg(uart, "TXWM").offset == 0x44
+    assert reg(uart, "ISR").spec_masks()["w1c"] == 0x3F
+    assert reg(uart, "IER").spec_masks()["wo"] == 0x3F
+
+
+def test_gic_two_windows(catalog):
+    gic = catalog.get("gic400")
+    names = [gic.namespace(w) for w in gic.register_windows()]
+    assert names == ["gic400_distributor", "gic400_cpu_interface"]
+    prio = reg(gic, "IPRIORITYR")
+    assert (prio.offset, prio.count, prio.stride) == (0x400, 48, 4)
+    assert reg(gic, "ISENABLER").spec_masks()["w1s"] == 0xFFFFFFFF
+    assert reg(gic, "IIDR").reset == 0x0200143B
+
+
+def test_hls_layout(catalog):
+    lr = catalog.get("lr_check")
+    ctrl = reg(lr, "CTRL")
+    assert ctrl.reset == 0x4
+    m = ctrl.spec_masks()
+    assert (m["rw"], m["rc"]) == (0x81, 0x2)
+    assert reg(lr, "ISR").spec_masks()["tow"] == 0x3
+    assert [(r.name, r.offset) for r in lr.register_windows()[0].registers][4:] == [
+        ("WIDTH", 0x10), ("HEIGHT", 0x18), ("DELTA", 0x20)]
+
+
+def test_dma_registers(catalog):
+    dma = catalog.get("axi_dma")
+    sr = reg(dma, "S2MM_DMASR")
+    assert sr.offset == 0x34 and sr.spec_masks()["w1c"] == 0x7000
+    assert reg(dma, "S2MM_LENGTH").offset == 0x58
+
+
+@pytest.mark.parametrize("rows,depth,bits,expected", [
+    (2, 640, 8, 1), (6, 640, 8, 3), (2, 1920, 8, 2), (1, 512, 36, 1), (4, 1920, 8, 4)])
+def test_bram18k_aspect_ratios(rows, depth, bits, expected):
+    assert bram18k(rows, depth, bits) == expected
+
+
+@pytest.mark.parametrize("case", BAD, ids=[os.path.basename(c) for c in BAD])
+def test_bad_catalog(case):
+    path = glob.glob(os.path.join(case, "*.yaml"))[0]
+    rel = os.path.relpath(path)
+    expected = [f"{rel}:{l[len('# expect: '):]}" for l in open(path).read().splitlines()
+                if l.startswith("# expect: ")]
+    with pytest.raises(GenError) as info:
+        cat.load(case)
+    assert [str(d) for d in info.value.diagnostics] == expected

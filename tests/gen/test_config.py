@@ -1,0 +1,123 @@
+"""gen.config: resolved JSON of the default config, every bad-config kind, --set."""
+import glob
+import json
+import os
+
+import pytest
+
+from conftest import ROOT, run
+
+BAD = sorted(glob.glob(os.path.join(ROOT, "tests", "configs", "bad", "*.yaml")))
+
+
+def resolve(*sets, config="configs/zu9eg.yaml"):
+    args = ["-m", "gen.config", config]
+    for s in sets:
+        args += ["--set", s]
+    return run(*args)
+
+
+def comp(cfg, name):
+    return next(c for c in cfg["components"] if c["name"] == name)
+
+
+def test_default_config_resolves_units():
+    r = resolve()
+    assert r.returncode == 0, r.stderr
+    cfg = json.loads(r.stdout)
+    assert cfg["cpu"]["frequency"] == 1200000000
+    assert cfg["cpu"]["quantum"] == 1000000           # 1us in ps
+    assert cfg["cpu"]["cpi"] == 1.0
+    ddr = comp(cfg, "ddr")
+    assert ddr["size"] == 2147483648
+    assert ddr["transfer_rate"] == 2400000000
+    assert ddr["latency"] == 60000
+    assert comp(cfg, "ocm")["size"] == 262144
+    assert comp(cfg, "ocm")["latency"] == 10000     # catalog default 10ns
+    assert cfg["interconnect"]["mmio_latency"] == 40000
+    assert cfg["interconnect"]["ports"]["hp0"]["clock"] == 250000000
+    assert comp(cfg, "dma0")["base"] == 0xA0000000
+    assert comp(cfg, "dma0")["irqs"] == {"mm2s": 121, "s2mm": 122, "_loc": "configs/zu9eg.yaml:52:5"}
+    assert [c["name"] for c in cfg["components"]] == ["ddr", "ocm", "uart0", "gic", "dma0"]
+
+
+def test_default_config_locations_and_regions():
+    cfg = json.loads(resolve().stdout)
+    assert cfg["_loc"] == "configs/zu9eg.yaml:4:1"
+    assert cfg["cpu"]["_loc"] == "configs/zu9eg.yaml:9:3"
+    gic = comp(cfg, "gic")
+    assert [(r["name"], r["base"], r["size"]) for r in gic["regions"]] == [
+        ("distributor", 0xF9010000, 4096), ("cpu_interface", 0xF9020000, 8192)]
+    stream = cfg["streams"][0]
+    assert stream["width"] == 64 and stream["depth"] == 16
+    assert (stream["from_instance"], stream["from_port"]) == ("dma0", "m_axis_mm2s")
+
+
+@pytest.mark.parametrize("path", BAD, ids=[os.path.basename(p) for p in BAD])
+def test_bad_config(path):
+    """Each file lists its exact expected diagnostics in '# expect:' comment lines."""
+    rel = os.path.relpath(path, ROOT)
+    expected = [f"{rel}:{line[len('# expect: '):]}" for line in open(path).read().splitlines()
+                if line.startswith("# expect: ")]
+    assert expected, "a bad config must say what it expects"
+    r = run("-m", "gen.config", rel)
+    assert r.returncode == 2
+    assert r.stdout == ""
+    assert r.stderr.splitlines() == expected
+
+
+SET_CASES = [
+    ("cpu.frequncy=1GHz", "--set cpu.frequncy=1GHz:1:1: error: cpu.frequncy: unknown key 'frequncy' (did you mean 'frequency'?)"),
+    ("cpu.frequency=fast", "--set cpu.frequency=fast:1:15: error: cpu.frequency: expected a frequency such as '150MHz' or an integer in Hz, got 'fast'"),
+    ("components.dma0.max_burst=300", "--set components.dma0.max_burst=300:1:27: error: components.dma0.max_burst: '300' is out of range 2..256"),
+    ("components.dma9.clock=1MHz", "--set components.dma9.clock=1MHz:1:1: error: components.dma9: no entry 'dma9' (did you mean 'dma0'?)"),
+    ("components.dma0.port=hp7", "--set components.dma0.port=hp7:1:22: error: components.dma0.port: unknown interconnect port 'hp7' (did you mean 'hp3'?)"),
+    ("components.ddr.type=ddr5", "--set components.ddr.type=ddr5:1:21: error: components.ddr.type: unknown component type 'ddr5' (did you mean 'ddr4'?)"),
+    ("components.dma0.data_width=48", "--set components.dma0.data_width=48:1:28: error: components.dma0.data_width: '48' must be a power of two"),
+    ("streams[0].to=dma0.m_axis_mm2s", "--set streams[0].to=dma0.m_axis_mm2s:1:15: error: streams[0].to: direction mismatch: dma0.m_axis_mm2s is an 'out' port, a stream destination must be an 'in' port"),
+    ("streams.3.depth=4", "--set streams.3.depth=4:1:1: error: streams.3: no element 3 in a list of 1"),
+    ("cpu.frequency.x=1", "--set cpu.frequency.x=1:1:1: error: cpu.frequency.x: cannot set a key below a scalar value"),
+    ("cpu", "--set cpu:1:1: error: cpu: expected KEY.PATH=VALUE"),
+    ("components.dma0.irq_mm2s=53", "--set components.dma0.irq_mm2s=53:1:26: error: components.dma0.irq_mm2s: interrupt 53 is already used by uart0.irq"),
+]
+
+
+@pytest.mark.parametrize("arg,message", SET_CASES, ids=[c[0] for c in SET_CASES])
+def test_bad_set(arg, message):
+    r = resolve(arg)
+    assert r.returncode == 2
+    assert r.stderr.splitlines() == [message]
+
+
+def test_set_overrides_values_like_the_file():
+    r = resolve("cpu.frequency=800MHz", "components.ddr.size=0x40000000",
+                "streams[0].depth=64", "components.dma0.stream_width=32")
+    assert r.returncode == 0, r.stderr
+    cfg = json.loads(r.stdout)
+    assert cfg["cpu"]["frequency"] == 800000000
+    assert comp(cfg, "ddr")["size"] == 1 << 30
+    assert cfg["streams"][0]["depth"] == 64 and cfg["streams"][0]["width"] == 32
+    assert cfg["cpu"]["_loc"] == "configs/zu9eg.yaml:9:3"
+
+
+def test_set_adds_a_key_the_file_omits():
+    cfg = json.loads(resolve("components.ocm.latency=5ns").stdout)
+    assert comp(cfg, "ocm")["latency"] == 5000
+
+
+def test_unreadable_file():
+    r = run("-m", "gen.config", "configs/does_not_exist.yaml")
+    assert r.returncode == 2
+    assert r.stderr.startswith("configs/does_not_exist.yaml:1:1: error: cannot read file")
+
+
+def test_units():
+    from gen.units import parse_quantity
+    assert parse_quantity("size", "256KiB") == 262144
+    assert parse_quantity("frequency", "150MHz") == 150000000
+    assert parse_quantity("time", "1.5ns") == 1500
+    assert parse_quantity("size", "0x1000") == 4096
+    with pytest.raises(ValueError, match="not a whole number of ps"):
+        parse_quantity("time", "0.1ps")
+    with pytest.raises(ValueError):
+        parse_quantity("size", True)
