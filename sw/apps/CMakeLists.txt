@@ -1,0 +1,36 @@
+# Firmware applications: stereovp_firmware(NAME CONFIG <config> SOURCES ...).
+
+# The loop body is 6 instructions (eor, subs, eor, eor, add, b.ne with GCC 12 -O2):
+# 33333333 iterations are about 200 M instructions.
+set(STEREOVP_COMPUTE_LOOP_ITERATIONS 33333333 CACHE STRING "compute_loop iterations")
+set(STEREOVP_DMA_LOOPBACK_BYTES 262144 CACHE STRING "dma_loopback_poll/_irq bytes per transfer")
+set(STEREOVP_DMA_LOOPBACK_REPEAT 4 CACHE STRING "dma_loopback_poll/_irq transfers")
+set(STEREOVP_DMA_BENCH_BYTES 4194304 CACHE STRING "dma_loopback_bench bytes per transfer")
+set(STEREOVP_DMA_BENCH_REPEAT 16 CACHE STRING "dma_loopback_bench transfers (default: 64 MiB in all)")
+set(STEREOVP_DMA_CONTENTION_BYTES 4194304 CACHE STRING "dma_contention bytes per transfer and engine")
+set(STEREOVP_DMA_CONTENTION_REPEAT 4 CACHE STRING "dma_contention transfers per engine")
+
+stereovp_firmware(hello CONFIG zu9eg SOURCES hello/main.c)
+stereovp_firmware(exit_code CONFIG zu9eg SOURCES exit_code/main.c)
+stereovp_firmware(endless CONFIG zu9eg SOURCES endless/main.c)
+stereovp_firmware(unmapped CONFIG zu9eg SOURCES unmapped/main.c)
+stereovp_firmware(compute_loop CONFIG zu9eg SOURCES compute_loop/main.c
+  DEFINES COMPUTE_LOOP_ITERATIONS=${STEREOVP_COMPUTE_LOOP_ITERATIONS}ull)
+stereovp_firmware(undefined_instruction CONFIG zu9eg SOURCES undefined_instruction/main.c)
+stereovp_firmware(semihost_calls CONFIG zu9eg SOURCES semihost_calls/main.c)
+stereovp_firmware(timer_irq CONFIG zu9eg SOURCES timer_irq/main.c)
+
+stereovp_firmware(dma_loopback_poll CONFIG zu9eg SOURCES dma_loopback/main.c
+  DEFINES DMA_LOOPBACK_IRQ=0 DMA_LOOPBACK_BYTES=${STEREOVP_DMA_LOOPBACK_BYTES}u
+          DMA_LOOPBACK_REPEAT=${STEREOVP_DMA_LOOPBACK_REPEAT}u DMA_LOOPBACK_VERIFY_ALL=1)
+stereovp_firmware(dma_loopback_irq CONFIG zu9eg SOURCES dma_loopback/main.c
+  DEFINES DMA_LOOPBACK_IRQ=1 DMA_LOOPBACK_BYTES=${STEREOVP_DMA_LOOPBACK_BYTES}u
+          DMA_LOOPBACK_REPEAT=${STEREOVP_DMA_LOOPBACK_REPEAT}u DMA_LOOPBACK_VERIFY_ALL=1)
+# Benchmark variant: interrupt-driven, verifies only the last transfer.
+stereovp_firmware(dma_loopback_bench CONFIG zu9eg SOURCES dma_loopback/main.c
+  DEFINES DMA_LOOPBACK_IRQ=1 DMA_LOOPBACK_BYTES=${STEREOVP_DMA_BENCH_BYTES}u
+          DMA_LOOPBACK_REPEAT=${STEREOVP_DMA_BENCH_REPEAT}u DMA_LOOPBACK_VERIFY_ALL=0)
+
+stereovp_firmware(dma_contention CONFIG zu9eg_contention SOURCES dma_contention/main.c
+  DEFINES DMA_CONTENTION_BYTES=${STEREOVP_DMA_CONTENTION_BYTES}u
+          DMA_CONTENTION_REPEAT=${STEREOVP_DMA_CONTENTION_REPEAT}u)

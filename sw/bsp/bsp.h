@@ -1,0 +1,31 @@
+/* Board support: start-up hooks, console, interrupt masking, exit. */
+#ifndef STEREOVP_BSP_BSP_H
+#define STEREOVP_BSP_BSP_H
+
+#include "drivers/uart/uart.h"
+
+/* Exit status the BSP uses when the firmware takes an unexpected exception. */
+#define BSP_EXIT_EXCEPTION 134
+
+/* Called by start.S before constructors and main: brings up the console. */
+void bsp_init(void);
+
+/* The UART behind stdin/stdout/stderr. */
+extern uart_t bsp_console;
+
+/* Write a string straight to the console UART, bypassing stdio (safe in handlers). */
+void bsp_console_puts(const char *s);
+void bsp_console_puthex(uint64_t value, unsigned digits);  /* 1..16 hex digits */
+
+/* PSTATE.I: mask / unmask IRQs at EL1. */
+static inline void bsp_irq_enable(void) { __asm__ volatile("msr daifclr, #2" ::: "memory"); }
+static inline void bsp_irq_disable(void) { __asm__ volatile("msr daifset, #2" ::: "memory"); }
+
+/* Wait for an interrupt. Call with IRQs masked and unmask afterwards to wait
+ * without missing one that arrives between the check and the WFI. */
+static inline void bsp_wfi(void) { __asm__ volatile("dsb sy\n\twfi" ::: "memory"); }
+
+/* IRQ entry hook called by bsp/vectors.S; the GIC driver provides it. */
+void bsp_irq_dispatch(void);
+
+#endif

@@ -1,0 +1,105 @@
+/*
+ * Reset entry of the stereovp firmware (AArch64, MMU and caches off).
+ *
+ * Core 0 continues, every other core parks in WFE. If entered at EL3 or
+ * EL2 the code drops to EL1h (AArch64); at EL1 it goes straight on. Then:
+ * FP/SIMD on, SP from the linker script, BSS cleared, TLS pointer set
+ * (picolibc keeps errno in TLS), VBAR_EL1 installed, constructors, main,
+ * exit(main's return value).
+ */
+
+#define MPIDR_AFF_MASK      0xFFFFFF        /* Aff2:Aff1:Aff0 */
+#define SCR_EL3_VALUE       0x430           /* RW (EL1 is AArch64), RES1 bits 5:4; secure EL1 */
+#define HCR_EL2_RW          (1 << 31)       /* EL1 is AArch64 */
+#define CNTHCTL_EL1PCEN_PCTEN 0x3           /* EL1 may use the physical counter and timer */
+#define CPTR_EL2_RES1       0x33FF          /* TFP = 0: no FP/SIMD traps */
+#define SPSR_EL1H_MASKED    0x3C5           /* EL1h, D, A, I, F masked */
+#define SCTLR_EL1_VALUE     0x30D00800      /* RES1 bits only: MMU, caches, alignment checks off */
+#define CPACR_EL1_FPEN      (3 << 20)       /* no FP/SIMD traps at EL1/EL0 */
+
+    .section .text.boot, "ax"
+    .global _start
+    .type _start, %function
+_start:
+    mrs     x0, mpidr_el1
+    and     x0, x0, #MPIDR_AFF_MASK
+    cbnz    x0, .Lpark
+
+    mrs     x0, CurrentEL
+    ubfx    x0, x0, #2, #2
+    cmp     x0, #3
+    b.eq    .Lfrom_el3
+    cmp     x0, #2
+    b.eq    .Lfrom_el2
+    cmp     x0, #1
+    b.eq    .Lel1
+    b       .Lpark                          /* EL0: cannot boot from here */
+
+.Lfrom_el3:
+    mov     x0, #SCR_EL3_VALUE
+    msr     scr_el3, x0
+    msr     cptr_el3, xzr
+    mov     x0, #SPSR_EL1H_MASKED
+    msr     spsr_el3, x0
+    adr     x0, .Lel1
+    msr     elr_el3, x0
+    eret
+
+.Lfrom_el2:
+    mov     x0, #HCR_EL2_RW
+    msr     hcr_el2, x0
+    mrs     x0, cnthctl_el2
+    orr     x0, x0, #CNTHCTL_EL1PCEN_PCTEN
+    msr     cnthctl_el2, x0
+    msr     cntvoff_el2, xzr
+    mov     x0, #CPTR_EL2_RES1
+    msr     cptr_el2, x0
+    mov     x0, #SPSR_EL1H_MASKED
+    msr     spsr_el2, x0
+    adr     x0, .Lel1
+    msr     elr_el2, x0
+    eret
+
+.Lel1:
+    msr     daifset, #0xf
+    ldr     x0, =SCTLR_EL1_VALUE
+    msr     sctlr_el1, x0
+    mov     x0, #CPACR_EL1_FPEN
+    msr     cpacr_el1, x0
+    isb
+
+    msr     spsel, #1
+    ldr     x0, =__stack_top
+    mov     sp, x0
+    mov     x29, xzr
+    mov     x30, xzr
+
+    ldr     x0, =__vectors_start
+    msr     vbar_el1, x0
+    isb
+
+    /* Zero .tbss and .bss (16-byte aligned bounds from the linker script). */
+    ldr     x0, =__bss_start
+    ldr     x1, =__bss_end
+1:  cmp     x0, x1
+    b.hs    2f
+    stp     xzr, xzr, [x0], #16
+    b       1b
+2:
+    /* TLS variant 1: TPIDR_EL0 points at the TCB just below the TLS block. */
+    ldr     x0, =__tls_base
+    ldr     x1, =__arm64_tls_tcb_offset
+    sub     x0, x0, x1
+    msr     tpidr_el0, x0
+
+    bl      bsp_init
+    bl      __libc_init_array
+    mov     x0, #0                          /* argc */
+    mov     x1, #0                          /* argv */
+    bl      main
+    bl      exit                            /* atexit, destructors, then _exit */
+
+.Lpark:
+    wfe
+    b       .Lpark
+    .size _start, . - _start

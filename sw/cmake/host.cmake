@@ -1,0 +1,55 @@
+# Included by sw/CMakeLists.txt when the host (VP) project does add_subdirectory(sw).
+# Wraps the cross-compiled firmware project in ExternalProject `stereovp_firmware`:
+#
+#   stereovp_firmware          target: generates soc.h for each config, then
+#                              configures and builds sw/ with the AArch64 toolchain
+#   STEREOVP_FIRMWARE_DIR      where the ELFs land: ${CMAKE_BINARY_DIR}/sw/apps/<name>.elf
+#   STEREOVP_FIRMWARE_CONFIGS  configs the firmware is built for (those of
+#                              STEREOVP_FIRMWARE_CONFIG_NAMES present in configs/)
+include(ExternalProject)
+
+set(STEREOVP_FIRMWARE_CONFIG_NAMES zu9eg zu9eg_contention census_640x480 CACHE STRING
+    "SoC configs (configs/<name>.yaml) the firmware apps are built for")
+
+set(_fw_configs)
+set(_fw_deps)
+foreach(_config IN LISTS STEREOVP_FIRMWARE_CONFIG_NAMES)
+  if(NOT EXISTS "${PROJECT_SOURCE_DIR}/configs/${_config}.yaml")
+    continue()
+  endif()
+  if(NOT TARGET stereovp_gen_${_config})
+    stereovp_generate_soc(${_config})
+  endif()
+  list(APPEND _fw_configs ${_config})
+  list(APPEND _fw_deps stereovp_gen_${_config})
+endforeach()
+set(STEREOVP_FIRMWARE_CONFIGS "${_fw_configs}" CACHE INTERNAL "configs the firmware is built for")
+set(STEREOVP_FIRMWARE_DIR "${CMAKE_BINARY_DIR}/sw/apps" CACHE INTERNAL "firmware ELF directory")
+
+# Firmware build knobs (sw/apps/CMakeLists.txt) set in the host cache are passed on.
+set(_fw_knobs
+  STEREOVP_COMPUTE_LOOP_ITERATIONS
+  STEREOVP_DMA_LOOPBACK_BYTES STEREOVP_DMA_LOOPBACK_REPEAT
+  STEREOVP_DMA_BENCH_BYTES STEREOVP_DMA_BENCH_REPEAT
+  STEREOVP_DMA_CONTENTION_BYTES STEREOVP_DMA_CONTENTION_REPEAT)
+set(_fw_args)
+foreach(_knob IN LISTS _fw_knobs)
+  if(DEFINED ${_knob})
+    list(APPEND _fw_args "-D${_knob}=${${_knob}}")
+  endif()
+endforeach()
+
+string(REPLACE ";" "|" _fw_configs_arg "${_fw_configs}")
+ExternalProject_Add(stereovp_firmware
+  SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}"
+  BINARY_DIR "${CMAKE_BINARY_DIR}/sw"
+  LIST_SEPARATOR "|"
+  CMAKE_ARGS
+    "-DCMAKE_TOOLCHAIN_FILE=${CMAKE_CURRENT_SOURCE_DIR}/cmake/aarch64-toolchain.cmake"
+    "-DCMAKE_BUILD_TYPE=Release"
+    "-DSTEREOVP_GEN_DIR=${CMAKE_BINARY_DIR}/gen"
+    "-DSTEREOVP_FIRMWARE_CONFIGS=${_fw_configs_arg}"
+    ${_fw_args}
+  BUILD_ALWAYS ON
+  INSTALL_COMMAND ""
+  DEPENDS ${_fw_deps})
