@@ -34,3 +34,7 @@ stereovp_firmware(dma_loopback_bench CONFIG zu9eg SOURCES dma_loopback/main.c
 stereovp_firmware(dma_contention CONFIG zu9eg_contention SOURCES dma_contention/main.c
   DEFINES DMA_CONTENTION_BYTES=${STEREOVP_DMA_CONTENTION_BYTES}u
           DMA_CONTENTION_REPEAT=${STEREOVP_DMA_CONTENTION_REPEAT}u)
+
+set(STEREOVP_CENSUS_FRAMES 3 CACHE STRING "census_stereo frames")
+stereovp_firmware(census_stereo CONFIG census_640x480 SOURCES census_stereo/main.c
+  DEFINES CENSUS_FRAMES=${STEREOVP_CENSUS_FRAMES}u)

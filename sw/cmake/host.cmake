@@ -31,7 +31,8 @@ set(_fw_knobs
   STEREOVP_COMPUTE_LOOP_ITERATIONS
   STEREOVP_DMA_LOOPBACK_BYTES STEREOVP_DMA_LOOPBACK_REPEAT
   STEREOVP_DMA_BENCH_BYTES STEREOVP_DMA_BENCH_REPEAT
-  STEREOVP_DMA_CONTENTION_BYTES STEREOVP_DMA_CONTENTION_REPEAT)
+  STEREOVP_DMA_CONTENTION_BYTES STEREOVP_DMA_CONTENTION_REPEAT
+  STEREOVP_CENSUS_FRAMES)
 set(_fw_args)
 foreach(_knob IN LISTS _fw_knobs)
   if(DEFINED ${_knob})
@@ -53,3 +54,16 @@ ExternalProject_Add(stereovp_firmware
   BUILD_ALWAYS ON
   INSTALL_COMMAND ""
   DEPENDS ${_fw_deps})
+
+# Static checks of the built ELFs (tests/sw/check_firmware_elf.cmake).
+if(BUILD_TESTING)
+  find_program(STEREOVP_AARCH64_READELF aarch64-linux-gnu-readelf)
+  find_program(STEREOVP_AARCH64_NM aarch64-linux-gnu-nm)
+  find_program(STEREOVP_AARCH64_OBJDUMP aarch64-linux-gnu-objdump)
+  add_test(NAME sw.firmware_elf_layout
+    COMMAND ${CMAKE_COMMAND} "-DDIR=${STEREOVP_FIRMWARE_DIR}"
+            "-DREADELF=${STEREOVP_AARCH64_READELF}" "-DNM=${STEREOVP_AARCH64_NM}"
+            "-DOBJDUMP=${STEREOVP_AARCH64_OBJDUMP}"
+            -P "${PROJECT_SOURCE_DIR}/tests/sw/check_firmware_elf.cmake")
+  set_tests_properties(sw.firmware_elf_layout PROPERTIES LABELS sw)
+endif()

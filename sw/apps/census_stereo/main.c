@@ -1,0 +1,240 @@
+/*
+ * Census stereo pipeline driver (configs/census_640x480.yaml): for each of
+ * CENSUS_FRAMES frames, arms the output S2MM, starts every HLS block
+ * (downstream first), streams the left and right images in with two MM2S
+ * transfers, sleeps in WFI until the DMA completion interrupts, checks that
+ * every block finished, and prints the frame time measured with the
+ * generic timer. Exit 0 if every frame completed without error.
+ *
+ * Images: 8-bit grey, CENSUS_WIDTH x CENSUS_HEIGHT, at CENSUS_LEFT_ADDR and
+ * CENSUS_RIGHT_ADDR (e.g. `stereovp run ... --load aloeL.png@0x10000000:640x480`);
+ * the 8-bit disparity map is written to CENSUS_OUT_ADDR.
+ */
+#include <inttypes.h>
+#include <stdbool.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "apps/census_stereo/pipeline.h"
+#include "bsp/board.h"
+#include "bsp/bsp.h"
+#include "drivers/axidma/axidma.h"
+#include "drivers/gic/gic.h"
+#include "drivers/hls/hls.h"
+#include "drivers/mmio.h"
+#include "drivers/timer/timer.h"
+
+#ifndef CENSUS_FRAMES
+#define CENSUS_FRAMES 3u
+#endif
+#ifndef CENSUS_WIDTH
+#define CENSUS_WIDTH PIPE_MAX_WIDTH
+#endif
+#ifndef CENSUS_HEIGHT
+#define CENSUS_HEIGHT PIPE_MAX_HEIGHT
+#endif
+#ifndef CENSUS_LEFT_ADDR
+#define CENSUS_LEFT_ADDR 0x10000000u
+#endif
+#ifndef CENSUS_RIGHT_ADDR
+#define CENSUS_RIGHT_ADDR 0x11000000u
+#endif
+#ifndef CENSUS_OUT_ADDR
+#define CENSUS_OUT_ADDR 0x12000000u
+#endif
+#ifndef CENSUS_LR_DELTA
+#define CENSUS_LR_DELTA 1u  /* the LRCHECK DELTA reset value */
+#endif
+
+#define FRAME_BYTES ((uint32_t)CENSUS_WIDTH * (uint32_t)CENSUS_HEIGHT)
+
+_Static_assert(CENSUS_WIDTH <= PIPE_MAX_WIDTH && CENSUS_HEIGHT <= PIPE_MAX_HEIGHT,
+               "image larger than the blocks' line buffers");
+
+/* ---- HLS blocks ---------------------------------------------------------- */
+
+struct pipe_block {
+    const char *name;
+    uintptr_t base;
+    const hls_ctrl_layout_t *layout;
+    uint32_t width_offset, width_mask, width_shift;
+    uint32_t height_offset, height_mask, height_shift;
+    hls_block_t hls;
+};
+
+#define PIPE_LAYOUT(name, INST, P) static const hls_ctrl_layout_t layout_##INST = HLS_CTRL_LAYOUT(P);
+PIPE_BLOCKS(PIPE_LAYOUT)
+
+#define PIPE_BLOCK(block_name, INST, P)                                                    \
+    {.name = block_name, .base = SOC_##INST##_BASE, .layout = &layout_##INST,             \
+     .width_offset = P##_WIDTH_OFFSET, .width_mask = P##_WIDTH_VALUE_MASK,                 \
+     .width_shift = P##_WIDTH_VALUE_SHIFT, .height_offset = P##_HEIGHT_OFFSET,             \
+     .height_mask = P##_HEIGHT_VALUE_MASK, .height_shift = P##_HEIGHT_VALUE_SHIFT},
+static struct pipe_block blocks[] = {PIPE_BLOCKS(PIPE_BLOCK)};
+#define NUM_BLOCKS (sizeof blocks / sizeof blocks[0])
+
+static void setup_blocks(void)
+{
+    for (unsigned i = 0; i < NUM_BLOCKS; i++) {
+        struct pipe_block *b = &blocks[i];
+        hls_init(&b->hls, b->base, b->layout);
+        hls_write(&b->hls, b->width_offset, MMIO_FIELD_PREP(CENSUS_WIDTH, b->width_mask, b->width_shift));
+        hls_write(&b->hls, b->height_offset, MMIO_FIELD_PREP(CENSUS_HEIGHT, b->height_mask, b->height_shift));
+    }
+    mmio_write32(PIPE_LRCHECK_BASE, PIPE_LRCHECK_DELTA_OFFSET,
+                 MMIO_FIELD_PREP(CENSUS_LR_DELTA, PIPE_LRCHECK_DELTA_MASK, PIPE_LRCHECK_DELTA_SHIFT));
+}
+
+/* ---- DMA ----------------------------------------------------------------- */
+
+struct channel {
+    const char *name;
+    axidma_t *dma;
+    axidma_dir_t dir;
+    unsigned irq;
+    volatile bool done;
+    volatile uint32_t errors;
+    volatile uint64_t done_ticks;
+};
+
+static axidma_t dma_left, dma_right, dma_out_own;
+static axidma_t *const dma_out = PIPE_DMA_OUT_BASE == PIPE_DMA_LEFT_BASE    ? &dma_left
+                                 : PIPE_DMA_OUT_BASE == PIPE_DMA_RIGHT_BASE ? &dma_right
+                                                                            : &dma_out_own;
+
+enum { CH_LEFT, CH_RIGHT, CH_OUT, NUM_CHANNELS };
+static struct channel channels[NUM_CHANNELS] = {
+    [CH_LEFT] = {.name = "left MM2S", .dma = &dma_left, .dir = AXIDMA_MM2S, .irq = PIPE_DMA_LEFT_IRQ},
+    [CH_RIGHT] = {.name = "right MM2S", .dma = &dma_right, .dir = AXIDMA_MM2S, .irq = PIPE_DMA_RIGHT_IRQ},
+    [CH_OUT] = {.name = "output S2MM", .dma = NULL, .dir = AXIDMA_S2MM, .irq = PIPE_DMA_OUT_IRQ},
+};
+
+static void dma_irq_handler(unsigned irq, void *context)
+{
+    (void)irq;
+    struct channel *ch = context;
+    uint32_t pending = axidma_irq_pending(ch->dma, ch->dir);
+    axidma_irq_ack(ch->dma, pending, ch->dir);
+    if (pending & AXIDMA_IRQ_ERROR)
+        ch->errors = axidma_errors(ch->dma, ch->dir) | AXIDMA_ERROR_INTERNAL;
+    if (pending & (AXIDMA_IRQ_IOC | AXIDMA_IRQ_ERROR)) {
+        ch->done_ticks = timer_ticks();
+        ch->done = true;
+    }
+}
+
+static int setup_dma(void)
+{
+    channels[CH_OUT].dma = dma_out;
+    if (axidma_init(&dma_left, PIPE_DMA_LEFT_BASE, PIPE_DMA_LEFT_LENGTH_WIDTH) != AXIDMA_OK ||
+        axidma_init(&dma_right, PIPE_DMA_RIGHT_BASE, PIPE_DMA_RIGHT_LENGTH_WIDTH) != AXIDMA_OK)
+        return -1;
+    if (dma_out == &dma_out_own &&
+        axidma_init(&dma_out_own, PIPE_DMA_OUT_BASE, PIPE_DMA_OUT_LENGTH_WIDTH) != AXIDMA_OK)
+        return -1;
+    for (unsigned i = 0; i < NUM_CHANNELS; i++) {
+        struct channel *ch = &channels[i];
+        if (FRAME_BYTES > ch->dma->max_length)
+            return -1;
+        gic_connect(ch->irq, dma_irq_handler, ch);
+        gic_enable(ch->irq);
+        axidma_irq_enable(ch->dma, AXIDMA_IRQ_IOC | AXIDMA_IRQ_ERROR, ch->dir);
+    }
+    return 0;
+}
+
+static bool frame_finished(void)
+{
+    for (unsigned i = 0; i < NUM_CHANNELS; i++) {
+        if (channels[i].errors)
+            return true;
+        if (!channels[i].done)
+            return false;
+    }
+    return true;
+}
+
+/* ---- one frame ----------------------------------------------------------- */
+
+/* Runs one frame; returns its time in ticks (start of input to the last
+ * output byte in DDR), or 0 on error. */
+static uint64_t run_frame(void)
+{
+    for (unsigned i = 0; i < NUM_CHANNELS; i++) {
+        channels[i].done = false;
+        channels[i].errors = 0;
+    }
+    if (axidma_simple_transfer(dma_out, CENSUS_OUT_ADDR, FRAME_BYTES, AXIDMA_S2MM) != AXIDMA_OK) {
+        printf("census_stereo: cannot arm the output DMA\n");
+        return 0;
+    }
+    for (unsigned i = NUM_BLOCKS; i-- > 0;)
+        hls_start(&blocks[i].hls);
+
+    bsp_irq_disable();
+    uint64_t start = timer_ticks();
+    int rc = axidma_simple_transfer(&dma_left, CENSUS_LEFT_ADDR, FRAME_BYTES, AXIDMA_MM2S);
+    if (rc == AXIDMA_OK)
+        rc = axidma_simple_transfer(&dma_right, CENSUS_RIGHT_ADDR, FRAME_BYTES, AXIDMA_MM2S);
+    if (rc != AXIDMA_OK) {
+        bsp_irq_enable();
+        printf("census_stereo: cannot start the input DMAs (%d)\n", rc);
+        return 0;
+    }
+    while (!frame_finished()) {
+        bsp_wfi();
+        bsp_irq_enable();
+        bsp_irq_disable();
+    }
+    bsp_irq_enable();
+
+    bool ok = true;
+    for (unsigned i = 0; i < NUM_CHANNELS; i++) {
+        if (channels[i].errors) {
+            printf("census_stereo: %s error 0x%" PRIx32 "\n", channels[i].name, channels[i].errors);
+            ok = false;
+        }
+    }
+    if (!ok)
+        return 0;
+    uint32_t received = axidma_s2mm_received(dma_out);
+    if (received != FRAME_BYTES) {
+        printf("census_stereo: output DMA received %" PRIu32 " bytes, expected %" PRIu32 "\n", received,
+               FRAME_BYTES);
+        return 0;
+    }
+    for (unsigned i = 0; i < NUM_BLOCKS; i++)
+        hls_wait_done(&blocks[i].hls);
+    return channels[CH_OUT].done_ticks - start;
+}
+
+int main(void)
+{
+    printf("census_stereo: %ux%u, D=%u, %u frames; left 0x%08x right 0x%08x -> disparity 0x%08x\n",
+           (unsigned)CENSUS_WIDTH, (unsigned)CENSUS_HEIGHT, (unsigned)PIPE_MAX_DISPARITY,
+           (unsigned)CENSUS_FRAMES, (unsigned)CENSUS_LEFT_ADDR, (unsigned)CENSUS_RIGHT_ADDR,
+           (unsigned)CENSUS_OUT_ADDR);
+    gic_init(BOARD_GIC_DIST_BASE, BOARD_GIC_CPU_BASE);
+    if (setup_dma() != 0) {
+        printf("census_stereo: DMA set-up failed (reset timeout or frame too long)\n");
+        return 1;
+    }
+    setup_blocks();
+    bsp_irq_enable();
+
+    uint64_t total_ticks = 0;
+    for (unsigned frame = 0; frame < CENSUS_FRAMES; frame++) {
+        uint64_t ticks = run_frame();
+        if (ticks == 0)
+            return 1;
+        total_ticks += ticks;
+        uint64_t us = timer_ticks_to_us(ticks);
+        uint64_t fps_x10 = us ? 10000000u / us : 0;
+        printf("census_stereo: frame %u: %" PRIu64 " us (%" PRIu64 ".%" PRIu64 " fps)\n", frame, us,
+               fps_x10 / 10u, fps_x10 % 10u);
+    }
+    uint64_t mean_us = timer_ticks_to_us(total_ticks / CENSUS_FRAMES);
+    printf("census_stereo: mean frame time %" PRIu64 " us\n", mean_us);
+    printf("census_stereo: PASS\n");
+    return 0;
+}

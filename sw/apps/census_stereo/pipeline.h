@@ -1,0 +1,52 @@
+/*
+ * Which soc.h instances of configs/census_640x480.yaml play which role in
+ * the census pipeline. The only file to touch if the config renames them.
+ *
+ *   left image  -> PIPE_DMA_LEFT  MM2S -> mean -> census --\
+ *                                                          hamming -> lr_check -> median -> PIPE_DMA_OUT S2MM
+ *   right image -> PIPE_DMA_RIGHT MM2S -> mean -> census --/
+ */
+#ifndef CENSUS_STEREO_PIPELINE_H
+#define CENSUS_STEREO_PIPELINE_H
+
+#include "soc.h"
+
+#if !defined(SOC_DMA_LEFT_BASE) || !defined(SOC_DMA_RIGHT_BASE) || !defined(SOC_MEAN_LEFT_BASE) || \
+    !defined(SOC_MEAN_RIGHT_BASE) || !defined(SOC_CENSUS_LEFT_BASE) || !defined(SOC_CENSUS_RIGHT_BASE) || \
+    !defined(SOC_HAMMING_BASE) || !defined(SOC_LR_CHECK_BASE) || !defined(SOC_MEDIAN_BASE)
+#error "sw/apps/census_stereo/pipeline.h: the config's instance names differ from the roles mapped here"
+#endif
+
+/* DMA engines: base, buffer-length register width, interrupt of the channel used. */
+#define PIPE_DMA_LEFT_BASE SOC_DMA_LEFT_BASE
+#define PIPE_DMA_LEFT_LENGTH_WIDTH SOC_DMA_LEFT_LENGTH_WIDTH
+#define PIPE_DMA_LEFT_IRQ SOC_DMA_LEFT_IRQ_MM2S
+#define PIPE_DMA_RIGHT_BASE SOC_DMA_RIGHT_BASE
+#define PIPE_DMA_RIGHT_LENGTH_WIDTH SOC_DMA_RIGHT_LENGTH_WIDTH
+#define PIPE_DMA_RIGHT_IRQ SOC_DMA_RIGHT_IRQ_MM2S
+#define PIPE_DMA_OUT_BASE SOC_DMA_LEFT_BASE
+#define PIPE_DMA_OUT_LENGTH_WIDTH SOC_DMA_LEFT_LENGTH_WIDTH
+#define PIPE_DMA_OUT_IRQ SOC_DMA_LEFT_IRQ_S2MM
+
+/* HLS blocks, in stream order (upstream first). X(name, instance, catalog prefix) */
+#define PIPE_BLOCKS(X)                        \
+    X("mean_left", MEAN_LEFT, MEAN)           \
+    X("mean_right", MEAN_RIGHT, MEAN)         \
+    X("census_left", CENSUS_LEFT, CENSUS)     \
+    X("census_right", CENSUS_RIGHT, CENSUS)   \
+    X("hamming", HAMMING, HAMMING)            \
+    X("lr_check", LR_CHECK, LRCHECK)          \
+    X("median", MEDIAN, MEDIAN)
+
+/* Image size: the first block's line buffers fix the largest frame. */
+#define PIPE_MAX_WIDTH SOC_MEAN_LEFT_MAX_WIDTH
+#define PIPE_MAX_HEIGHT SOC_MEAN_LEFT_MAX_HEIGHT
+#define PIPE_MAX_DISPARITY SOC_HAMMING_MAX_DISPARITY
+
+/* Left-right check threshold register. */
+#define PIPE_LRCHECK_BASE SOC_LR_CHECK_BASE
+#define PIPE_LRCHECK_DELTA_OFFSET LRCHECK_DELTA_OFFSET
+#define PIPE_LRCHECK_DELTA_MASK LRCHECK_DELTA_VALUE_MASK
+#define PIPE_LRCHECK_DELTA_SHIFT LRCHECK_DELTA_VALUE_SHIFT
+
+#endif
