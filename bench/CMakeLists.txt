@@ -1,1 +1,15 @@
-# filled in by the component
+# Benchmarks (Google Benchmark) and side-by-side comparisons.
+
+# Census pipeline kernels at 640x480 (Aloe), whole and per block, beside OpenCV.
+add_executable(kernels_bench kernels_bench.cpp)
+target_include_directories(kernels_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(kernels_bench PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(kernels_bench PRIVATE stereovp_kernels benchmark::benchmark
+  opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+
+# Accuracy and time of the kernels, StereoBM and StereoSGBM on Aloe, one run.
+add_executable(accuracy_aloe accuracy_aloe.cpp)
+target_include_directories(accuracy_aloe PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(accuracy_aloe PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(accuracy_aloe PRIVATE stereovp_kernels stereovp_eval
+  opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)

@@ -1,0 +1,57 @@
+// n x n census transform of 8-bit images into 64-bit codes.
+//
+// Code layout: the n*n-1 neighbours in raster order (top row first, left to
+// right), skipping the centre; the first neighbour (top-left) is the most
+// significant used bit (bit n*n-2), the last (bottom-right) is bit 0; bits
+// above n*n-2 are zero. Bit = 1 when neighbour < centre (strict). Neighbours
+// outside the image are the replicated edge pixels (window.h).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "models/kernels/image.h"
+#include "models/kernels/window.h"
+
+namespace stereovp::kernels {
+
+/// @brief Parameters of the census transform.
+struct CensusParams {
+  int size = 7;  ///< window side n, odd, 3..7 (7x7 = 48 bits)
+  int bits() const { return size * size - 1; }
+  void validate() const { detail::check_window("census", size, 3, 7); }
+};
+
+/// Row kernel (see window.h).
+class CensusRowKernel {
+ public:
+  CensusRowKernel(const CensusParams& p, int width);
+  void operator()(const std::uint8_t* const* rows, std::uint64_t* out);
+
+ private:
+  int n_, width_;
+  std::vector<std::uint8_t> padded_;  // n padded input rows of width + n-1
+  std::vector<std::uint8_t> acc_;     // 8 comparison bits per pixel being collected
+};
+
+/// Frame form.
+CensusImage census_transform(const Image8& in, const CensusParams& p);
+/// Frame form into a reused image (resized when needed).
+void census_transform(const Image8& in, const CensusParams& p, CensusImage& out);
+
+/// @brief Line-streaming census transform; same protocol as MeanFilterStream.
+class CensusStream {
+ public:
+  CensusStream(const CensusParams& p, int width);
+  const std::uint64_t* push(const std::uint8_t* line) { return stream_.push(line, kernel_); }
+  const std::uint64_t* flush() { return stream_.flush(kernel_); }
+  void reset() { stream_.reset(); }
+  int line_buffers() const { return size_ - 1; }
+
+ private:
+  int size_;
+  CensusRowKernel kernel_;
+  detail::WindowLineStream<std::uint8_t, std::uint64_t> stream_;
+};
+
+}  // namespace stereovp::kernels

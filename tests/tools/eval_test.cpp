@@ -1,0 +1,130 @@
+#include "tools/eval.h"
+
+#include <cstdio>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+namespace stereovp::eval {
+namespace {
+
+cv::Mat u8(int rows, int cols, std::initializer_list<int> v) {
+  cv::Mat m(rows, cols, CV_8U);
+  auto it = v.begin();
+  for (int y = 0; y < rows; ++y) {
+    for (int x = 0; x < cols; ++x) m.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(*it++);
+  }
+  return m;
+}
+
+// 2x5 = 10 pixels, 2 with unknown GT (0) -> 8 counted.
+//   GT:  10 10 10 10  0
+//        20 20 20 20  0
+//   est: 10 11 12 13 99      errors 0 1 2 3 (ignored)
+//        65 20 17 65 65      invalid, 0, 3, invalid (ignored)
+// bad-1 (err > 1 or invalid): 12, 13, 65, 17, 65 -> 5/8 = 62.5%
+// bad-2 (err > 2 or invalid): 13, 65, 17, 65     -> 4/8 = 50%
+// density: 6/8 = 75%
+TEST(Eval, HandMadeIntegerMaps) {
+  const cv::Mat gt = u8(2, 5, {10, 10, 10, 10, 0, 20, 20, 20, 20, 0});
+  const cv::Mat est = u8(2, 5, {10, 11, 12, 13, 99, 65, 20, 17, 65, 65});
+  EvalOptions opt;
+  opt.invalid_estimate = {65};
+  const EvalResult r = evaluate(est, gt, opt);
+  EXPECT_EQ(r.valid_gt, 8);
+  EXPECT_EQ(r.valid_estimate, 6);
+  EXPECT_EQ(r.bad1_count, 5);
+  EXPECT_EQ(r.bad2_count, 4);
+  EXPECT_DOUBLE_EQ(r.bad1, 62.5);
+  EXPECT_DOUBLE_EQ(r.bad2, 50.0);
+  EXPECT_DOUBLE_EQ(r.density, 75.0);
+}
+
+// OpenCV-style x16 estimate against a GT at twice the resolution's scale:
+//   GT raw (scale 0.5):    20   20   20   40
+//   est raw (scale 1/16): 160  176  -16  336   -> px 10, 11, invalid, 21
+//   GT px:                 10   10   10   20   -> errors 0, 1, -, 1
+// "more than t" is strict: an error of exactly 1 is not bad-1.
+// bad-1 = 1/4 = 25%, bad-2 = 25%, density 75%.
+TEST(Eval, ScalesAndNegativeInvalid) {
+  cv::Mat gt = u8(1, 4, {20, 20, 20, 40});
+  cv::Mat est(1, 4, CV_16S);
+  const short e[4] = {160, 176, -16, 336};
+  for (int x = 0; x < 4; ++x) est.at<short>(0, x) = e[x];
+  EvalOptions opt;
+  opt.scale_estimate = 1.0 / 16;
+  opt.scale_gt = 0.5;
+  const EvalResult r = evaluate(est, gt, opt);
+  EXPECT_DOUBLE_EQ(r.bad1, 25.0);
+  EXPECT_DOUBLE_EQ(r.bad2, 25.0);
+  EXPECT_DOUBLE_EQ(r.density, 75.0);
+  // Without the negative rule, -16 is the estimate -1 px: 11 px off, still bad.
+  opt.negative_estimate_invalid = false;
+  const EvalResult q = evaluate(est, gt, opt);
+  EXPECT_DOUBLE_EQ(q.density, 100.0);
+  EXPECT_DOUBLE_EQ(q.bad1, 25.0);
+}
+
+TEST(Eval, FloatEstimateWithNanAndCustomInvalidGt) {
+  cv::Mat gt(1, 3, CV_32F), est(1, 3, CV_32F);
+  gt.at<float>(0, 0) = 5.0f;
+  gt.at<float>(0, 1) = -1.0f;  // unknown in this GT
+  gt.at<float>(0, 2) = 7.0f;
+  est.at<float>(0, 0) = 6.5f;  // 1.5 px off: bad-1 only
+  est.at<float>(0, 1) = 0.0f;
+  est.at<float>(0, 2) = std::nanf("");
+  EvalOptions opt;
+  opt.invalid_gt = -1.0;
+  const EvalResult r = evaluate(est, gt, opt);
+  EXPECT_EQ(r.valid_gt, 2);
+  EXPECT_DOUBLE_EQ(r.bad1, 100.0);
+  EXPECT_DOUBLE_EQ(r.bad2, 50.0);
+  EXPECT_DOUBLE_EQ(r.density, 50.0);
+}
+
+TEST(Eval, NoValidGroundTruthGivesZeros) {
+  const EvalResult r = evaluate(u8(1, 2, {3, 4}), u8(1, 2, {0, 0}), EvalOptions{});
+  EXPECT_EQ(r.valid_gt, 0);
+  EXPECT_EQ(r.bad1, 0.0);
+  EXPECT_EQ(r.density, 0.0);
+}
+
+TEST(Eval, RejectsMismatchedAndMultiChannelInputs) {
+  EXPECT_THROW(evaluate(u8(1, 2, {1, 2}), u8(2, 1, {1, 2}), EvalOptions{}), std::invalid_argument);
+  EXPECT_THROW(evaluate(cv::Mat(2, 2, CV_8UC3), u8(2, 2, {1, 1, 1, 1}), EvalOptions{}),
+               std::invalid_argument);
+}
+
+TEST(Eval, ResizeGroundTruthKeepsUnknownPixelsUnblended) {
+  const cv::Mat gt = u8(2, 4, {0, 100, 0, 100, 0, 100, 0, 100});
+  const cv::Mat half = resize_ground_truth(gt, cv::Size(2, 1));
+  for (int x = 0; x < 2; ++x) {
+    const int v = half.at<std::uint8_t>(0, x);
+    EXPECT_TRUE(v == 0 || v == 100) << v;
+  }
+}
+
+TEST(EvalCli, PrintsFiguresAndRejectsBadInput) {
+  const std::string dir = ::testing::TempDir();
+  const std::string est = dir + "eval_est.png", gt = dir + "eval_gt.png";
+  ASSERT_TRUE(cv::imwrite(gt, u8(2, 5, {10, 10, 10, 10, 0, 20, 20, 20, 20, 0})));
+  ASSERT_TRUE(cv::imwrite(est, u8(2, 5, {10, 11, 12, 13, 99, 65, 20, 17, 65, 65})));
+  ::testing::internal::CaptureStdout();
+  EXPECT_EQ(run_eval_cli({"--disparity", est, "--gt", gt, "--invalid", "65"}), 0);
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  EXPECT_NE(out.find("bad-1  62.50%"), std::string::npos) << out;
+  EXPECT_NE(out.find("bad-2  50.00%"), std::string::npos) << out;
+  EXPECT_NE(out.find("density  75.00%"), std::string::npos) << out;
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(run_eval_cli({"--disparity", dir + "missing.png", "--gt", gt}), 2);
+  EXPECT_EQ(run_eval_cli({"--disparity", est, "--gt", gt, "--scale", "x"}), 2);
+  EXPECT_EQ(run_eval_cli({"--bogus", "1"}), 2);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("cannot read image"), std::string::npos) << err;
+  EXPECT_NE(err.find("--scale: 'x' is not a number"), std::string::npos) << err;
+  EXPECT_NE(err.find("unknown option '--bogus'"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace stereovp::eval
