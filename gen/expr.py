@@ -90,3 +90,38 @@ def _eval(node: ast.AST, env: Mapping[str, Any], src: str) -> Any:
     if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in FUNCTIONS:
         return FUNCTIONS[node.func.id](*[_eval(a, env, src) for a in node.args])
     raise ExprError(f"unsupported construct in expression '{src}'")
+
+
+_VERILOG_BINOPS = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.FloorDiv: "/",
+                   ast.Mod: "%", ast.Pow: "**", ast.LShift: "<<", ast.RShift: ">>",
+                   ast.BitAnd: "&", ast.BitOr: "|"}
+
+
+def to_verilog(text: Any, rename: Callable[[str], str] = str.upper) -> str:
+    """A catalog integer expression as a Verilog constant expression over parameters.
+
+    Only integer arithmetic is translated ('/' and '//' both become Verilog's
+    integer division); clog2 becomes $clog2.
+    """
+    if isinstance(text, int) and not isinstance(text, bool):
+        return str(text)
+    return _verilog(compile_expr(text).body, rename, str(text))
+
+
+def _verilog(node: ast.AST, rename: Callable[[str], str], src: str) -> str:
+    if isinstance(node, ast.Constant) and isinstance(node.value, int) and not isinstance(node.value, bool):
+        return str(node.value)
+    if isinstance(node, ast.Name):
+        return rename(node.id)
+    if isinstance(node, ast.BinOp) and type(node.op) in _VERILOG_BINOPS:
+        return f"({_verilog(node.left, rename, src)} {_VERILOG_BINOPS[type(node.op)]} " \
+               f"{_verilog(node.right, rename, src)})"
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+        return f"(-{_verilog(node.operand, rename, src)})"
+    if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "clog2":
+        return f"$clog2({_verilog(node.args[0], rename, src)})"
+    if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in ("max", "min"):
+        a, b = (_verilog(x, rename, src) for x in node.args)
+        op = ">" if node.func.id == "max" else "<"
+        return f"(({a}) {op} ({b}) ? ({a}) : ({b}))"
+    raise ExprError(f"expression '{src}' cannot be expressed in Verilog")

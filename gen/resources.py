@@ -30,7 +30,7 @@ def bram18k_shape(rows: int, depth: int, bits: int) -> Tuple[int, Tuple[int, int
         return 0, (0, 0)
     width = rows * bits
     best = min(((ceil_div(depth, d) * ceil_div(width, w), (d, w)) for d, w in RAMB18_SHAPES),
-               key=lambda t: (t[0], -t[1][1]))
+               key=lambda t: (t[0], t[1][1]))
     return best
 
 

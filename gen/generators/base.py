@@ -29,6 +29,8 @@ def make_env() -> jinja2.Environment:
                              lstrip_blocks=True, keep_trailing_newline=True, autoescape=False)
     env.filters["hex"] = _hex
     env.filters["c_int"] = _c_int
+    env.filters["add_suffix"] = lambda text, suffix: f"{text}{suffix}"
+    env.filters["prefix"] = lambda text, prefix: f"{prefix}{text}"
     return env
 
 

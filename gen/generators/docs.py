@@ -1,0 +1,69 @@
+"""docs/memory_map.md, docs/resources.md and resources.json for a config."""
+from __future__ import annotations
+
+import json
+from typing import Any, Dict, List, Optional
+
+from ..catalog import Register
+from ..resources import estimate
+from ..units import format_quantity
+from .base import Generator, OutputDir
+
+
+def bits_text(f) -> str:
+    return str(f.lsb) if f.width == 1 else f"{f.msb}:{f.lsb}"
+
+
+def access_text(reg: Register) -> str:
+    modes = sorted({f.access for f in reg.fields})
+    return "/".join(modes)
+
+
+def resource_report(config: Dict[str, Any], catalog: Any) -> Dict[str, Any]:
+    rows: List[Dict[str, Any]] = []
+    total = {"bram18k": 0, "lut": 0, "ff": 0, "dsp": 0}
+    for comp in config["components"]:
+        block = catalog.get(comp["type"])
+        if not block.line_buffers and not block.formulas:
+            continue
+        est = estimate(block, comp)
+        rows.append({"name": comp["name"], "type": comp["type"], **est})
+        for key in total:
+            total[key] += est.get(key, 0)
+    return {"platform": config["platform"]["name"], "instances": rows, "total": total,
+            "notes": "BRAM18K from line buffers (RAMB18 aspect ratios, RAMB36 = 2); "
+                     "LUT/FF/DSP from the catalog formulas (rough, pre-synthesis)."}
+
+
+def param_rows(block, comp) -> List[Dict[str, str]]:
+    rows = []
+    for name, spec in block.params.items():
+        value = comp.get(name)
+        if value is None:
+            continue
+        shown = format_quantity(spec["type"], value) if spec["type"] in (
+            "size", "frequency", "time", "transfer_rate") else (
+            f"0x{value:X}" if spec["type"] == "address" else str(value))
+        rows.append({"name": name, "value": shown, "description": spec.get("description", "")})
+    return rows
+
+
+class Docs(Generator):
+    def generate(self, config: Optional[Dict[str, Any]], out: OutputDir) -> None:
+        assert config is not None
+        report = resource_report(config, self.catalog)
+        regions = []
+        for comp in config["components"]:
+            for r in comp["regions"]:
+                regions.append({"comp": comp, "region": r})
+        regions.sort(key=lambda x: x["region"]["base"])
+        instances = []
+        for comp in config["components"]:
+            block = self.catalog.get(comp["type"])
+            instances.append({"comp": comp, "block": block, "params": param_rows(block, comp),
+                              "windows": block.register_windows()})
+        ctx = dict(config=config, regions=regions, instances=instances, report=report,
+                   bits_text=bits_text, access_text=access_text)
+        out.write("docs/memory_map.md", self.render("memory_map.md.j2", **ctx))
+        out.write("docs/resources.md", self.render("resources.md.j2", **ctx))
+        out.write("resources.json", json.dumps(report, indent=2) + "\n")
