@@ -45,6 +45,7 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/generators/soc_header.py
   ${_gen_src}/generators/rtl.py
   ${_gen_src}/generators/docs.py
+  ${_gen_src}/generators/pl_top.py
   ${_gen_src}/schema/soc.yaml
   ${_gen_src}/schema/hls.yaml
   ${_gen_src}/blocks/axi_dma.yaml
@@ -63,6 +64,10 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/templates/block.v.j2
   ${_gen_src}/templates/axil_regs.v.j2
   ${_gen_src}/templates/pl_top.v.j2
+  ${_gen_src}/templates/pl_top_axil.v.j2
+  ${_gen_src}/templates/stereovp_fold.v.j2
+  ${_gen_src}/templates/stereovp_line_buffer.v.j2
+  ${_gen_src}/templates/stereovp_window.v.j2
   ${_gen_src}/templates/memory_map.md.j2
   ${_gen_src}/templates/resources.md.j2
   CACHE INTERNAL "inputs of the stereovp generator")

@@ -87,10 +87,14 @@ class Rtl(Generator):
             if comp["type"] not in types:
                 types.append(comp["type"])
         blocks = [self.catalog.get(t) for t in types]
+        shared = []
+        if any(b.kind == "hls" for b in blocks):
+            shared.append("stereovp_fold")
         if any(b.kind == "hls" and b.window_generator for b in blocks):
-            for name in ("stereovp_line_buffer", "stereovp_window"):
-                out.write(f"rtl/{name}.v", self.render(f"{name}.v.j2"))
-                files.append(f"{name}.v")
+            shared += ["stereovp_line_buffer", "stereovp_window"]
+        for name in shared:
+            out.write(f"rtl/{name}.v", self.render(f"{name}.v.j2"))
+            files.append(f"{name}.v")
         for block in blocks:
             for window in block.register_windows():
                 model = regs_model(block, window)
