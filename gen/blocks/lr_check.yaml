@@ -6,7 +6,7 @@ description: >-
   Left-right validation; a pixel whose two disparities differ by DELTA or more
   becomes invalid = max_disparity + 1.
 params:
-  max_disparity: {type: int, default: 64, min: 1, max: 254, description: largest disparity D; invalid pixels read D+1}
+  max_disparity: {type: int, default: 64, min: 1, max: 255, description: "largest disparity D; invalid pixels read D+1"}
   disparity_bits: {type: int, default: 8, min: 8, max: 8, description: bits per disparity on the streams}
 checks:
   - {key: max_disparity, expr: "max_disparity + 1 < (1 << disparity_bits)", message: "invalid value {max_disparity + 1} does not fit {disparity_bits} output bits"}

@@ -121,3 +121,13 @@ def test_units():
         parse_quantity("time", "0.1ps")
     with pytest.raises(ValueError):
         parse_quantity("size", True)
+
+
+@pytest.mark.parametrize("path", BAD, ids=[os.path.basename(p) for p in BAD])
+def test_generator_rejects_bad_config_without_output(path, tmp_path):
+    """python3 -m gen shares the validation: same messages, exit 2, nothing written."""
+    rel = os.path.relpath(path, ROOT)
+    r = run("-m", "gen", rel, "-o", str(tmp_path / "out"))
+    assert r.returncode == 2
+    assert r.stderr == run("-m", "gen.config", rel).stderr
+    assert os.listdir(tmp_path) == []

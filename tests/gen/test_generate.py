@@ -110,3 +110,22 @@ def test_bad_config_keeps_previous_output(zu9eg, tmp_path):
 def test_usage_error_exit_2():
     r = run("-m", "gen")
     assert r.returncode == 2
+
+
+def test_refuses_to_replace_a_foreign_directory(tmp_path):
+    out = tmp_path / "mine"
+    out.mkdir()
+    (out / "precious.txt").write_text("keep me")
+    r = run("-m", "gen", "--cxx-regs", str(out))
+    assert r.returncode == 2
+    assert "refusing to replace it" in r.stderr
+    assert (out / "precious.txt").read_text() == "keep me"
+    assert sorted(os.listdir(tmp_path)) == ["mine"]
+
+
+def test_regenerating_replaces_previous_output(tmp_path):
+    out = tmp_path / "cxx"
+    assert run("-m", "gen", "--cxx-regs", str(out)).returncode == 0
+    (out / "stale.h").write_text("")
+    assert run("-m", "gen", "--cxx-regs", str(out)).returncode == 0
+    assert not (out / "stale.h").exists()
