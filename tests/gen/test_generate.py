@@ -129,3 +129,12 @@ def test_regenerating_replaces_previous_output(tmp_path):
     (out / "stale.h").write_text("")
     assert run("-m", "gen", "--cxx-regs", str(out)).returncode == 0
     assert not (out / "stale.h").exists()
+
+
+def test_accepts_directories_pre_created_by_the_build(tmp_path):
+    """Ninja creates the parent directories of declared outputs before running gen."""
+    out = tmp_path / "cxx"
+    (out / "stereovp" / "regs").mkdir(parents=True)
+    r = run("-m", "gen", "--cxx-regs", str(out))
+    assert r.returncode == 0, r.stderr
+    assert (out / "stereovp" / "regs" / "axi_dma.h").exists()
