@@ -1,0 +1,1 @@
+stereovp_add_gtest(interconnect_test SOURCES interconnect_test.cpp DEPS stereovp_bus stereovp_mem LABELS unit SYSTEMC)

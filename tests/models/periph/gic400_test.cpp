@@ -1,0 +1,170 @@
+// GIC-400: enable, pending, priority, targets, PMR masking and preemption by
+// running priority, driven through its registers as the sw/drivers/gic does.
+#include "models/periph/gic400.h"
+
+#include <gtest/gtest.h>
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include "stereovp/regs/gic400_cpu_interface.h"
+#include "stereovp/regs/gic400_distributor.h"
+
+namespace stereovp {
+namespace {
+
+namespace gicd = regs::gic400_distributor;
+namespace gicc = regs::gic400_cpu_interface;
+
+struct Driver : sc_core::sc_module {
+    tlm_utils::simple_initiator_socket<Driver> dist{"dist"};
+    tlm_utils::simple_initiator_socket<Driver> cpu{"cpu"};
+    explicit Driver(sc_core::sc_module_name n) : sc_module(n) {}
+    uint32_t access(tlm_utils::simple_initiator_socket<Driver>& s, bool write, uint32_t a, uint32_t v, unsigned len) {
+        tlm::tlm_generic_payload t;
+        sc_core::sc_time d;
+        t.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
+        t.set_address(a);
+        t.set_data_ptr(reinterpret_cast<unsigned char*>(&v));
+        t.set_data_length(len);
+        t.set_streaming_width(len);
+        s->b_transport(t, d);
+        EXPECT_EQ(t.get_response_status(), tlm::TLM_OK_RESPONSE) << std::hex << a;
+        return v;
+    }
+    uint32_t rd_d(uint32_t a) { return access(dist, false, a, 0, 4); }
+    void wr_d(uint32_t a, uint32_t v, unsigned len = 4) { access(dist, true, a, v, len); }
+    uint32_t rd_c(uint32_t a) { return access(cpu, false, a, 0, 4); }
+    void wr_c(uint32_t a, uint32_t v) { access(cpu, true, a, v, 4); }
+    uint32_t iar() { return rd_c(gicc::IAR::offset) & gicc::IAR::INTID::mask; }
+    void eoi(uint32_t id) { wr_c(gicc::EOIR::offset, id); }
+    void priority(unsigned id, uint8_t p) { wr_d(gicd::IPRIORITYR::offset + id, p, 1); }  // byte access
+    void enable(unsigned id) { wr_d(gicd::ISENABLER::offset + 4 * (id / 32), 1u << (id % 32)); }
+    void target_cpu0(unsigned id) { wr_d(gicd::ITARGETSR::offset + id, 1, 1); }
+};
+
+struct Bench {
+    Bench() : gic("gic"), drv("drv") {
+        drv.dist.bind(gic.distributor_socket);
+        drv.cpu.bind(gic.cpu_interface_socket);
+        gic.irq_out.connect([this](bool l) { irq = l; });
+        drv.wr_d(gicd::CTLR::offset, 3);
+        drv.wr_c(gicc::CTLR::offset, 3);
+        drv.wr_c(gicc::PMR::offset, 0xFF);
+        drv.wr_c(gicc::BPR::offset, 0);
+    }
+    Gic400 gic;
+    Driver drv;
+    bool irq = false;
+};
+
+constexpr unsigned dma_irq = 121, uart_irq = 53, timer_ppi = 30;
+
+TEST(Gic400, EnablePendingTargetAcknowledgeAndEnd) {
+    Bench b;
+    b.drv.priority(dma_irq, 0xA0);
+    b.gic.set_input(dma_irq, true);
+    EXPECT_FALSE(b.irq) << "disabled";
+    EXPECT_TRUE(b.drv.rd_d(gicd::ISPENDR::offset + 4 * (dma_irq / 32)) & (1u << (dma_irq % 32))) << "but pending";
+    b.drv.enable(dma_irq);
+    EXPECT_FALSE(b.irq) << "an SPI targeting no CPU is not signalled";
+    b.drv.target_cpu0(dma_irq);
+    EXPECT_TRUE(b.irq);
+    EXPECT_EQ(b.drv.rd_d(gicd::ICENABLER::offset + 12) & (1u << (dma_irq % 32)), 1u << (dma_irq % 32))
+        << "set- and clear-enable read the same state";
+    EXPECT_EQ(b.drv.rd_c(gicc::HPPIR::offset), dma_irq);
+    EXPECT_EQ(b.drv.iar(), dma_irq);
+    EXPECT_FALSE(b.irq) << "active: not signalled again";
+    EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0xA0u);
+    EXPECT_EQ(b.drv.iar(), Gic400::spurious);
+    b.gic.set_input(dma_irq, false);  // the device's handler cleared its status
+    b.drv.eoi(dma_irq);
+    EXPECT_FALSE(b.irq);
+    EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0xFFu) << "idle priority";
+    b.gic.set_input(dma_irq, true);
+    EXPECT_TRUE(b.irq) << "level input asserted again";
+    b.drv.wr_d(gicd::ICENABLER::offset + 12, 1u << (dma_irq % 32));
+    EXPECT_FALSE(b.irq) << "clear-enable masks it";
+    b.drv.wr_d(gicd::CTLR::offset, 0);
+    b.drv.enable(dma_irq);
+    EXPECT_FALSE(b.irq) << "distributor disabled";
+}
+
+TEST(Gic400, HigherPriorityFirstAndPriorityMask) {
+    Bench b;
+    for (unsigned id : {dma_irq, uart_irq}) {
+        b.drv.enable(id);
+        b.drv.target_cpu0(id);
+    }
+    b.drv.priority(dma_irq, 0x80);
+    b.drv.priority(uart_irq, 0x40);  // lower value, higher priority
+    b.drv.enable(timer_ppi);
+    b.drv.priority(timer_ppi, 0xC0);
+    b.gic.set_input(dma_irq, true);
+    b.gic.set_input(uart_irq, true);
+    b.gic.set_input(timer_ppi, true);
+    EXPECT_EQ((b.drv.rd_d(gicd::IPRIORITYR::offset + 52) >> 8) & 0xFF, 0x40u) << "ID 53: byte 1 of word 13";
+    b.drv.priority(timer_ppi, 0xC7);
+    EXPECT_EQ((b.drv.rd_d(gicd::IPRIORITYR::offset + 28) >> 16) & 0xFF, 0xC0u) << "5 implemented priority bits";
+
+    b.drv.wr_c(gicc::PMR::offset, 0x40);
+    EXPECT_FALSE(b.irq) << "priority 0x40 is not below a PMR of 0x40";
+    EXPECT_EQ(b.drv.iar(), Gic400::spurious);
+    b.drv.wr_c(gicc::PMR::offset, 0x90);
+    EXPECT_EQ(b.drv.iar(), uart_irq) << "highest priority first";
+    EXPECT_EQ(b.drv.iar(), Gic400::spurious) << "0x80 cannot preempt the running 0x40";
+    b.drv.eoi(uart_irq);
+    b.gic.set_input(uart_irq, false);
+    EXPECT_EQ(b.drv.iar(), dma_irq);
+    b.drv.eoi(dma_irq);
+    b.gic.set_input(dma_irq, false);
+    EXPECT_EQ(b.drv.iar(), Gic400::spurious) << "the timer's 0xC0 is masked by PMR 0x90";
+    b.drv.wr_c(gicc::PMR::offset, 0xF0);
+    EXPECT_EQ(b.drv.iar(), timer_ppi);
+}
+
+TEST(Gic400, HigherPriorityPreemptsRunningAndEndsInOrder) {
+    Bench b;
+    for (unsigned id : {dma_irq, uart_irq}) {
+        b.drv.enable(id);
+        b.drv.target_cpu0(id);
+    }
+    b.drv.priority(dma_irq, 0xA0);
+    b.drv.priority(uart_irq, 0x20);
+    b.gic.set_input(dma_irq, true);
+    EXPECT_EQ(b.drv.iar(), dma_irq);
+    b.gic.set_input(uart_irq, true);
+    EXPECT_TRUE(b.irq) << "0x20 preempts the running 0xA0";
+    EXPECT_EQ(b.drv.iar(), uart_irq);
+    EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0x20u);
+    b.gic.set_input(uart_irq, false);
+    b.drv.eoi(uart_irq);
+    EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0xA0u) << "back to the preempted one";
+    b.gic.set_input(dma_irq, false);
+    b.drv.eoi(dma_irq);
+    EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0xFFu);
+}
+
+TEST(Gic400, EdgeTriggeredLatchesAndSoftwarePendingAndSgi) {
+    Bench b;
+    b.drv.enable(dma_irq);
+    b.drv.target_cpu0(dma_irq);
+    b.drv.wr_d(gicd::ICFGR::offset + 4 * (dma_irq / 16), 2u << ((dma_irq % 16) * 2));  // edge
+    b.gic.set_input(dma_irq, true);
+    b.gic.set_input(dma_irq, false);
+    EXPECT_TRUE(b.irq) << "the edge stays latched";
+    EXPECT_EQ(b.drv.iar(), dma_irq);
+    b.drv.eoi(dma_irq);
+    EXPECT_FALSE(b.irq);
+
+    b.drv.wr_d(gicd::ISPENDR::offset + 4 * (dma_irq / 32), 1u << (dma_irq % 32));
+    EXPECT_TRUE(b.irq) << "set-pending by software";
+    b.drv.wr_d(gicd::ICPENDR::offset + 4 * (dma_irq / 32), 1u << (dma_irq % 32));
+    EXPECT_FALSE(b.irq);
+
+    b.drv.wr_d(gicd::SGIR::offset, (2u << 24) | 5);  // SGI 5 to this CPU
+    EXPECT_EQ(b.drv.iar(), 5u) << "SGIs are always enabled";
+    b.drv.eoi(5);
+    EXPECT_EQ(b.drv.rd_d(gicd::ITARGETSR::offset), 0x01010101u) << "SGI targets read as this CPU";
+}
+
+}  // namespace
+}  // namespace stereovp
