@@ -14,13 +14,20 @@ function(stereovp_add_component name)
   add_dependencies(stereovp_${name} stereovp_gen_cxx)
 endfunction()
 
-# stereovp_add_gtest(NAME SOURCES ... [DEPS ...] [LABELS ...])
+# stereovp_add_gtest(NAME SOURCES ... [DEPS ...] [LABELS ...] [SYSTEMC])
+# SYSTEMC: the test links SystemC, whose library owns main() and calls sc_main.
+# Each TEST then runs in its own process under ctest, since SystemC cannot
+# elaborate twice in one process.
 function(stereovp_add_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SYSTEMC" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${STEREOVP_GEN_CXX_DIR})
   target_compile_options(${name} PRIVATE ${STEREOVP_WARNINGS})
-  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  if(ARG_SYSTEMC)
+    target_link_libraries(${name} PRIVATE ${ARG_DEPS} stereovp_sc_gtest_main)
+  else()
+    target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 

@@ -1,1 +1,8 @@
-# filled in by the component
+add_subdirectory(common)
+add_subdirectory(mem)
+add_subdirectory(bus)
+add_subdirectory(cpu)
+add_subdirectory(periph)
+add_subdirectory(kernels)
+add_subdirectory(stream)
+add_subdirectory(dma)

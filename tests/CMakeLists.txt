@@ -1,1 +1,13 @@
-# filled in by the component
+# Tests mirror the source tree: tests/<folder> holds the tests of <folder>.
+add_subdirectory(support)
+add_subdirectory(gen)
+add_subdirectory(tools)
+add_subdirectory(models/common)
+add_subdirectory(models/cpu)
+add_subdirectory(models/periph)
+add_subdirectory(models/bus)
+add_subdirectory(models/stream)
+add_subdirectory(models/dma)
+add_subdirectory(models/kernels)
+add_subdirectory(platform)
+add_subdirectory(integration)

@@ -1,0 +1,1 @@
+stereovp_add_component(common SOURCES register_bank.cpp)

@@ -1,0 +1,266 @@
+#include "models/cpu/arm_cpu.h"
+
+#include <unicorn/unicorn.h>
+
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include "models/cpu/unicorn_util.h"
+
+namespace stereovp {
+
+using sc_core::sc_time;
+
+namespace {
+constexpr uint32_t kWfiEncoding = 0xD503207F;
+constexpr uint64_t kNoUntil = ~uint64_t{0};  // never a 4-byte aligned PC
+constexpr uint64_t kPstateI = 1u << 7;
+}  // namespace
+
+/// Semihosting sees guest memory and time through the CPU.
+class ArmCpu::SemihostingHost : public Semihosting::Host {
+public:
+    explicit SemihostingHost(ArmCpu& cpu) : cpu_(cpu) {}
+    bool read_memory(uint64_t a, void* d, uint64_t n) override { return uc_mem_read(cpu_.uc_, a, d, n) == UC_ERR_OK; }
+    bool write_memory(uint64_t a, const void* d, uint64_t n) override {
+        return uc_mem_write(cpu_.uc_, a, d, n) == UC_ERR_OK;
+    }
+    uint64_t now_ps() override { return cpu_.now().value(); }
+    void output(int fd, std::string_view text) override {
+        if (fd == 2) {
+            std::fwrite(text.data(), 1, text.size(), stderr);
+        } else {
+            cpu_.semihosting_console_.write(text);
+        }
+    }
+
+private:
+    ArmCpu& cpu_;
+};
+
+/// Static trampolines from Unicorn's C callbacks into the CPU object.
+struct UnicornCallbacks {
+    static void block(uc_engine* uc, uint64_t a, uint32_t s, void* u) {
+        if (!static_cast<ArmCpu*>(u)->on_block(a, s)) uc_emu_stop(uc);
+    }
+    static uint64_t mmio_read(uc_engine*, uint64_t off, unsigned size, void* u) {
+        auto* m = static_cast<ArmCpu::MmioWindow*>(u);
+        return m->cpu->mmio_read(m->window, off, size);
+    }
+    static void mmio_write(uc_engine*, uint64_t off, unsigned size, uint64_t value, void* u) {
+        auto* m = static_cast<ArmCpu::MmioWindow*>(u);
+        m->cpu->mmio_write(m->window, off, size, value);
+    }
+    static void semihosting(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_semihosting(a); }
+    static void wfi(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_wfi(a); }
+    static bool unmapped(uc_engine*, uc_mem_type t, uint64_t a, int s, int64_t v, void* u) {
+        return static_cast<ArmCpu*>(u)->on_unmapped(t, a, s, v);
+    }
+    static void exception(uc_engine*, uint32_t intno, void* u) { static_cast<ArmCpu*>(u)->on_exception(intno); }
+    static uint32_t mrs(uc_engine*, uc_arm64_reg reg, const uc_arm64_cp_reg* cp, void* u) {
+        return static_cast<ArmCpu*>(u)->on_sysreg(false, reg, cp->op0, cp->op1, cp->crn, cp->crm, cp->op2);
+    }
+    static uint32_t msr(uc_engine*, uc_arm64_reg reg, const uc_arm64_cp_reg* cp, void* u) {
+        return static_cast<ArmCpu*>(u)->on_sysreg(true, reg, cp->op0, cp->op1, cp->crn, cp->crm, cp->op2);
+    }
+};
+
+ArmCpu::ArmCpu(sc_core::sc_module_name name, const CpuParams& params, std::vector<AddressWindow> address_map,
+               ElfImage firmware)
+    : sc_module(name),
+      initiator_socket("initiator_socket"),
+      timer("timer", params.timer_frequency_hz),
+      params_(params),
+      address_map_(std::move(address_map)),
+      firmware_(std::move(firmware)),
+      semihosting_host_(std::make_unique<SemihostingHost>(*this)) {
+    uc_ = open_unicorn_a53();
+    qk_.set_global_quantum(params_.quantum);
+    qk_.reset();
+    SC_HAS_PROCESS(ArmCpu);
+    SC_THREAD(run);
+}
+
+ArmCpu::~ArmCpu() { close_unicorn(uc_); }
+
+uint64_t ArmCpu::pc() const { return read_reg(uc_, UC_ARM64_REG_PC); }
+
+sc_time ArmCpu::now() const { return sc_core::sc_time_stamp() + qk_.get_local_time(); }
+
+void ArmCpu::set_irq(bool level) {
+    irq_level_ = level;
+    if (level) irq_event_.notify(sc_core::SC_ZERO_TIME);
+}
+
+void ArmCpu::halt(CpuStop::Kind kind, int code, std::string message) {
+    if (stop_.kind != CpuStop::Kind::none) return;
+    stop_ = CpuStop{kind, code, std::move(message)};
+    uc_emu_stop(uc_);
+}
+
+void ArmCpu::run() {
+    map_memory();
+    load_firmware();
+    if (stop_.kind == CpuStop::Kind::none) install_hooks();
+    while (stop_.kind == CpuStop::Kind::none) {
+        if (irq_level_ && !(read_reg(uc_, UC_ARM64_REG_PSTATE) & kPstateI)) take_irq();
+        execute_slice();
+        if (stop_.kind != CpuStop::Kind::none) break;
+        if (wfi_hit_) {
+            wfi_hit_ = false;
+            idle_until_interrupt();
+        } else if (qk_.need_sync() || now() >= time_limit_) {
+            qk_.sync();
+        }
+    }
+    qk_.sync();
+    sc_core::sc_stop();
+}
+
+void ArmCpu::map_memory() {
+    // Windows must not move once Unicorn holds pointers to them.
+    ram_windows_.clear();
+    mmio_windows_.clear();
+    mmio_windows_.reserve(address_map_.size());
+    for (const auto& w : address_map_) {
+        tlm::tlm_generic_payload t;
+        tlm::tlm_dmi dmi;
+        t.set_address(w.base);
+        t.set_command(tlm::TLM_READ_COMMAND);
+        if (initiator_socket->get_direct_mem_ptr(t, dmi) && dmi.get_start_address() <= w.base &&
+            dmi.get_end_address() >= w.base + w.size - 1 && dmi.is_read_write_allowed()) {
+            uint8_t* host = dmi.get_dmi_ptr() + (w.base - dmi.get_start_address());
+            check_uc(uc_mem_map_ptr(uc_, w.base, w.size, UC_PROT_ALL, host), "map " + w.name);
+            ram_windows_.push_back(w);
+        } else {
+            mmio_windows_.push_back({this, w});
+            MmioWindow* stable = &mmio_windows_.back();
+            check_uc(uc_mmio_map(uc_, w.base, w.size, &UnicornCallbacks::mmio_read, stable,
+                                 &UnicornCallbacks::mmio_write, stable),
+                     "map " + w.name);
+        }
+    }
+}
+
+void ArmCpu::load_firmware() {
+    for (const auto& seg : firmware_.segments) {
+        bool inside = false;
+        for (const auto& w : ram_windows_)
+            inside |= seg.address >= w.base && seg.address - w.base <= w.size && seg.memory_size <= w.size - (seg.address - w.base);
+        if (!inside) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "firmware segment [0x%" PRIx64 ", 0x%" PRIx64 ") is outside RAM",
+                          seg.address, seg.address + seg.memory_size);
+            std::string msg = buf;
+            for (const auto& w : ram_windows_) {
+                std::snprintf(buf, sizeof buf, " (%s is 0x%" PRIx64 "..0x%" PRIx64 ")", w.name.c_str(), w.base,
+                              w.base + w.size - 1);
+                msg += buf;
+            }
+            halt(CpuStop::Kind::bad_image, 2, msg);
+            return;
+        }
+        std::vector<uint8_t> image(seg.memory_size, 0);
+        std::memcpy(image.data(), seg.bytes.data(), seg.bytes.size());
+        check_uc(uc_mem_write(uc_, seg.address, image.data(), image.size()), "load segment");
+    }
+    write_reg(uc_, UC_ARM64_REG_PC, firmware_.entry);
+}
+
+void ArmCpu::install_hooks() {
+    uc_hook h;
+    check_uc(uc_hook_add(uc_, &h, UC_HOOK_BLOCK, reinterpret_cast<void*>(&UnicornCallbacks::block), this, 1, 0),
+             "block hook");
+    check_uc(uc_hook_add(uc_, &h, UC_HOOK_MEM_UNMAPPED, reinterpret_cast<void*>(&UnicornCallbacks::unmapped), this, 1, 0),
+             "unmapped hook");
+    check_uc(uc_hook_add(uc_, &h, UC_HOOK_INTR, reinterpret_cast<void*>(&UnicornCallbacks::exception), this, 1, 0),
+             "exception hook");
+    check_uc(uc_hook_add(uc_, &h, UC_HOOK_INSN, reinterpret_cast<void*>(&UnicornCallbacks::mrs), this, 1, 0,
+                         UC_ARM64_INS_MRS),
+             "MRS hook");
+    check_uc(uc_hook_add(uc_, &h, UC_HOOK_INSN, reinterpret_cast<void*>(&UnicornCallbacks::msr), this, 1, 0,
+                         UC_ARM64_INS_MSR),
+             "MSR hook");
+    // HLT #0xF000 and WFI get a code hook on their own address only, so the
+    // rest of the code runs without per-instruction callbacks.
+    for (const auto& seg : firmware_.segments) {
+        if (!seg.executable) continue;
+        for (uint64_t off = 0; off + 4 <= seg.bytes.size(); off += 4) {
+            uint32_t insn;
+            std::memcpy(&insn, seg.bytes.data() + off, 4);
+            const uint64_t a = seg.address + off;
+            if (insn == Semihosting::kHltEncoding)
+                check_uc(uc_hook_add(uc_, &h, UC_HOOK_CODE, reinterpret_cast<void*>(&UnicornCallbacks::semihosting),
+                                     this, a, a),
+                         "semihosting hook");
+            else if (insn == kWfiEncoding)
+                check_uc(uc_hook_add(uc_, &h, UC_HOOK_CODE, reinterpret_cast<void*>(&UnicornCallbacks::wfi), this, a, a),
+                         "WFI hook");
+        }
+    }
+}
+
+uint64_t ArmCpu::budget_instructions() const {
+    // Running past the quantum is exact while no other process has anything
+    // scheduled: nobody could observe the difference.
+    const sc_time start = sc_core::sc_time_stamp();
+    sc_time end = start + params_.quantum;
+    const sc_time next = sc_core::sc_time_to_pending_activity();
+    if (next != sc_core::sc_max_time() && start + next > end) end = start + next;
+    if (next == sc_core::sc_max_time()) end = time_limit_;
+    if (end > time_limit_) end = time_limit_;
+    const sc_time mine = now();
+    if (end <= mine) return 1;
+    const double seconds = (end - mine).to_seconds();
+    const double n = seconds * static_cast<double>(params_.frequency_hz) / params_.cpi;
+    return n < 1 ? 1 : n > 1e15 ? static_cast<uint64_t>(1e15) : static_cast<uint64_t>(n);
+}
+
+void ArmCpu::execute_slice() {
+    slice_start_ = icount_;
+    slice_limit_ = icount_ + budget_instructions();
+    const uc_err e = uc_emu_start(uc_, read_reg(uc_, UC_ARM64_REG_PC), kNoUntil, 0, 0);
+    account();
+    if (e != UC_ERR_OK && stop_.kind == CpuStop::Kind::none) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "CPU stopped: %s at PC 0x%" PRIx64, uc_strerror(e), pc());
+        halt(CpuStop::Kind::fault, 0, buf);
+    }
+}
+
+void ArmCpu::account() {
+    // Time from the instruction count, rounded once per call so the sum is exact.
+    auto ps = [this](uint64_t n) {
+        return static_cast<uint64_t>(std::llround(static_cast<double>(n) * params_.cpi * 1e12 /
+                                                  static_cast<double>(params_.frequency_hz)));
+    };
+    const uint64_t delta = ps(icount_) - ps(accounted_);
+    accounted_ = icount_;
+    if (delta) qk_.inc(sc_time::from_value(delta));
+}
+
+void ArmCpu::idle_until_interrupt() {
+    in_wfi_ = true;
+    qk_.sync();
+    while (!irq_level_ && stop_.kind == CpuStop::Kind::none && sc_core::sc_time_stamp() < time_limit_) {
+        if (time_limit_ == sc_core::sc_max_time())
+            wait(irq_event_);
+        else
+            wait(time_limit_ - sc_core::sc_time_stamp(), irq_event_);
+    }
+    in_wfi_ = false;
+}
+
+bool ArmCpu::on_block(uint64_t, uint32_t size) {
+    const uint64_t n = size / 4;
+    // A block that would overrun the slice is left for the next slice (Unicorn
+    // does not execute it after uc_emu_stop), unless it is the slice's first.
+    if (icount_ + n > slice_limit_ && icount_ > slice_start_) return false;
+    icount_ += n;
+    return true;
+}
+
+}  // namespace stereovp

@@ -1,0 +1,130 @@
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/tlm_quantumkeeper.h>
+
+#include "models/common/console.h"
+#include "models/cpu/elf_image.h"
+#include "models/cpu/generic_timer.h"
+#include "models/cpu/semihosting.h"
+
+struct uc_struct;
+
+namespace stereovp {
+
+/// @brief Parameters of the host core, from the config's `cpu` section.
+struct CpuParams {
+    uint64_t frequency_hz = 1'200'000'000;
+    double cpi = 1.0;
+    sc_core::sc_time quantum = sc_core::sc_time(1, sc_core::SC_US);
+    uint64_t timer_frequency_hz = 100'000'000;
+};
+
+/// @brief One window of the physical address map the core can reach.
+struct AddressWindow {
+    std::string name;
+    uint64_t base;
+    uint64_t size;
+};
+
+/// @brief Why the core stopped, with what firmware developers need to find the bug.
+struct CpuStop {
+    enum class Kind { none, exit, fault, bad_image };
+    Kind kind = Kind::none;
+    int exit_code = 0;
+    std::string message;  ///< one line, names PC and address for a fault
+};
+
+/// @brief Cortex-A53 host: Unicorn executing the firmware, as a TLM-2.0 initiator.
+///
+/// RAM that grants DMI is mapped into Unicorn directly; every other window is
+/// uc_mmio_map'ed and each access becomes a b_transport carrying the quantum
+/// keeper's local time. Time = instructions x CPI / frequency plus what the bus
+/// annotates. WFI idles the core in simulated time until an interrupt is
+/// pending; IRQ entry (ELR/SPSR/PSTATE, VBAR_EL1 + 0x280) is done here because
+/// Unicorn has no interrupt controller input.
+class ArmCpu : public sc_core::sc_module {
+public:
+    tlm_utils::simple_initiator_socket<ArmCpu> initiator_socket;
+    GenericTimer timer;
+
+    ArmCpu(sc_core::sc_module_name name, const CpuParams& params, std::vector<AddressWindow> address_map,
+           ElfImage firmware);
+    ~ArmCpu() override;
+
+    /// Level of the IRQ input (the GIC's nIRQ output, active high here).
+    void set_irq(bool level);
+    /// Simulated time after which the core stops on its own (--max-time).
+    void set_time_limit(const sc_core::sc_time& limit) { time_limit_ = limit; }
+
+    uint64_t instructions() const { return icount_; }
+    const CpuStop& stop() const { return stop_; }
+    bool waiting_for_interrupt() const { return in_wfi_; }
+    uint64_t pc() const;
+    /// The core's own notion of now: simulation time plus its local offset.
+    sc_core::sc_time now() const;
+
+private:
+    class SemihostingHost;
+    friend struct UnicornCallbacks;
+
+    void run();
+    void map_memory();
+    void load_firmware();
+    void install_hooks();
+    void execute_slice();
+    void idle_until_interrupt();
+    void take_irq();
+    void account();
+    uint64_t budget_instructions() const;
+    void enter_exception(uint64_t vector_offset, uint64_t return_address, uint64_t esr);
+    void halt(CpuStop::Kind kind, int code, std::string message);
+
+    // Unicorn callbacks (static trampolines live in arm_cpu.cpp).
+    bool on_block(uint64_t address, uint32_t size);
+    uint64_t mmio_read(const AddressWindow& w, uint64_t offset, unsigned size);
+    void mmio_write(const AddressWindow& w, uint64_t offset, unsigned size, uint64_t value);
+    bool bus_access(const AddressWindow& w, uint64_t offset, unsigned size, uint64_t& value, bool write);
+    void on_semihosting(uint64_t address);
+    void on_wfi(uint64_t address);
+    bool on_unmapped(int type, uint64_t address, int size, int64_t value);
+    void on_exception(uint32_t intno);
+    bool on_sysreg(bool write, int reg, uint32_t op0, uint32_t op1, uint32_t crn, uint32_t crm, uint32_t op2);
+
+    CpuParams params_;
+    std::vector<AddressWindow> address_map_;
+    struct MmioWindow {
+        ArmCpu* cpu;
+        AddressWindow window;
+    };
+    std::vector<MmioWindow> mmio_windows_;
+    std::vector<AddressWindow> ram_windows_;
+    ElfImage firmware_;
+    uc_struct* uc_ = nullptr;
+    tlm_utils::tlm_quantumkeeper qk_;
+    Semihosting semihosting_;
+    std::unique_ptr<Semihosting::Host> semihosting_host_;
+    Console semihosting_console_;
+
+    sc_core::sc_time instruction_time_;
+    sc_core::sc_time time_limit_ = sc_core::sc_max_time();
+    uint64_t icount_ = 0;         // instructions executed
+    uint64_t accounted_ = 0;      // instructions already added to the quantum keeper
+    uint64_t slice_limit_ = 0;    // stop the current slice when icount_ would pass this
+    uint64_t slice_start_ = 0;
+    bool irq_level_ = false;
+    bool in_wfi_ = false;
+    bool wfi_hit_ = false;
+    sc_core::sc_event irq_event_;
+    CpuStop stop_;
+    tlm::tlm_generic_payload trans_;
+};
+
+}  // namespace stereovp

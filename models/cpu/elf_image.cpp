@@ -1,0 +1,68 @@
+#include "models/cpu/elf_image.h"
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+namespace stereovp {
+namespace {
+
+constexpr uint16_t kMachineAArch64 = 183;
+constexpr uint16_t kTypeExec = 2;
+constexpr uint32_t kPtLoad = 1;
+constexpr uint32_t kPfExecute = 1;
+
+template <typename T>
+T read_le(const std::vector<uint8_t>& f, uint64_t off) {
+    T v{};
+    std::memcpy(&v, f.data() + off, sizeof(T));  // host is little-endian x86_64, like the ELF
+    return v;
+}
+
+}  // namespace
+
+ElfImage ElfImage::load(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw ElfError(path + ": cannot open firmware file");
+    std::vector<uint8_t> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return parse(file, path);
+}
+
+ElfImage ElfImage::parse(const std::vector<uint8_t>& f, const std::string& name) {
+    auto fail = [&](const std::string& why) { return ElfError(name + ": " + why); };
+    if (f.size() < 64 || std::memcmp(f.data(), "\x7f" "ELF", 4) != 0) throw fail("not an ELF file (bad magic)");
+    if (f[4] != 2) throw fail("not a 64-bit ELF (EI_CLASS " + std::to_string(f[4]) + "); AArch64 firmware is ELF64");
+    if (f[5] != 1) throw fail("not a little-endian ELF");
+    const uint16_t type = read_le<uint16_t>(f, 16);
+    const uint16_t machine = read_le<uint16_t>(f, 18);
+    if (machine != kMachineAArch64)
+        throw fail("wrong machine " + std::to_string(machine) + " (expected EM_AARCH64 = 183)");
+    if (type != kTypeExec) throw fail("not an executable (e_type " + std::to_string(type) + ", expected ET_EXEC)");
+
+    ElfImage img;
+    img.entry = read_le<uint64_t>(f, 24);
+    const uint64_t phoff = read_le<uint64_t>(f, 32);
+    const uint16_t phentsize = read_le<uint16_t>(f, 54);
+    const uint16_t phnum = read_le<uint16_t>(f, 56);
+    if (phentsize < 56 || phoff + uint64_t{phnum} * phentsize > f.size()) throw fail("program headers truncated");
+    for (uint16_t i = 0; i < phnum; ++i) {
+        const uint64_t ph = phoff + uint64_t{i} * phentsize;
+        if (read_le<uint32_t>(f, ph) != kPtLoad) continue;
+        const uint32_t flags = read_le<uint32_t>(f, ph + 4);
+        const uint64_t offset = read_le<uint64_t>(f, ph + 8);
+        const uint64_t paddr = read_le<uint64_t>(f, ph + 24);
+        const uint64_t filesz = read_le<uint64_t>(f, ph + 32);
+        const uint64_t memsz = read_le<uint64_t>(f, ph + 40);
+        if (offset > f.size() || filesz > f.size() - offset) throw fail("segment " + std::to_string(i) + " truncated");
+        if (filesz > memsz) throw fail("segment " + std::to_string(i) + " has p_filesz > p_memsz");
+        if (memsz == 0) continue;
+        Segment s{paddr, memsz, (flags & kPfExecute) != 0,
+                  std::vector<uint8_t>(f.begin() + static_cast<long>(offset),
+                                       f.begin() + static_cast<long>(offset + filesz))};
+        img.segments.push_back(std::move(s));
+    }
+    if (img.segments.empty()) throw fail("no PT_LOAD segments");
+    return img;
+}
+
+}  // namespace stereovp

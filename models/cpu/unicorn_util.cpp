@@ -1,0 +1,46 @@
+#include "models/cpu/unicorn_util.h"
+
+#include <stdexcept>
+
+namespace stereovp {
+
+void check_uc(uc_err err, const std::string& what) {
+    if (err != UC_ERR_OK) throw std::runtime_error("unicorn: " + what + ": " + uc_strerror(err));
+}
+
+uc_engine* open_unicorn_a53() {
+    uc_engine* uc = nullptr;
+    check_uc(uc_open(UC_ARCH_ARM64, UC_MODE_ARM, &uc), "open");
+    check_uc(uc_ctl_set_cpu_model(uc, UC_CPU_ARM64_A53), "select Cortex-A53");
+    // Unicorn's model has EL2/EL3 with SCR_EL3.RW = 0, which makes EL1 AArch32
+    // for ERET's legality check. Firmware handed over by a bootloader runs
+    // with EL1 in AArch64, so set what that bootloader would have set.
+    write_sysreg(uc, 3, 6, 1, 1, 0, 1u << 10);          // SCR_EL3.RW
+    write_sysreg(uc, 3, 4, 1, 1, 0, uint64_t{1} << 31);  // HCR_EL2.RW
+    return uc;
+}
+
+void close_unicorn(uc_engine* uc) {
+    if (uc) uc_close(uc);
+}
+
+uint64_t read_reg(uc_engine* uc, int reg) {
+    uint64_t v = 0;
+    uc_reg_read(uc, reg, &v);
+    return v;
+}
+
+void write_reg(uc_engine* uc, int reg, uint64_t value) { uc_reg_write(uc, reg, &value); }
+
+uint64_t read_sysreg(uc_engine* uc, uint32_t op0, uint32_t op1, uint32_t crn, uint32_t crm, uint32_t op2) {
+    uc_arm64_cp_reg r{crn, crm, op0, op1, op2, 0};
+    check_uc(uc_reg_read(uc, UC_ARM64_REG_CP_REG, &r), "read system register");
+    return r.val;
+}
+
+void write_sysreg(uc_engine* uc, uint32_t op0, uint32_t op1, uint32_t crn, uint32_t crm, uint32_t op2, uint64_t value) {
+    uc_arm64_cp_reg r{crn, crm, op0, op1, op2, value};
+    check_uc(uc_reg_write(uc, UC_ARM64_REG_CP_REG, &r), "write system register");
+}
+
+}  // namespace stereovp

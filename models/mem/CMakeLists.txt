@@ -1,0 +1,1 @@
+stereovp_add_component(mem SOURCES memory.cpp DEPS PkgConfig::SystemC)

@@ -1,0 +1,44 @@
+#pragma once
+#include <map>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <systemc>
+#include <tlm>
+
+#include "models/common/console.h"
+#include "models/common/interrupt_line.h"
+
+namespace stereovp {
+
+class Router;
+
+/// @brief What the builder hands every model factory: the resolved config,
+/// the interconnect, interrupt wires by GIC ID and the console.
+struct BuildContext {
+    const nlohmann::json& config;
+    Router& router;
+    Console& uart_console;
+    sc_core::sc_time mmio_latency;
+    /// The GIC's output into the core (nIRQ).
+    InterruptLine cpu_irq;
+
+    /// Wire for interrupt ID `id` (SPI or PPI number as the GIC counts it).
+    InterruptLine& interrupt(unsigned id) { return interrupts[id]; }
+    std::map<unsigned, InterruptLine> interrupts;
+};
+
+/// @brief Anything a config's `components` entry instantiates.
+///
+/// The builder maps each of the component's address regions (named by the
+/// catalog: "mem", "regs", "distributor", ...) onto the socket returned here.
+class Component {
+public:
+    virtual ~Component() = default;
+    virtual tlm::tlm_target_socket<32>* target(const std::string& region) = 0;
+    /// Statistics for report.json under components.<name>.
+    virtual void report(nlohmann::json&) const {}
+};
+
+}  // namespace stereovp

@@ -1,0 +1,27 @@
+#pragma once
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace stereovp {
+
+/// @brief Bad input from the user (config, override, firmware, image, flag):
+/// the run stops with exit status 2 and this message.
+class InputError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// @brief Loads and validates a SoC config through the one validator that the
+/// generator shares (python3 -m gen.config), returning the resolved tree:
+/// defaults filled in, units resolved (Hz, ps, bytes), components as a list.
+///
+/// Throws InputError carrying the validator's FILE:LINE:COL messages.
+nlohmann::json load_config(const std::string& path, const std::vector<std::string>& overrides);
+
+/// Component of the resolved config by instance name, or nullptr.
+const nlohmann::json* find_component(const nlohmann::json& config, const std::string& name);
+
+}  // namespace stereovp

@@ -1,0 +1,79 @@
+#include "platform/platform.h"
+
+#include "platform/config.h"
+
+namespace stereovp {
+
+namespace {
+sc_core::sc_time ps(const nlohmann::json& v) { return sc_core::sc_time::from_value(v.get<uint64_t>()); }
+
+CpuParams cpu_params(const nlohmann::json& cpu) {
+    CpuParams p;
+    p.frequency_hz = cpu.at("frequency").get<uint64_t>();
+    p.cpi = cpu.at("cpi").get<double>();
+    p.quantum = ps(cpu.at("quantum"));
+    p.timer_frequency_hz = cpu.at("timer_frequency").get<uint64_t>();
+    return p;
+}
+}  // namespace
+
+Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, ElfImage firmware,
+                   const PlatformOptions& options)
+    : config_(config) {
+    console_ = options.uart_out.empty() ? std::make_unique<Console>() : std::make_unique<Console>(options.uart_out);
+    router_ = std::make_unique<Router>("bus");
+    context_.reset(new BuildContext{config_, *router_, *console_, ps(config_.at("interconnect").at("mmio_latency")), {}, {}});
+    build_components(registry);
+
+    const auto& cpu_cfg = config_.at("cpu");
+    cpu_ = std::make_unique<ArmCpu>("cpu", cpu_params(cpu_cfg), address_map(), std::move(firmware));
+    cpu_->initiator_socket.bind(router_->add_master("cpu"));
+    context_->cpu_irq.connect([this](bool level) { cpu_->set_irq(level); });
+    InterruptLine& timer_line = context_->interrupt(cpu_cfg.at("timer_irq").get<unsigned>());
+    cpu_->timer.physical_irq.connect([&timer_line](bool level) { timer_line.set(level); });
+}
+
+Platform::~Platform() = default;
+
+void Platform::build_components(const ModelRegistry& registry) {
+    for (const auto& cfg : config_.at("components")) {
+        const std::string name = cfg.at("name");
+        const std::string type = cfg.at("type");
+        const ModelRegistry::Factory* factory = registry.find(type);
+        // The validator knows every catalog type; a type without a model yet
+        // is still a real limit of this build, so say so instead of skipping it.
+        if (!factory)
+            throw InputError(cfg.value("_loc", std::string("config")) + ": error: components." + name +
+                             ".type: block type '" + type + "' has no simulation model in this build");
+        auto component = (*factory)(cfg, *context_);
+        for (const auto& region : cfg.at("regions")) {
+            const std::string region_name = region.at("name");
+            tlm::tlm_target_socket<32>* socket = component->target(region_name);
+            if (!socket) throw std::logic_error(name + ": model has no socket for region " + region_name);
+            const bool registers = region.at("registers").get<bool>();
+            router_->add_target(name + "." + region_name, region.at("base").get<uint64_t>(),
+                                region.at("size").get<uint64_t>(),
+                                registers ? context_->mmio_latency : sc_core::SC_ZERO_TIME)
+                .bind(*socket);
+        }
+        components_.emplace_back(name, std::move(component));
+    }
+}
+
+std::vector<AddressWindow> Platform::address_map() const {
+    std::vector<AddressWindow> map;
+    for (const auto& r : router_->regions()) map.push_back({r.name, r.base, r.size});
+    return map;
+}
+
+nlohmann::json Platform::component_reports() const {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [name, c] : components_) {
+        nlohmann::json section = nlohmann::json::object();
+        c->report(section);
+        if (!section.empty()) out[name] = section;
+    }
+    return out;
+}
+
+}  // namespace stereovp

@@ -1,0 +1,34 @@
+#include "platform/report.h"
+
+#include <fstream>
+
+#include "platform/config.h"
+
+namespace stereovp {
+
+nlohmann::json make_report(Platform& platform, const RunResult& r) {
+    nlohmann::json j;
+    j["config"] = platform.config().at("platform").at("name");
+    j["end"] = RunResult::end_name(r.end);
+    j["exit_status"] = r.exit_status;
+    if (!r.message.empty()) j["message"] = r.message;
+    j["sim_time_s"] = r.sim_time_s;
+    j["wall_time_s"] = r.wall_time_s;
+    const auto& cpu_cfg = platform.config().at("cpu");
+    j["cpu"] = {
+        {"instructions", r.instructions},
+        {"mips", r.wall_time_s > 0 ? static_cast<double>(r.instructions) / r.wall_time_s / 1e6 : 0.0},
+        {"frequency_hz", cpu_cfg.at("frequency")},
+        {"cpi", cpu_cfg.at("cpi")},
+    };
+    j["components"] = platform.component_reports();
+    return j;
+}
+
+void write_json(const nlohmann::json& report, const std::string& path) {
+    std::ofstream out(path);
+    if (!out) throw InputError(path + ": cannot open report file for writing");
+    out << report.dump(2) << "\n";
+}
+
+}  // namespace stereovp

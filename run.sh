@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# stereovp set-up and entry point.
+#   ./run.sh demo   install what is missing, build everything, run the demo
+#   ./run.sh test   install what is missing, build everything, run all tests
+set -euo pipefail
+cd "$(dirname "$0")"
+
+# Debian 12 packages stereovp needs; the README lists what each is for.
+PACKAGES=(
+  cmake ninja-build g++ pkg-config git
+  libsystemc-dev libunicorn-dev libeigen3-dev libopencv-dev opencv-doc
+  libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  gcc-aarch64-linux-gnu picolibc-aarch64-linux-gnu
+  python3 python3-yaml python3-jinja2 python3-pytest
+  verilator iverilog yosys
+)
+
+install_missing() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return
+  echo "stereovp: installing ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  # Debian's interpreter has the generator's packages (python3-yaml, -jinja2).
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3
+  cmake --build build -j 2
+}
+
+case "${1:-}" in
+  demo)
+    install_missing
+    build
+    mkdir -p out
+    build/platform/stereovp run configs/zu9eg.yaml --firmware build/sw/apps/hello.elf --report out/report.json
+    ;;
+  test)
+    install_missing
+    build
+    ctest --test-dir build --output-on-failure -j 2
+    ;;
+  *)
+    echo "usage: $0 demo|test" >&2
+    exit 2
+    ;;
+esac

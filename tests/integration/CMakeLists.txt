@@ -1,0 +1,1 @@
+# firmware-driven tests of the stereovp binary

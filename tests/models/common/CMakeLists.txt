@@ -1,0 +1,1 @@
+stereovp_add_gtest(register_bank_test SOURCES register_bank_test.cpp DEPS stereovp_common LABELS unit)

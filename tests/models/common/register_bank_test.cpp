@@ -1,0 +1,94 @@
+#include "models/common/register_bank.h"
+
+#include <gtest/gtest.h>
+
+namespace stereovp {
+namespace {
+
+// A hand-written table with one register per access mode; expected values
+// follow from the mode definitions, bit by bit.
+const RegisterSpec kSpecs[] = {
+    // name, offset, count, stride, reset, rw, w1c, w1s, tow, wo, rc
+    {"RW", 0x00, 1, 4, 0x00000012, 0x000000FF, 0, 0, 0, 0, 0},
+    {"RO", 0x04, 1, 4, 0xCAFEF00D, 0, 0, 0, 0, 0, 0},
+    {"W1C", 0x08, 1, 4, 0x0000000F, 0, 0x0000000F, 0, 0, 0, 0},
+    {"TOW", 0x0C, 1, 4, 0x00000001, 0, 0, 0, 0x3, 0, 0},
+    {"ARR", 0x100, 4, 4, 0, 0xFFFFFFFF, 0, 0, 0, 0, 0},
+    {"WO", 0x200, 1, 4, 0, 0, 0, 0, 0, 0xFFFFFFFF, 0},
+    {"RC", 0x204, 1, 4, 0x2, 0, 0, 0, 0, 0, 0x2},
+    {"SET", 0x208, 1, 4, 0x0, 0, 0, 0xF0, 0, 0, 0},
+};
+
+uint32_t read32(RegisterBank& b, uint64_t off) {
+    uint8_t d[4];
+    EXPECT_EQ(b.read(off, d, 4), RegisterBank::Status::ok);
+    return d[0] | d[1] << 8 | d[2] << 16 | uint32_t(d[3]) << 24;
+}
+void write32(RegisterBank& b, uint64_t off, uint32_t v) {
+    uint8_t d[4] = {uint8_t(v), uint8_t(v >> 8), uint8_t(v >> 16), uint8_t(v >> 24)};
+    EXPECT_EQ(b.write(off, d, 4), RegisterBank::Status::ok);
+}
+
+TEST(RegisterBank, ResetValues) {
+    RegisterBank b("t", kSpecs);
+    EXPECT_EQ(read32(b, 0x00), 0x12u);
+    EXPECT_EQ(read32(b, 0x04), 0xCAFEF00Du);
+    EXPECT_EQ(read32(b, 0x08), 0xFu);
+}
+
+TEST(RegisterBank, AccessModes) {
+    RegisterBank b("t", kSpecs);
+    write32(b, 0x00, 0xFFFFFFAB);
+    EXPECT_EQ(read32(b, 0x00), 0xABu) << "only rw bits store";
+    write32(b, 0x04, 0);
+    EXPECT_EQ(read32(b, 0x04), 0xCAFEF00Du) << "ro ignores writes";
+    write32(b, 0x08, 0x5);
+    EXPECT_EQ(read32(b, 0x08), 0xAu) << "w1c clears written ones";
+    write32(b, 0x0C, 0x3);
+    EXPECT_EQ(read32(b, 0x0C), 0x2u) << "tow toggles";
+    write32(b, 0x200, 0x1234);
+    EXPECT_EQ(read32(b, 0x200), 0u) << "wo reads as zero";
+    EXPECT_EQ(b.get(0x200), 0x1234u) << "but the device sees the value";
+    EXPECT_EQ(read32(b, 0x204), 0x2u);
+    EXPECT_EQ(read32(b, 0x204), 0u) << "rc clears on read";
+    write32(b, 0x208, 0x30);
+    write32(b, 0x208, 0x0);
+    EXPECT_EQ(read32(b, 0x208), 0x30u) << "w1s sets, zeros do nothing";
+}
+
+TEST(RegisterBank, ArraysAndByteLanes) {
+    RegisterBank b("t", kSpecs);
+    write32(b, 0x10C, 0x11223344);
+    EXPECT_EQ(b.get(0x100, 3), 0x11223344u);
+    uint8_t byte = 0xAA;
+    EXPECT_EQ(b.write(0x10D, &byte, 1), RegisterBank::Status::ok);
+    EXPECT_EQ(b.get(0x100, 3), 0x1122AA44u) << "a byte write touches one lane";
+    uint8_t half[2];
+    EXPECT_EQ(b.read(0x10E, half, 2), RegisterBank::Status::ok);
+    EXPECT_EQ(half[0], 0x22);
+    EXPECT_EQ(half[1], 0x11);
+}
+
+TEST(RegisterBank, Errors) {
+    RegisterBank b("t", kSpecs);
+    uint8_t d[8] = {};
+    EXPECT_EQ(b.read(0x10, d, 4), RegisterBank::Status::unmapped);
+    EXPECT_EQ(b.write(0x110, d, 4), RegisterBank::Status::unmapped) << "past the array";
+    EXPECT_EQ(b.read(0x00, d, 8), RegisterBank::Status::bad_size);
+    EXPECT_EQ(b.read(0x01, d, 2), RegisterBank::Status::bad_size) << "misaligned halfword";
+}
+
+TEST(RegisterBank, HooksSeeOldAndWritten) {
+    RegisterBank b("t", kSpecs);
+    uint32_t seen_old = 0, seen_written = 0;
+    b.on_write(0x00, [&](uint32_t, uint32_t old, uint32_t written) {
+        seen_old = old;
+        seen_written = written;
+    });
+    write32(b, 0x00, 0x77);
+    EXPECT_EQ(seen_old, 0x12u);
+    EXPECT_EQ(seen_written, 0x77u);
+}
+
+}  // namespace
+}  // namespace stereovp

@@ -1,0 +1,2 @@
+stereovp_add_gtest(cadence_uart_test SOURCES cadence_uart_test.cpp DEPS stereovp_periph LABELS unit SYSTEMC)
+stereovp_add_gtest(gic400_test SOURCES gic400_test.cpp DEPS stereovp_periph LABELS unit SYSTEMC)

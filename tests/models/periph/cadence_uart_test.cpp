@@ -1,0 +1,73 @@
+#include "models/periph/cadence_uart.h"
+
+#include <gtest/gtest.h>
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "stereovp/regs/cadence_uart.h"
+
+namespace stereovp {
+namespace {
+
+namespace uart = regs::cadence_uart;
+
+// Drives the UART's registers the way a bare-metal driver does.
+struct Driver : sc_core::sc_module {
+    tlm_utils::simple_initiator_socket<Driver> socket{"socket"};
+    explicit Driver(sc_core::sc_module_name n) : sc_module(n) {}
+    tlm::tlm_response_status access(bool write, uint64_t a, uint32_t& v) {
+        tlm::tlm_generic_payload t;
+        sc_core::sc_time d;
+        t.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
+        t.set_address(a);
+        t.set_data_ptr(reinterpret_cast<unsigned char*>(&v));
+        t.set_data_length(4);
+        t.set_streaming_width(4);
+        socket->b_transport(t, d);
+        return t.get_response_status();
+    }
+    uint32_t rd(uint64_t a) {
+        uint32_t v = 0;
+        EXPECT_EQ(access(false, a, v), tlm::TLM_OK_RESPONSE);
+        return v;
+    }
+    void wr(uint64_t a, uint32_t v) { EXPECT_EQ(access(true, a, v), tlm::TLM_OK_RESPONSE); }
+};
+
+TEST(CadenceUart, TransmitsWhenEnabledAndReportsStatus) {
+    const std::string path = ::testing::TempDir() + "uart_out.txt";
+    {
+        Console console(path);
+        CadenceUart u("uart", console);
+        Driver drv("drv");
+        drv.socket.bind(u.target_socket);
+        EXPECT_EQ(drv.rd(uart::CR::offset), 0x128u) << "reset value from UG1087";
+        EXPECT_EQ(drv.rd(uart::BAUDGEN::offset), 0x28Bu);
+        drv.wr(uart::FIFO::offset, 'x');  // TX disabled at reset (TXDIS set): dropped
+        drv.wr(uart::CR::offset, uart::CR::TXEN::mask | uart::CR::RXEN::mask | uart::CR::TXRST::mask);
+        EXPECT_EQ(drv.rd(uart::CR::offset) & uart::CR::TXRST::mask, 0u) << "reset bits self-clear";
+        for (char c : std::string("ok\n")) drv.wr(uart::FIFO::offset, static_cast<uint8_t>(c));
+        const uint32_t sr = drv.rd(uart::SR::offset);
+        EXPECT_TRUE(sr & uart::SR::TXEMPTY::mask);
+        EXPECT_FALSE(sr & uart::SR::TXFULL::mask);
+        EXPECT_TRUE(sr & uart::SR::RXEMPTY::mask);
+        EXPECT_EQ(u.bytes_transmitted(), 3u);
+        uint32_t v = 0;
+        EXPECT_EQ(drv.access(false, 0x3C, v), tlm::TLM_ADDRESS_ERROR_RESPONSE) << "0x3C has no register";
+        EXPECT_FALSE(u.irq.level());
+        drv.wr(uart::IER::offset, uart::IER::TXEMPTY::mask);
+        EXPECT_TRUE(u.irq.level()) << "TX FIFO empty is pending once enabled";
+        drv.wr(uart::IDR::offset, uart::IDR::TXEMPTY::mask);
+        EXPECT_FALSE(u.irq.level());
+    }
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    EXPECT_EQ(s.str(), "ok\n");
+}
+
+}  // namespace
+}  // namespace stereovp
