@@ -13,3 +13,9 @@ target_include_directories(accuracy_aloe PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(accuracy_aloe PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(accuracy_aloe PRIVATE stereovp_kernels stereovp_eval
   opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+
+# DMA + interconnect model speed: 64 MiB looped back in 4 KiB bursts (docs/PERFORMANCE.md, DMA).
+add_executable(dma_loopback_bench dma_loopback_bench.cpp)
+target_include_directories(dma_loopback_bench PRIVATE ${PROJECT_SOURCE_DIR} ${STEREOVP_GEN_CXX_DIR})
+target_compile_options(dma_loopback_bench PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(dma_loopback_bench PRIVATE stereovp_dma stereovp_mem)

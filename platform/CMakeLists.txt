@@ -1,6 +1,6 @@
 stereovp_add_component(platform
   SOURCES config.cpp units.cpp platform.cpp builtin_models.cpp simulation.cpp report.cpp
-  DEPS PkgConfig::SystemC nlohmann_json::nlohmann_json stereovp_cpu stereovp_bus stereovp_mem stereovp_periph)
+  DEPS PkgConfig::SystemC nlohmann_json::nlohmann_json stereovp_cpu stereovp_bus stereovp_mem stereovp_periph stereovp_dma stereovp_stream)
 target_compile_definitions(stereovp_platform PRIVATE
   STEREOVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STEREOVP_PYTHON="${STEREOVP_GEN_PYTHON}")
 

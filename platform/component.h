@@ -13,6 +13,8 @@
 namespace stereovp {
 
 class Router;
+class Interconnect;
+class AxiStreamChannel;
 
 /// @brief What the builder hands every model factory: the resolved config,
 /// the interconnect, interrupt wires by GIC ID and the console.
@@ -27,6 +29,14 @@ struct BuildContext {
     /// Wire for interrupt ID `id` (SPI or PPI number as the GIC counts it).
     InterruptLine& interrupt(unsigned id) { return interrupts[id]; }
     std::map<unsigned, InterruptLine> interrupts;
+    /// Timing of the memory-side traffic (ports, DDR): masters and memories register here.
+    Interconnect* interconnect = nullptr;
+    /// The config's streams by endpoint ("dma0.m_axis_mm2s"); null for an unconnected port.
+    AxiStreamChannel* stream(const std::string& endpoint) const {
+        auto it = stream_ends.find(endpoint);
+        return it == stream_ends.end() ? nullptr : it->second;
+    }
+    std::map<std::string, AxiStreamChannel*> stream_ends;
 };
 
 /// @brief Anything a config's `components` entry instantiates.

@@ -23,6 +23,7 @@ struct RunArgs {
     std::string quantum;
     std::string uart_out;
     std::string report;
+    std::string trace;
 };
 
 int run_command(const RunArgs& a) {
@@ -42,11 +43,15 @@ int run_command(const RunArgs& a) {
     register_builtin_models(registry);
     PlatformOptions options;
     options.uart_out = a.uart_out;
+    options.trace = !a.trace.empty();
     Platform platform(config, registry, std::move(elf), options);
     const RunResult result = simulate(platform, *max_time);
     std::fflush(stdout);
     if (!result.message.empty()) std::fprintf(stderr, "stereovp: %s\n", result.message.c_str());
     if (!a.report.empty()) write_json(make_report(platform, result), a.report);
+    if (!a.trace.empty()) platform.write_trace(a.trace);
+    const std::string summary = platform.bus_summary();
+    if (!summary.empty()) std::fprintf(stderr, "%s", summary.c_str());  // stderr: stdout is the UART's
     return result.exit_status;
 }
 
@@ -64,6 +69,7 @@ int sc_main(int argc, char** argv) {
     cmd->add_option("--quantum", run.quantum, "CPU quantum, same as --set cpu.quantum=T");
     cmd->add_option("--uart-out", run.uart_out, "write UART output to FILE instead of stdout");
     cmd->add_option("--report", run.report, "write the run's report as JSON to FILE");
+    cmd->add_option("--trace", run.trace, "write a Perfetto / Chrome trace-event timeline of bus and DMA activity to FILE");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

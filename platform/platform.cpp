@@ -23,6 +23,9 @@ Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, 
     console_ = options.uart_out.empty() ? std::make_unique<Console>() : std::make_unique<Console>(options.uart_out);
     router_ = std::make_unique<Router>("bus");
     context_.reset(new BuildContext{config_, *router_, *console_, ps(config_.at("interconnect").at("mmio_latency")), {}, {}});
+    if (options.trace) trace_ = std::make_unique<TraceRecorder>();
+    build_interconnect();
+    build_streams();
     build_components(registry);
 
     const auto& cpu_cfg = config_.at("cpu");
@@ -58,6 +61,42 @@ void Platform::build_components(const ModelRegistry& registry) {
         }
         components_.emplace_back(name, std::move(component));
     }
+}
+
+void Platform::build_interconnect() {
+    const auto& cfg = config_.at("interconnect");
+    interconnect_ = std::make_unique<Interconnect>(*router_, ps(cfg.at("stats_window")));
+    interconnect_->set_trace(trace_.get());
+    for (const auto& [name, port] : cfg.at("ports").items()) {
+        if (name == "_loc") continue;
+        interconnect_->add_port(name, {port.at("data_width").get<unsigned>(), port.at("clock").get<uint64_t>(),
+                                       port.at("address_cycles").get<unsigned>(), port.at("priority").get<unsigned>()});
+    }
+    context_->interconnect = interconnect_.get();
+}
+
+void Platform::build_streams() {
+    for (const auto& s : config_.at("streams")) {
+        const std::string from = s.at("from"), to = s.at("to");
+        streams_.emplace_back(from + "->" + to, s.at("width").get<unsigned>(), s.at("depth").get<unsigned>());
+        context_->stream_ends[from] = &streams_.back();
+        context_->stream_ends[to] = &streams_.back();
+    }
+}
+
+nlohmann::json Platform::bus_report() const { return interconnect_->report(); }
+
+nlohmann::json Platform::stream_reports() const {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& s : streams_) out[s.name()] = s.report();
+    return out;
+}
+
+std::string Platform::bus_summary() const { return interconnect_->summary(); }
+
+void Platform::write_trace(const std::string& path) const {
+    if (!trace_) throw std::logic_error("write_trace without PlatformOptions::trace");
+    trace_->write(path);
 }
 
 std::vector<AddressWindow> Platform::address_map() const {

@@ -1,4 +1,5 @@
 #pragma once
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -7,7 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "models/bus/interconnect.h"
 #include "models/bus/router.h"
+#include "models/bus/trace_recorder.h"
+#include "models/stream/axi_stream.h"
 #include "models/common/console.h"
 #include "models/cpu/arm_cpu.h"
 #include "platform/component.h"
@@ -18,6 +22,7 @@ namespace stereovp {
 /// @brief Options of one run that are not part of the SoC config.
 struct PlatformOptions {
     std::string uart_out;  ///< file for UART output; empty = stdout
+    bool trace = false;    ///< record a bus/DMA timeline for write_trace()
 };
 
 /// @brief The elaborated SoC: every component the config names, the
@@ -32,15 +37,27 @@ public:
     const nlohmann::json& config() const { return config_; }
     /// Per-component statistics, keyed by instance name.
     nlohmann::json component_reports() const;
+    /// Interconnect statistics (`bus` in report.json, docs/REPORT.md) and stream counters.
+    nlohmann::json bus_report() const;
+    nlohmann::json stream_reports() const;
+    /// Human summary table of the bus traffic (empty when there was none).
+    std::string bus_summary() const;
+    /// Writes the Perfetto / Chrome trace-event JSON (needs options.trace).
+    void write_trace(const std::string& path) const;
 
 private:
     void build_components(const ModelRegistry& registry);
+    void build_interconnect();
+    void build_streams();
     std::vector<AddressWindow> address_map() const;
 
     nlohmann::json config_;
     std::unique_ptr<Console> console_;
     std::unique_ptr<Router> router_;
     std::unique_ptr<BuildContext> context_;
+    std::unique_ptr<TraceRecorder> trace_;
+    std::unique_ptr<Interconnect> interconnect_;
+    std::deque<AxiStreamChannel> streams_;
     std::vector<std::pair<std::string, std::unique_ptr<Component>>> components_;
     std::unique_ptr<ArmCpu> cpu_;
 };

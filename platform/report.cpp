@@ -22,6 +22,8 @@ nlohmann::json make_report(Platform& platform, const RunResult& r) {
         {"cpi", cpu_cfg.at("cpi")},
     };
     j["components"] = platform.component_reports();
+    j["bus"] = platform.bus_report();
+    j["streams"] = platform.stream_reports();
     return j;
 }
 

@@ -144,15 +144,16 @@ void summary_row(std::string& out, const std::string& name, const TrafficStats& 
 
 std::string Interconnect::summary() const {
     const sc_core::sc_time now = sc_core::sc_time_stamp();
-    std::string out = "bus            bytes read  bytes written   bursts  busy%       MB/s  wait mean ns  wait max ns\n";
+    std::string out;
     for (const auto& m : masters_) summary_row(out, m->name(), m->stats(), now);
+    if (out.empty()) return out;  // no bus traffic: no table
     for (const auto& p : ports_) {
         summary_row(out, p->read->name(), p->read->stats(), now);
         summary_row(out, p->write->name(), p->write->stats(), now);
     }
     for (const auto& t : targets_)
         if (t->resource) summary_row(out, t->name, t->resource->stats(), now);
-    return out;
+    return "bus            bytes read  bytes written   bursts  busy%       MB/s  wait mean ns  wait max ns\n" + out;
 }
 
 // ---------------------------------------------------------------------------

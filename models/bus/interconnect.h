@@ -88,7 +88,7 @@ public:
 
     /// `bus` section of report.json (keys in docs/REPORT.md).
     nlohmann::json report() const;
-    /// Human summary table, one row per master, link and target.
+    /// Human summary table, one row per master, link and target that saw traffic; empty if none did.
     std::string summary() const;
 
 private:
