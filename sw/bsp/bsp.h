@@ -17,8 +17,9 @@ extern uart_t bsp_console;
 void bsp_console_puts(const char *s);
 void bsp_console_puthex(uint64_t value, unsigned digits);  /* 1..16 hex digits */
 
-/* PSTATE.I: mask / unmask IRQs at EL1. */
-static inline void bsp_irq_enable(void) { __asm__ volatile("msr daifclr, #2" ::: "memory"); }
+/* PSTATE.I: mask / unmask IRQs at EL1. The ISB makes the unmasking take
+ * effect before the next instruction, so a pending IRQ is taken right here. */
+static inline void bsp_irq_enable(void) { __asm__ volatile("msr daifclr, #2\n\tisb" ::: "memory"); }
 static inline void bsp_irq_disable(void) { __asm__ volatile("msr daifset, #2" ::: "memory"); }
 
 /* Wait for an interrupt. Call with IRQs masked and unmask afterwards to wait

@@ -11,7 +11,9 @@
 #include "drivers/gic/gic.h"
 #include "drivers/timer/timer.h"
 
-#define TIMER_IRQ_SLACK_US 50u
+#ifndef TIMER_IRQ_SLACK_US
+#define TIMER_IRQ_SLACK_US 50u  /* IRQ latency allowed on top of each sleep */
+#endif
 
 static const uint32_t sleeps_ms[] = {1, 2, 5, 10};
 
