@@ -222,7 +222,9 @@ uint64_t ArmCpu::budget_instructions() const {
 void ArmCpu::execute_slice() {
     slice_start_ = icount_;
     slice_limit_ = icount_ + budget_instructions();
+    resume_pc_.reset();
     const uc_err e = uc_emu_start(uc_, read_reg(uc_, UC_ARM64_REG_PC), kNoUntil, 0, 0);
+    if (resume_pc_) write_reg(uc_, UC_ARM64_REG_PC, *resume_pc_);
     account();
     if (e != UC_ERR_OK && stop_.kind == CpuStop::Kind::none) {
         char buf[160];
@@ -254,11 +256,22 @@ void ArmCpu::idle_until_interrupt() {
     in_wfi_ = false;
 }
 
-bool ArmCpu::on_block(uint64_t, uint32_t size) {
+bool ArmCpu::on_block(uint64_t address, uint32_t size) {
     const uint64_t n = size / 4;
-    // A block that would overrun the slice is left for the next slice (Unicorn
-    // does not execute it after uc_emu_stop), unless it is the slice's first.
-    if (icount_ + n > slice_limit_ && icount_ > slice_start_) return false;
+    // uc_emu_stop from a code hook that also moved the PC does not end the
+    // run; the next block boundary does. A block that would overrun the slice
+    // is left for the next slice, unless it is the slice's first.
+    // A pending IRQ is taken at the first block boundary after the firmware
+    // unmasks it (MSR DAIFClr ends a block with its ISB).
+    const bool unmasked_irq = irq_level_ && !(read_reg(uc_, UC_ARM64_REG_PSTATE) & kPstateI);
+    const bool stop = wfi_hit_ || stop_.kind != CpuStop::Kind::none || unmasked_irq ||
+                      (icount_ + n > slice_limit_ && icount_ > slice_start_);
+    if (stop) {
+        // The block has not run. Unicorn's PC register can still hold an
+        // earlier block of a chain, so remember where to resume.
+        resume_pc_ = address;
+        return false;
+    }
     icount_ += n;
     return true;
 }

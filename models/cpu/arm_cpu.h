@@ -119,6 +119,7 @@ private:
     uint64_t accounted_ = 0;      // instructions already added to the quantum keeper
     uint64_t slice_limit_ = 0;    // stop the current slice when icount_ would pass this
     uint64_t slice_start_ = 0;
+    std::optional<uint64_t> resume_pc_;  // block the slice stopped in front of
     bool irq_level_ = false;
     bool in_wfi_ = false;
     bool wfi_hit_ = false;

@@ -59,7 +59,7 @@ bool ArmCpu::bus_access(const AddressWindow& w, uint64_t offset, unsigned size, 
     if (trans_.is_response_ok()) return true;
     char buf[256];
     std::snprintf(buf, sizeof buf, "bus error: %s on a %u-byte %s at 0x%" PRIx64 " (%s + 0x%" PRIx64
-                  "), in the code block at PC 0x%" PRIx64,
+                  "), in the basic block at PC 0x%" PRIx64,
                   response_name(trans_.get_response_status()), size, write ? "write" : "read", w.base + offset,
                   w.name.c_str(), offset, pc());
     halt(CpuStop::Kind::fault, 0, buf);
@@ -105,10 +105,14 @@ void ArmCpu::on_wfi(uint64_t address) {
 bool ArmCpu::on_unmapped(int type, uint64_t address, int size, int64_t) {
     const bool fetch = type == UC_MEM_FETCH_UNMAPPED;
     const bool write = type == UC_MEM_WRITE_UNMAPPED;
+    // Unicorn keeps the PC of the basic block, not of the faulting load or
+    // store, so name it as such rather than pretend to more precision.
     char buf[200];
-    std::snprintf(buf, sizeof buf, "unmapped %s: %d-byte %s at address 0x%" PRIx64 " (PC 0x%" PRIx64 ")",
-                  fetch ? "instruction fetch" : "access", size, fetch ? "fetch" : write ? "write" : "read", address,
-                  fetch ? address : pc());
+    if (fetch)
+        std::snprintf(buf, sizeof buf, "unmapped instruction fetch at address 0x%" PRIx64, address);
+    else
+        std::snprintf(buf, sizeof buf, "unmapped access: %d-byte %s at address 0x%" PRIx64
+                      " (in the basic block at PC 0x%" PRIx64 ")", size, write ? "write" : "read", address, pc());
     halt(CpuStop::Kind::fault, 0, buf);
     return false;
 }
