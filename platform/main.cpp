@@ -5,8 +5,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-
-#include <unistd.h>
 #include <iostream>
 
 #include "platform/config.h"
@@ -17,16 +15,6 @@
 #include "platform/units.h"
 
 namespace {
-
-// stdout carries the firmware's UART output. libsystemc prints its banner
-// while it initialises, before any code of ours runs, unless this variable is
-// set; so the first start sets it and replaces itself.
-constexpr const char* kQuietBanner = "SYSC_DISABLE_COPYRIGHT_MESSAGE";
-void quiet_systemc_banner(char** argv) {
-    if (std::getenv(kQuietBanner)) return;
-    setenv(kQuietBanner, "1", 1);
-    execv("/proc/self/exe", argv);  // returns only on failure: then keep the banner
-}
 
 struct RunArgs {
     std::string config;
@@ -71,7 +59,6 @@ int run_command(const RunArgs& a) {
 }  // namespace
 
 int sc_main(int argc, char** argv) {
-    quiet_systemc_banner(argv);
     sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
     CLI::App app{"stereovp: SystemC virtual platform of an FPGA stereo-vision SoC"};
     app.require_subcommand(1);

@@ -29,7 +29,8 @@ RunResult simulate(Platform& platform, const sc_core::sc_time& max_time) {
 
     RunResult r;
     r.wall_time_s = std::chrono::duration<double>(t1 - t0).count();
-    r.sim_time_s = cpu.now().to_seconds();
+    // The kernel's time: the core may have run ahead of a --max-time stop.
+    r.sim_time_s = sc_core::sc_time_stamp().to_seconds();
     r.instructions = cpu.instructions();
     const CpuStop& stop = cpu.stop();
     switch (stop.kind) {

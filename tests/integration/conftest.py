@@ -1,0 +1,43 @@
+"""Fixtures for running the stereovp binary on firmware from the sw/ build."""
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _path(var, default):
+    return Path(os.environ.get(var, default))
+
+
+BIN = _path("STEREOVP_BIN", ROOT / "build/platform/stereovp")
+FIRMWARE = _path("STEREOVP_FIRMWARE_DIR", ROOT / "build/sw/apps")
+
+
+class Run:
+    def __init__(self, proc, report):
+        self.rc = proc.returncode
+        self.out = proc.stdout
+        self.err = proc.stderr
+        self.report = report
+
+
+@pytest.fixture
+def stereovp(tmp_path):
+    """stereovp('run', config, firmware=name, ...) -> Run with stdout, stderr, rc, report."""
+
+    def run(*args, firmware=None, report=True, timeout=300):
+        cmd = [str(BIN), *[str(a) for a in args]]
+        if firmware:
+            cmd += ["--firmware", str(FIRMWARE / f"{firmware}.elf")]
+        report_path = tmp_path / "report.json"
+        if report and args and args[0] == "run":
+            cmd += ["--report", str(report_path)]
+        proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=timeout)
+        data = json.loads(report_path.read_text()) if report_path.exists() else None
+        return Run(proc, data)
+
+    return run

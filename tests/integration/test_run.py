@@ -1,0 +1,107 @@
+"""stereovp run: firmware output, exit statuses and the report."""
+import re
+import resource
+
+DEFAULT = "configs/zu9eg.yaml"
+
+
+def test_hello_prints_and_exits_zero(stereovp):
+    r = stereovp("run", DEFAULT, firmware="hello")
+    assert r.rc == 0, r.err
+    # UART base and CPU clock come from the config, through soc.h.
+    assert "Hello from stereovp on zu9eg (1200 MHz Cortex-A53, UART0 at 0xff000000)" in r.out
+    assert "SystemC" not in r.out, "stdout carries UART output only"
+    assert r.report["end"] == "exit" and r.report["exit_status"] == 0
+    for key in ("sim_time_s", "wall_time_s"):
+        assert r.report[key] > 0
+    assert r.report["cpu"]["instructions"] > 1000
+    assert r.report["cpu"]["mips"] > 0
+
+
+def test_exit_code_is_the_firmwares(stereovp):
+    r = stereovp("run", DEFAULT, firmware="exit_code")
+    assert r.rc == 42
+
+
+def test_sim_time_is_instructions_over_frequency(stereovp):
+    # Without I/O waits, simulated time is instructions x CPI / f.
+    r = stereovp("run", DEFAULT, "--set", "cpu.frequency=600MHz", "--set", "cpu.cpi=2.0", firmware="compute_loop")
+    assert r.rc == 0, r.err
+    expected = r.report["cpu"]["instructions"] * 2.0 / 600e6
+    assert abs(r.report["sim_time_s"] - expected) / expected < 0.02
+
+
+def test_unmapped_access_stops_with_address_and_pc(stereovp):
+    r = stereovp("run", DEFAULT, firmware="unmapped")
+    assert r.rc == 125
+    assert re.search(r"unmapped access: 4-byte read at address 0x90000000 \(in the basic block at PC 0x[0-9a-f]+\)",
+                     r.err), r.err
+    assert r.report["end"] == "fault"
+
+
+def test_undefined_instruction_reaches_firmware_vectors(stereovp):
+    r = stereovp("run", DEFAULT, firmware="undefined_instruction")
+    assert r.rc == 134, "the BSP's exception handler exits with 134"
+    assert "exception class 0x00" in r.out
+
+
+def test_max_time_stops_endless_loop(stereovp):
+    r = stereovp("run", DEFAULT, "--max-time", "2ms", firmware="endless")
+    assert r.rc == 124
+    assert "--max-time" in r.err
+    assert abs(r.report["sim_time_s"] - 0.002) < 1e-5
+
+
+def test_uart_out_file(stereovp, tmp_path):
+    out = tmp_path / "uart.txt"
+    r = stereovp("run", DEFAULT, "--uart-out", out, firmware="hello")
+    assert r.rc == 0
+    assert "Hello from stereovp" in out.read_text()
+    assert "Hello" not in r.out
+
+
+def test_semihosting_calls(stereovp):
+    r = stereovp("run", DEFAULT, firmware="semihost_calls")
+    assert "WRITEC ok" in r.out and "WRITE0 ok" in r.out and "WRITE ok" in r.out
+    assert "TICKFREQ 1000000000 Hz" in r.out
+    # The app busy-waits 5 ms of simulated time and measures it with SYS_ELAPSED.
+    assert "busy loop took 5000 us" in r.out
+    assert r.rc == 23, "SYS_EXIT_EXTENDED carries the app's code"
+
+
+def test_wfi_idles_the_host(stereovp):
+    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime
+    r = stereovp("run", DEFAULT, firmware="timer_irq")
+    used = resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime - before
+    assert r.rc == 0, r.out + r.err
+    assert "timer_irq: PASS" in r.out
+    # 18 ms of sleeps: a spinning core would execute 1.2 GHz x 18 ms = 21.6 M
+    # instructions; an idle one a tiny fraction of that.
+    assert r.report["sim_time_s"] >= 0.018
+    assert r.report["cpu"]["instructions"] < 0.05 * 1.2e9 * 0.018
+    assert used < 2.0
+
+
+def test_dma_loopback_polling_and_interrupt(stereovp):
+    for fw in ("dma_loopback_poll", "dma_loopback_irq"):
+        r = stereovp("run", DEFAULT, firmware=fw)
+        assert r.rc == 0, r.out + r.err
+        assert "dma_loopback: PASS" in r.out
+
+
+def test_dma_contention_splits_ddr_evenly(stereovp):
+    r = stereovp("run", "configs/zu9eg_contention.yaml", firmware="dma_contention")
+    assert r.rc == 0, r.out + r.err
+    rates = [float(m) for m in re.findall(r"dma_contention: dma\d: .* ([0-9.]+) MB/s", r.out)]
+    assert len(rates) == 2
+    assert abs(rates[0] - rates[1]) / max(rates) < 0.05
+
+
+def test_same_inputs_same_report(stereovp):
+    a = stereovp("run", DEFAULT, firmware="dma_loopback_irq")
+    b = stereovp("run", DEFAULT, firmware="dma_loopback_irq")
+    for r in (a, b):
+        r.report.pop("wall_time_s")
+        r.report["cpu"].pop("mips")
+    assert a.out == b.out
+    assert a.report == b.report
