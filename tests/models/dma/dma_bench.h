@@ -1,4 +1,5 @@
 #pragma once
+#include "tests/support/register_io.h"
 // A DMA test bench: router, 16 MiB DDR at 0, an error slave, the DMA's registers
 // at regs_base, the interconnect with one HP port, and the DMA looped back
 // MM2S -> stream -> S2MM. The test body runs in a thread as the CPU would.
@@ -73,15 +74,7 @@ struct DmaBench : sc_core::sc_module {
     }
     void wr(uint32_t offset, uint32_t v) { EXPECT_EQ(access(true, regs_base + offset, v), tlm::TLM_OK_RESPONSE); }
     tlm::tlm_response_status access(bool write, uint64_t a, uint32_t& v) {
-        tlm::tlm_generic_payload t;
-        sc_core::sc_time d = sc_core::SC_ZERO_TIME;
-        t.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
-        t.set_address(a);
-        t.set_data_ptr(reinterpret_cast<unsigned char*>(&v));
-        t.set_data_length(4);
-        t.set_streaming_width(4);
-        cpu->b_transport(t, d);
-        return t.get_response_status();
+        return test::register_access(cpu, write, a, v);
     }
     /// Waits (simulated time) until `done` holds, checking after every IRQ change or 1 us.
     void wait_until(const std::function<bool()>& done) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "stereovp/regs/cadence_uart.h"
+#include "tests/support/register_io.h"
 
 namespace stereovp {
 namespace {
@@ -19,15 +20,7 @@ struct Driver : sc_core::sc_module {
     tlm_utils::simple_initiator_socket<Driver> socket{"socket"};
     explicit Driver(sc_core::sc_module_name n) : sc_module(n) {}
     tlm::tlm_response_status access(bool write, uint64_t a, uint32_t& v) {
-        tlm::tlm_generic_payload t;
-        sc_core::sc_time d;
-        t.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
-        t.set_address(a);
-        t.set_data_ptr(reinterpret_cast<unsigned char*>(&v));
-        t.set_data_length(4);
-        t.set_streaming_width(4);
-        socket->b_transport(t, d);
-        return t.get_response_status();
+        return test::register_access(socket, write, a, v);
     }
     uint32_t rd(uint64_t a) {
         uint32_t v = 0;

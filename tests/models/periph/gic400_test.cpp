@@ -7,6 +7,7 @@
 
 #include "stereovp/regs/gic400_cpu_interface.h"
 #include "stereovp/regs/gic400_distributor.h"
+#include "tests/support/register_io.h"
 
 namespace stereovp {
 namespace {
@@ -19,15 +20,7 @@ struct Driver : sc_core::sc_module {
     tlm_utils::simple_initiator_socket<Driver> cpu{"cpu"};
     explicit Driver(sc_core::sc_module_name n) : sc_module(n) {}
     uint32_t access(tlm_utils::simple_initiator_socket<Driver>& s, bool write, uint32_t a, uint32_t v, unsigned len) {
-        tlm::tlm_generic_payload t;
-        sc_core::sc_time d;
-        t.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
-        t.set_address(a);
-        t.set_data_ptr(reinterpret_cast<unsigned char*>(&v));
-        t.set_data_length(len);
-        t.set_streaming_width(len);
-        s->b_transport(t, d);
-        EXPECT_EQ(t.get_response_status(), tlm::TLM_OK_RESPONSE) << std::hex << a;
+        EXPECT_EQ(test::register_access(s, write, a, v, len), tlm::TLM_OK_RESPONSE) << std::hex << a;
         return v;
     }
     uint32_t rd_d(uint32_t a) { return access(dist, false, a, 0, 4); }
