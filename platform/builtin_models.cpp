@@ -117,6 +117,7 @@ void register_builtin_models(ModelRegistry& registry) {
     registry.add("axi_dma", [](const nlohmann::json& cfg, BuildContext& ctx) {
         return std::make_unique<DmaComponent>(cfg, ctx);
     });
+    register_accel_models(registry);
 }
 
 }  // namespace stereovp

@@ -8,11 +8,14 @@
 #include <iostream>
 
 #include "platform/config.h"
+#include "platform/image_io.h"
+#include "platform/pipeline_report.h"
 #include "platform/model_registry.h"
 #include "platform/platform.h"
 #include "platform/report.h"
 #include "platform/simulation.h"
 #include "platform/units.h"
+#include "tools/eval.h"
 
 namespace {
 
@@ -25,7 +28,24 @@ struct RunArgs {
     std::string uart_out;
     std::string report;
     std::string trace;
+    std::vector<std::string> loads;
+    std::vector<std::string> dumps;
 };
+
+// The streaming blocks take their size from registers, so a loaded image of
+// another size is legal but usually a mistake: say so before the run.
+void warn_size_mismatch(const nlohmann::json& config, const std::string& file, std::pair<int, int> size) {
+    for (const auto& c : config.at("components")) {
+        if (c.value("kind", "") != "hls") continue;
+        const int w = c.at("max_width"), h = c.at("max_height");
+        if (size.first != w || size.second != h)
+            std::fprintf(stderr,
+                         "stereovp: warning: --load %s is %dx%d but the pipeline is configured for %dx%d "
+                         "(add :%dx%d to resize)\n",
+                         file.c_str(), size.first, size.second, w, h, w, h);
+        return;
+    }
+}
 
 int run_command(const RunArgs& a) {
     using namespace stereovp;
@@ -45,13 +65,22 @@ int run_command(const RunArgs& a) {
     PlatformOptions options;
     options.uart_out = a.uart_out;
     options.trace = !a.trace.empty();
+    // Image options are parsed before elaboration so a typo costs no simulation.
+    std::vector<LoadSpec> loads;
+    std::vector<DumpSpec> dumps;
+    for (const auto& l : a.loads) loads.push_back(parse_load(l));
+    for (const auto& d : a.dumps) dumps.push_back(parse_dump(d));
     Platform platform(config, registry, std::move(elf), options);
+    for (const auto& l : loads) warn_size_mismatch(config, l.file, load_image(platform, l));
+    for (const auto& d : dumps) check_dump(platform, d);
     const RunResult result = simulate(platform, *max_time);
     std::fflush(stdout);
     if (!result.message.empty()) std::fprintf(stderr, "stereovp: %s\n", result.message.c_str());
     if (!a.report.empty()) write_json(make_report(platform, result), a.report);
     if (!a.trace.empty()) platform.write_trace(a.trace);
-    const std::string summary = platform.bus_summary();
+    for (const auto& d : dumps) dump_image(platform, d);
+    const std::string summary = platform.bus_summary() +
+                                pipeline_summary(pipeline_report(platform.config(), platform.component_reports()));
     if (!summary.empty()) std::fprintf(stderr, "%s", summary.c_str());  // stderr: stdout is the UART's
     return result.exit_status;
 }
@@ -72,12 +101,18 @@ int sc_main(int argc, char** argv) {
     cmd->add_option("--uart-out", run.uart_out, "write UART output to FILE instead of stdout");
     cmd->add_option("--report", run.report, "write the run's report as JSON to FILE");
     cmd->add_option("--trace", run.trace, "write a Perfetto / Chrome trace-event timeline of bus and DMA activity to FILE");
+    cmd->add_option("--load", run.loads, "before the run, store an image as 8-bit grey: FILE@ADDR[:WxH] (repeatable)");
+    cmd->add_option("--dump", run.dumps,
+                    "after the run, write memory as an image: ADDR:WxH:FORMAT@FILE, FORMAT png8|pgm8|raw8|jet (repeatable)");
+    CLI::App* eval = app.add_subcommand("eval", "accuracy of a disparity map: bad-1, bad-2, density")->allow_extras();
+    eval->footer("  --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int rc = app.exit(e);
         return rc == 0 ? 0 : stereovp::kExitBadInput;
     }
+    if (eval->parsed()) return stereovp::eval::run_eval_cli(eval->remaining());
     try {
         return run_command(run);
     } catch (const stereovp::InputError& e) {

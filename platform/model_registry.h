@@ -26,5 +26,7 @@ private:
 
 /// Registers every model type stereovp ships (platform/builtin_models.cpp).
 void register_builtin_models(ModelRegistry& registry);
+/// The PL's streaming HLS blocks (platform/accel_models.cpp); called by register_builtin_models.
+void register_accel_models(ModelRegistry& registry);
 
 }  // namespace stereovp

@@ -1,5 +1,7 @@
 #include "platform/platform.h"
 
+#include <cstdio>
+
 #include "platform/config.h"
 
 namespace stereovp {
@@ -81,6 +83,41 @@ void Platform::build_streams() {
         streams_.emplace_back(from + "->" + to, s.at("width").get<unsigned>(), s.at("depth").get<unsigned>());
         context_->stream_ends[from] = &streams_.back();
         context_->stream_ends[to] = &streams_.back();
+    }
+}
+
+namespace {
+std::string hex(uint64_t v) {
+    char b[24];
+    std::snprintf(b, sizeof b, "0x%llx", static_cast<unsigned long long>(v));
+    return b;
+}
+}  // namespace
+
+void Platform::debug_access(uint64_t address, uint8_t* data, uint64_t length, bool write) {
+    const std::string where = hex(address) + ".." + hex(address + length);
+    const Router::Region* region = router_->decode(address);
+    if (!region) throw InputError(where + " is not in any memory region of the config");
+    const std::string component = region->name.substr(0, region->name.find('.'));
+    bool memory = false;
+    for (const auto& cfg : config_.at("components"))
+        if (cfg.at("name") == component) memory = cfg.value("kind", "") == "memory";
+    if (!memory) throw InputError(where + " is in " + region->name + ", which is not a memory");
+    if (length > region->size - (address - region->base))
+        throw InputError(where + " overflows " + region->name + ", which ends at " + hex(region->base + region->size));
+    for (auto& [name, c] : components_) {
+        if (name != component) continue;
+        tlm::tlm_generic_payload trans;
+        trans.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
+        trans.set_address(address - region->base);
+        trans.set_data_ptr(data);
+        trans.set_data_length(static_cast<unsigned>(length));
+        trans.set_streaming_width(static_cast<unsigned>(length));
+        // The socket's own interface: callable before elaboration has bound the ports.
+        auto* socket = c->target(region->name.substr(component.size() + 1));
+        const unsigned moved = socket->get_base_interface().transport_dbg(trans);
+        if (moved != length)
+            throw std::runtime_error(region->name + ": debug transport moved " + std::to_string(moved) + " bytes");
     }
 }
 

@@ -42,6 +42,10 @@ public:
     nlohmann::json stream_reports() const;
     /// Human summary table of the bus traffic (empty when there was none).
     std::string bus_summary() const;
+    /// Copies [address, address+length) to (write) or from a memory component
+    /// through its debug transport (no simulated time); throws InputError when
+    /// the range is not inside one memory region. Usable before and after the run.
+    void debug_access(uint64_t address, uint8_t* data, uint64_t length, bool write);
     /// Writes the Perfetto / Chrome trace-event JSON (needs options.trace).
     void write_trace(const std::string& path) const;
 

@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "platform/config.h"
+#include "platform/pipeline_report.h"
 
 namespace stereovp {
 
@@ -24,6 +25,7 @@ nlohmann::json make_report(Platform& platform, const RunResult& r) {
     j["components"] = platform.component_reports();
     j["bus"] = platform.bus_report();
     j["streams"] = platform.stream_reports();
+    j["pipeline"] = pipeline_report(platform.config(), j["components"]);
     return j;
 }
 

@@ -6,3 +6,9 @@ stereovp_add_component(eval
 add_executable(stereovp-eval eval_main.cpp)
 target_link_libraries(stereovp-eval PRIVATE stereovp_eval)
 target_compile_options(stereovp-eval PRIVATE ${STEREOVP_WARNINGS})
+
+# Golden census pipeline output of one image pair (tests/integration/test_census.py, bench).
+add_executable(stereovp-census-reference census_reference.cpp)
+target_include_directories(stereovp-census-reference PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(stereovp-census-reference PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(stereovp-census-reference PRIVATE stereovp_kernels opencv_core opencv_imgcodecs)

@@ -38,3 +38,7 @@ stereovp_firmware(dma_contention CONFIG zu9eg_contention SOURCES dma_contention/
 set(STEREOVP_CENSUS_FRAMES 3 CACHE STRING "census_stereo frames")
 stereovp_firmware(census_stereo CONFIG census_640x480 SOURCES census_stereo/main.c
   DEFINES CENSUS_FRAMES=${STEREOVP_CENSUS_FRAMES}u)
+# A small frame of the same pipeline for the VP's bit-exactness test
+# (tests/integration/test_census.py): the blocks accept any size up to max_width/max_height.
+stereovp_firmware(census_stereo_small CONFIG census_640x480 SOURCES census_stereo/main.c
+  DEFINES CENSUS_FRAMES=2u CENSUS_WIDTH=96u CENSUS_HEIGHT=64u)

@@ -1,0 +1,279 @@
+#include "models/accel/stream_block.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "models/common/register_access.h"
+
+namespace stereovp {
+
+using sc_core::sc_time;
+using sc_core::sc_time_stamp;
+
+StreamBlock::StreamBlock(sc_core::sc_module_name name, const RegisterSpec* specs, std::size_t spec_count,
+                         const HlsLayout& layout, StreamBlockParams params)
+    : sc_module(name),
+      target_socket("target_socket"),
+      params_(std::move(params)),
+      layout_(layout),
+      regs_(this->name(), specs, spec_count),
+      period_(sc_time::from_value(static_cast<uint64_t>(std::llround(1e12 / double(params_.clock_hz))))) {
+    if (params_.ii == 0 || params_.window % 2 == 0)
+        throw std::invalid_argument(std::string(this->name()) + ": ii must be >= 1 and the window odd");
+    target_socket.register_b_transport(this, &StreamBlock::b_transport);
+    regs_.on_write(layout_.ctrl, [this](uint32_t, uint32_t old, uint32_t) { on_ctrl_write(old); });
+    for (uint32_t r : {layout_.gie, layout_.ier, layout_.isr})
+        regs_.on_write(r, [this](uint32_t, uint32_t, uint32_t) { update_irq(); });
+    watch_parameter(layout_.width);
+    watch_parameter(layout_.height);
+    SC_THREAD(thread);
+}
+
+void StreamBlock::watch_parameter(uint32_t offset) {
+    regs_.on_write(offset, [this](uint32_t, uint32_t, uint32_t) {
+        if (running_) ++stats_.writes_while_running;
+    });
+}
+
+void StreamBlock::add_input(const std::string& name, unsigned bytes_per_pixel) {
+    inputs_.emplace_back();
+    inputs_.back().name = name;
+    inputs_.back().bytes_per_pixel = bytes_per_pixel;
+    port_names_.push_back(name);
+}
+
+void StreamBlock::add_output(const std::string& name, unsigned bytes_per_pixel) {
+    outputs_.emplace_back();
+    outputs_.back().name = name;
+    outputs_.back().bytes_per_pixel = bytes_per_pixel;
+    port_names_.push_back(name);
+}
+
+void StreamBlock::connect(const std::string& port, AxiStreamChannel* channel) {
+    for (auto* ports : {&inputs_, &outputs_})
+        for (Port& p : *ports)
+            if (p.name == port) {
+                p.channel = channel;
+                return;
+            }
+    throw std::invalid_argument(std::string(name()) + ": no stream port '" + port + "'");
+}
+
+void StreamBlock::b_transport(tlm::tlm_generic_payload& trans, sc_time&) { serve_register_access(regs_, trans); }
+
+void StreamBlock::on_ctrl_write(uint32_t old) {
+    const bool start = regs_.get(layout_.ctrl) & layout_.ap_start;
+    if (start && !(old & layout_.ap_start) && !running_) start_.notify(sc_core::SC_ZERO_TIME);
+}
+
+void StreamBlock::set_event(uint32_t isr_bit) {
+    if (regs_.get(layout_.ier) & isr_bit) regs_.set_bits(layout_.isr, isr_bit);
+    update_irq();
+}
+
+void StreamBlock::update_irq() {
+    const bool enabled = regs_.get(layout_.gie) & layout_.gie_enable;
+    irq.set(enabled && (regs_.get(layout_.isr) & regs_.get(layout_.ier)) != 0);
+}
+
+void StreamBlock::thread() {
+    for (;;) {
+        while (!(regs_.get(layout_.ctrl) & layout_.ap_start)) sc_core::wait(start_);
+        run_frame();
+    }
+}
+
+void StreamBlock::run_frame() {
+    running_ = true;
+    frame_start_ = sc_time_stamp();
+    width_ = static_cast<int>(regs_.get(layout_.width));
+    height_ = static_cast<int>(regs_.get(layout_.height));
+    latch_parameters();
+    regs_.clear_bits(layout_.ctrl, layout_.ap_idle | layout_.ap_ready);
+    const bool bad_size = width_ == 0 || height_ == 0 || unsigned(width_) > params_.max_width ||
+                          unsigned(height_) > params_.max_height;
+    if (bad_size) {
+        // Nothing to stream; clearing ap_start even with auto_restart keeps it from spinning.
+        ++stats_.rejected_starts;
+        regs_.clear_bits(layout_.ctrl, layout_.ap_start);
+        regs_.set_bits(layout_.ctrl, layout_.ap_ready | layout_.ap_done | layout_.ap_idle);
+        set_event(layout_.irq_ready | layout_.irq_done);
+        running_ = false;
+        return;
+    }
+    begin_frame(width_, height_);
+    line_done_.assign(static_cast<std::size_t>(height_), sc_time());
+    emitted_ = 0;
+    saw_tlast_ = false;
+    input_ended_ = false;
+    std::vector<std::vector<uint8_t>> lines(inputs_.size());
+    std::vector<const uint8_t*> ptrs(inputs_.size());
+    for (int y = 0; y < height_; ++y) {
+        consume_line(y, lines);
+        for (std::size_t i = 0; i < lines.size(); ++i) ptrs[i] = lines[i].data();
+        process_line(ptrs);
+        emit_ready(y, false);
+    }
+    // ap_ready: the last input pixel is in; HLS clears ap_start here unless auto_restart.
+    if (!(regs_.get(layout_.ctrl) & layout_.auto_restart)) regs_.clear_bits(layout_.ctrl, layout_.ap_start);
+    regs_.set_bits(layout_.ctrl, layout_.ap_ready);
+    set_event(layout_.irq_ready);
+    if (!inputs_.empty() && inputs_[0].channel && !saw_tlast_ && !input_ended_) ++stats_.tlast_missing;
+    end_frame();
+    emit_ready(height_ - 1, true);
+    regs_.set_bits(layout_.ctrl, layout_.ap_done | layout_.ap_idle);
+    set_event(layout_.irq_done);
+    if (stats_.frames == 0) stats_.first_start = frame_start_;
+    ++stats_.frames;
+    stats_.last_first_in = first_in_;
+    stats_.last_done = sc_time_stamp();
+    stats_.frame_time = sc_time_stamp() - frame_start_;
+    stats_.busy += stats_.frame_time;
+    running_ = false;
+}
+
+// Fills `line` with one image line of the port, reassembled from packets of any size.
+StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& line) {
+    const std::size_t need = static_cast<std::size_t>(width_) * port.bytes_per_pixel;
+    line.assign(need, 0);
+    if (!port.channel || input_ended_) return LineEnd::none;
+    // TLAST marks the packet's last byte, which may lie beyond this line (in carry).
+    std::size_t have = std::min(need, port.carry.size());
+    std::memcpy(line.data(), port.carry.data(), have);
+    port.carry.erase(port.carry.begin(), port.carry.begin() + static_cast<std::ptrdiff_t>(have));
+    if (have > 0 && port.carry.empty() && port.carry_last) {
+        port.carry_last = false;
+        return have == need ? LineEnd::tlast : LineEnd::short_line;
+    }
+    while (have < need) {
+        StreamPacket p;
+        port.channel->read(p);
+        const std::size_t n = std::min(need - have, p.data.size());
+        std::memcpy(line.data() + have, p.data.data(), n);
+        port.carry.assign(p.data.begin() + static_cast<std::ptrdiff_t>(n), p.data.end());
+        have += n;
+        if (!p.last) continue;
+        if (!port.carry.empty()) {
+            port.carry_last = true;
+            return LineEnd::none;
+        }
+        return have == need ? LineEnd::tlast : LineEnd::short_line;
+    }
+    return LineEnd::none;
+}
+
+void StreamBlock::consume_line(int y, std::vector<std::vector<uint8_t>>& lines) {
+    const bool final_line = y == height_ - 1;
+    bool early = false;
+    for (std::size_t i = 0; i < inputs_.size(); ++i) {
+        Port& port = inputs_[i];
+        const LineEnd end = read_line(port, lines[i]);
+        if (end == LineEnd::none) continue;
+        if (end == LineEnd::tlast && final_line) saw_tlast_ = true;
+        else early = true;
+    }
+    if (early && !input_ended_) {
+        input_ended_ = true;  // a short image: the rest of the frame is zeros
+        ++stats_.tlast_early;
+    }
+    const sc_time pace = period_ * double(uint64_t(width_) * params_.ii);
+    const sc_time target = (y == 0 ? frame_start_ : line_done_[y - 1]) + pace;
+    const sc_time now = sc_time_stamp();
+    if (now < target) sc_core::wait(target - now);
+    else stats_.stall_in += now - target;
+    line_done_[y] = sc_time_stamp();
+    if (y == 0) {
+        const sc_time first = period_ * double(uint64_t(width_ - 1) * params_.ii);
+        first_in_ = std::max(frame_start_, line_done_[0] > first ? line_done_[0] - first : sc_time());
+    }
+}
+
+// When the last pixel of output line j leaves: in(min(p + lag, last)) + depth.
+sc_time StreamBlock::ready_time(int j) const {
+    const int64_t k = params_.window, w = width_;
+    const int64_t lag = (k - 1) * w + (k - 1) / 2;
+    const int64_t y_in = std::min<int64_t>(j + k - 1, height_ - 1);
+    const int64_t pixels = (j + 1) * w + lag - (y_in + 1) * w;
+    return line_done_[static_cast<std::size_t>(y_in)] + period_ * double(params_.depth) +
+           period_ * double(uint64_t(pixels) * params_.ii);
+}
+
+void StreamBlock::emit_ready(int y_done, bool tail) {
+    const int k = static_cast<int>(params_.window);
+    while (emitted_ < height_ && (tail || emitted_ + k - 1 <= y_done)) {
+        bool have = true;
+        for (const Port& p : outputs_) have = have && !p.queued.empty();
+        if (!have) break;
+        emit_line(emitted_);
+    }
+}
+
+void StreamBlock::emit_line(int j) {
+    const sc_time ready = ready_time(j);
+    if (sc_time_stamp() < ready) sc_core::wait(ready - sc_time_stamp());
+    if (j == 0) {
+        const sc_time line = period_ * double(uint64_t(width_ - 1) * params_.ii);
+        const sc_time first_out = ready > line ? ready - line : sc_time();
+        stats_.first_latency = first_out > first_in_ ? first_out - first_in_ : sc_time();
+    }
+    for (Port& p : outputs_) {
+        StreamPacket packet;
+        packet.data = std::move(p.queued.front());
+        p.queued.pop_front();
+        packet.user = j == 0;
+        packet.last = j == height_ - 1;
+        if (!p.channel) continue;  // unconnected output: TREADY tied high
+        const sc_time start = sc_time_stamp();
+        p.channel->write(std::move(packet));
+        stats_.stall_out += sc_time_stamp() - start;
+    }
+    ++stats_.lines_out;
+    ++emitted_;
+}
+
+void StreamBlock::produce(unsigned port, const void* line) {
+    Port& p = outputs_.at(port);
+    const auto* bytes = static_cast<const uint8_t*>(line);
+    p.queued.emplace_back(bytes, bytes + static_cast<std::size_t>(width_) * p.bytes_per_pixel);
+}
+
+nlohmann::json StreamBlock::report() const {
+    const unsigned w = width_ ? unsigned(width_) : params_.max_width;
+    const unsigned h = height_ ? unsigned(height_) : params_.max_height;
+    const uint64_t lag = uint64_t(params_.window - 1) * w + (params_.window - 1) / 2;
+    nlohmann::json buffers = nlohmann::json::array();
+    unsigned bram = 0;
+    for (const LineBuffer& b : params_.line_buffers) {
+        buffers.push_back(b.report());
+        bram += b.bram18k();
+    }
+    const double cycle_s = period_.to_seconds();
+    return {{"clock_hz", params_.clock_hz},
+            {"ii", params_.ii},
+            {"window", params_.window},
+            {"depth_cycles", params_.depth},
+            {"width", w},
+            {"height", h},
+            {"frames", stats_.frames},
+            {"rejected_starts", stats_.rejected_starts},
+            {"writes_while_running", stats_.writes_while_running},
+            {"tlast_early", stats_.tlast_early},
+            {"tlast_missing", stats_.tlast_missing},
+            {"busy_ps", stats_.busy.value()},
+            {"stall_in_ps", stats_.stall_in.value()},
+            {"stall_out_ps", stats_.stall_out.value()},
+            {"last_frame_ps", stats_.frame_time.value()},
+            {"first_start_ps", stats_.first_start.value()},
+            {"last_first_input_ps", stats_.last_first_in.value()},
+            {"last_done_ps", stats_.last_done.value()},
+            {"first_pixel_latency_ps", stats_.first_latency.value()},
+            {"first_pixel_latency_cycles", lag * params_.ii + params_.depth},
+            {"frame_cycles", uint64_t(w) * h * params_.ii},
+            {"frame_time_s", double(uint64_t(w) * h * params_.ii) * cycle_s},
+            {"line_buffers", buffers},
+            {"bram18k", bram}};
+}
+
+}  // namespace stereovp

@@ -1,0 +1,152 @@
+// Base of the streaming HLS blocks of the PL: ap_ctrl_hs control, AXI-Stream
+// ports, clock/II/depth timing and per-block statistics.
+#pragma once
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+#include "models/accel/line_buffer.h"
+#include "models/common/interrupt_line.h"
+#include "models/common/register_bank.h"
+#include "models/stream/axi_stream.h"
+
+namespace stereovp {
+
+/// @brief Offsets and bits of the ap_ctrl_hs registers of one generated table.
+struct HlsLayout {
+    uint32_t ctrl, gie, ier, isr, width, height;
+    uint32_t ap_start, ap_done, ap_idle, ap_ready, auto_restart;
+    uint32_t gie_enable, irq_done, irq_ready;
+};
+/// Collects an HlsLayout from a generated namespace (stereovp::regs::<type>).
+#define STEREOVP_HLS_LAYOUT(NS)                                                                             \
+    ::stereovp::HlsLayout {                                                                                 \
+        NS::CTRL::offset, NS::GIE::offset, NS::IER::offset, NS::ISR::offset, NS::WIDTH::offset,             \
+            NS::HEIGHT::offset, NS::CTRL::AP_START::mask, NS::CTRL::AP_DONE::mask, NS::CTRL::AP_IDLE::mask, \
+            NS::CTRL::AP_READY::mask, NS::CTRL::AUTO_RESTART::mask, NS::GIE::ENABLE::mask,                  \
+            NS::IER::AP_DONE::mask, NS::IER::AP_READY::mask                                                 \
+    }
+
+/// @brief Build-time parameters every streaming block has.
+struct StreamBlockParams {
+    uint64_t clock_hz = 100000000;  ///< the block's clock
+    unsigned ii = 1;                ///< initiation interval: cycles per pixel
+    unsigned window = 1;            ///< k of a k x k window block, 1 for row blocks
+    unsigned depth = 0;             ///< pipeline depth in cycles (the catalog's `latency`)
+    unsigned max_width = 0;         ///< largest WIDTH the line buffers hold
+    unsigned max_height = 0;
+    std::vector<LineBuffer> line_buffers;
+};
+
+/// @brief A Vitis HLS streaming block with an ap_ctrl_hs s_axi_control port.
+///
+/// Control: writing CTRL.ap_start starts a frame; WIDTH, HEIGHT and the
+/// block's own parameters are latched at that moment (as HLS samples scalar
+/// arguments at ap_start), so a parameter written while running applies to the
+/// next frame and is counted in the report (`writes_while_running`). ap_start
+/// clears when the last input pixel is taken (ap_ready) unless auto_restart is
+/// set; ap_done is set at the last output pixel and clears on read; ap_idle is
+/// low while a frame runs. ISR bits are set by done/ready when enabled in IER
+/// and toggle on write 1; the interrupt line is GIE && (ISR & IER).
+/// A start with WIDTH or HEIGHT of 0 or above max_width/max_height completes at
+/// once without touching the streams (`rejected_starts`).
+///
+/// Timing, one image line per stream packet: input line y is taken no earlier
+/// than W x II cycles after line y-1 (its data may arrive later: input stall);
+/// with lag = (k-1) x W + (k-1)/2 pixels, output pixel p leaves at
+/// in(min(p + lag, last)) + depth cycles, paced at II, so the first output comes
+/// (k-1) rows + (k-1)/2 pixels + depth after the first input and a frame takes
+/// W x H x II cycles plus that fill. An output line is written when its last
+/// pixel would leave; a blocked write is output stall (back-pressure).
+/// Stream framing: TUSER on the first output line, TLAST on the last. An input
+/// TLAST before the frame's last pixel (a short image) ends the input: the rest
+/// of the frame is zeros (`tlast_early`); a frame whose last pixel came without
+/// TLAST counts `tlast_missing` (excess data stays queued for the next frame).
+class StreamBlock : public sc_core::sc_module {
+public:
+    SC_HAS_PROCESS(StreamBlock);
+    tlm_utils::simple_target_socket<StreamBlock> target_socket;  ///< s_axi_control
+    InterruptLine irq;                                           ///< interrupt (ap_done / ap_ready)
+
+    StreamBlock(sc_core::sc_module_name name, const RegisterSpec* specs, std::size_t spec_count,
+                const HlsLayout& layout, StreamBlockParams params);
+
+    /// Binds a catalog stream port by name; unknown names throw.
+    void connect(const std::string& port, AxiStreamChannel* channel);
+    const std::vector<std::string>& port_names() const { return port_names_; }
+
+    nlohmann::json report() const;
+    const StreamBlockParams& params() const { return params_; }
+    sc_core::sc_time period() const { return period_; }
+
+protected:
+    /// Declares a stream port; bytes per pixel on it. Call in the constructor.
+    void add_input(const std::string& name, unsigned bytes_per_pixel);
+    void add_output(const std::string& name, unsigned bytes_per_pixel);
+    RegisterBank& regs() { return regs_; }
+    /// Registers whose writes while running are counted (beside WIDTH/HEIGHT).
+    void watch_parameter(uint32_t offset);
+
+    /// Subclass hooks, called from the block's thread.
+    virtual void latch_parameters() {}
+    virtual void begin_frame(int width, int height) = 0;
+    /// One input line per input port (in declaration order).
+    virtual void process_line(const std::vector<const uint8_t*>& inputs) = 0;
+    /// After the last input line: produce the remaining output lines.
+    virtual void end_frame() = 0;
+    /// Queues the next output line of output `port` (width x bytes_per_pixel bytes).
+    void produce(unsigned port, const void* line);
+
+private:
+    struct Port {
+        std::string name;
+        unsigned bytes_per_pixel = 1;
+        AxiStreamChannel* channel = nullptr;
+        std::vector<uint8_t> carry;  // input: bytes of the last packet beyond the line
+        bool carry_last = false;     // the carried bytes end with TLAST
+        std::deque<std::vector<uint8_t>> queued;  // output: produced, not yet sent
+    };
+    struct Stats {
+        uint64_t frames = 0, rejected_starts = 0, writes_while_running = 0;
+        uint64_t tlast_early = 0, tlast_missing = 0, lines_out = 0;
+        sc_core::sc_time busy, stall_in, stall_out, first_latency, frame_time;
+        sc_core::sc_time first_start, last_first_in, last_done;  // absolute: end-to-end figures
+    };
+
+    void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
+    void thread();
+    void run_frame();
+    enum class LineEnd { none, tlast, short_line };  // how the packets of one line ended
+    LineEnd read_line(Port& port, std::vector<uint8_t>& line);
+    void consume_line(int y, std::vector<std::vector<uint8_t>>& lines);
+    void emit_ready(int y_done, bool tail);
+    void emit_line(int j);
+    sc_core::sc_time ready_time(int j) const;
+    void on_ctrl_write(uint32_t old);
+    void set_event(uint32_t isr_bit);
+    void update_irq();
+
+    StreamBlockParams params_;
+    HlsLayout layout_;
+    RegisterBank regs_;
+    sc_core::sc_time period_;
+    std::vector<std::string> port_names_;
+    std::vector<Port> inputs_, outputs_;
+    sc_core::sc_event start_;
+    bool running_ = false;
+    bool input_ended_ = false;  // TLAST seen early in this frame
+    bool saw_tlast_ = false;
+    int width_ = 0, height_ = 0;
+    int emitted_ = 0;  // output lines written in this frame
+    sc_core::sc_time frame_start_, first_in_, last_emit_;
+    std::vector<sc_core::sc_time> line_done_;  // when input line y was taken
+    Stats stats_;
+};
+
+}  // namespace stereovp

@@ -1,0 +1,236 @@
+// Streaming HLS blocks: ap_ctrl_hs semantics, bit-exact output against the
+// frame kernels (one block and the whole census chain), the timing physics of
+// DESIGN.md, and the documented bad-input behaviour. One simulation per TEST.
+#include "models/accel/census_blocks.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <memory>
+#include <random>
+
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include "models/kernels/pipeline.h"
+#include "stereovp/regs/lr_check.h"
+#include "stereovp/regs/mean_filter.h"
+#include "tests/support/register_io.h"
+
+namespace stereovp {
+namespace {
+
+namespace k = kernels;
+namespace mr = regs::mean_filter;
+using sc_core::sc_time;
+
+nlohmann::json block_config(const std::string& name, const std::string& type, nlohmann::json extra) {
+    nlohmann::json c = {{"name", name}, {"type", type}, {"clock", 100000000}, {"ii", 1},
+                        {"max_width", 64}, {"max_height", 32}};
+    c.update(extra);
+    return c;
+}
+
+k::Image8 texture(int w, int h, unsigned seed) {
+    std::mt19937 rng(seed);
+    k::Image8 img(w, h);
+    for (auto& p : img.pixels) p = static_cast<uint8_t>(rng());
+    return img;
+}
+
+/// @brief Drives blocks' registers from one initiator socket per block and
+/// feeds/collects whole images through channels.
+struct Bench : sc_core::sc_module {
+    SC_HAS_PROCESS(Bench);
+    std::vector<std::unique_ptr<tlm_utils::simple_initiator_socket<Bench>>> sockets;
+    std::function<void(Bench&)> body;
+    // Sockets exist only if made in the constructor (SystemC's rule for ports).
+    Bench(sc_core::sc_module_name n, const std::vector<StreamBlock*>& blocks) : sc_module(n) {
+        for (StreamBlock* b : blocks) {
+            sockets.push_back(std::make_unique<tlm_utils::simple_initiator_socket<Bench>>(
+                ("socket_" + std::to_string(sockets.size())).c_str()));
+            sockets.back()->bind(b->target_socket);
+        }
+        SC_THREAD(run);
+    }
+    uint32_t rd(unsigned block, uint32_t offset) {
+        uint32_t v = 0;
+        test::register_access(*sockets.at(block), false, offset, v);
+        return v;
+    }
+    void wr(unsigned block, uint32_t offset, uint32_t v) { test::register_access(*sockets.at(block), true, offset, v); }
+    void start(unsigned block, int w, int h) {
+        wr(block, mr::WIDTH::offset, uint32_t(w));
+        wr(block, mr::HEIGHT::offset, uint32_t(h));
+        wr(block, mr::CTRL::offset, mr::CTRL::AP_START::mask);
+    }
+    void run() { body(*this); }
+};
+
+// Writes an image in packets of `chunk` bytes (not line-aligned), TLAST on the last.
+void feed(AxiStreamChannel& ch, const k::Image8& img, std::size_t chunk) {
+    const auto& px = img.pixels;
+    for (std::size_t at = 0; at < px.size(); at += chunk) {
+        StreamPacket p;
+        p.data.assign(px.begin() + long(at), px.begin() + long(std::min(px.size(), at + chunk)));
+        p.last = at + chunk >= px.size();
+        ch.write(std::move(p));
+    }
+}
+
+k::Image8 collect(AxiStreamChannel& ch, int w, int h, bool* framing_ok = nullptr) {
+    k::Image8 out(w, h);
+    bool ok = true;
+    for (int y = 0; y < h; ++y) {
+        StreamPacket p;
+        ch.read(p);
+        ok = ok && p.data.size() == std::size_t(w) && p.user == (y == 0) && p.last == (y == h - 1);
+        std::copy(p.data.begin(), p.data.end(), out.row(y));
+    }
+    if (framing_ok) *framing_ok = ok;
+    return out;
+}
+
+TEST(StreamBlock, MeanFilterIsBitExactAndFollowsTheTimingPhysics) {
+    auto mean = make_census_block(block_config("mean", "mean_filter", {{"window", 3}, {"irq", 125}}));
+    AxiStreamChannel in("in", 8, 16), out("out", 8, 16);
+    mean->connect("s_axis", &in);
+    mean->connect("m_axis", &out);
+    Bench bench("bench", {mean.get()});
+    const k::Image8 img = texture(40, 20, 1);
+    bool irq = false;
+    mean->irq.connect([&](bool l) { irq = l; });
+    bench.body = [&](Bench& b) {
+        EXPECT_EQ(b.rd(0, mr::CTRL::offset), mr::CTRL::AP_IDLE::mask) << "reset: idle";
+        b.wr(0, mr::GIE::offset, 1);
+        b.wr(0, mr::IER::offset, mr::IER::AP_DONE::mask);
+        b.start(0, 40, 20);
+        sc_core::wait(sc_time(10, sc_core::SC_NS));
+        EXPECT_EQ(b.rd(0, mr::CTRL::offset) & (mr::CTRL::AP_IDLE::mask | mr::CTRL::AP_START::mask),
+                  mr::CTRL::AP_START::mask) << "running: ap_start held until ap_ready";
+        sc_core::sc_spawn([&] { feed(in, img, 24); });
+        const sc_time t0 = sc_core::sc_time_stamp();
+        bool framing = false;
+        EXPECT_EQ(collect(out, 40, 20, &framing), k::mean_filter(img, k::MeanParams{3}));
+        EXPECT_TRUE(framing) << "one line per packet, TUSER first, TLAST last";
+        sc_core::wait(sc_time(1, sc_core::SC_NS));
+        // W*H cycles + fill ((k-1) rows + (k-1)/2 pixels + depth 6) at 10 ns; the feeder runs unthrottled.
+        const double cycles = (sc_core::sc_time_stamp() - t0).to_seconds() / 10e-9;
+        EXPECT_NEAR(cycles, 40 * 20 + 2 * 40 + 1 + 6, 2.0);
+        EXPECT_TRUE(irq) << "ap_done interrupt";
+        const uint32_t ctrl = b.rd(0, mr::CTRL::offset);
+        EXPECT_TRUE(ctrl & mr::CTRL::AP_DONE::mask);
+        EXPECT_FALSE(b.rd(0, mr::CTRL::offset) & mr::CTRL::AP_DONE::mask) << "ap_done clears on read";
+        b.wr(0, mr::ISR::offset, mr::ISR::AP_DONE::mask);
+        EXPECT_FALSE(irq) << "ISR toggles on write 1";
+    };
+    sc_core::sc_start();
+    const auto r = mean->report();
+    EXPECT_EQ(r.at("frames"), 1);
+    EXPECT_EQ(r.at("first_pixel_latency_cycles"), 2 * 40 + 1 + 6) << "of the last frame's width";
+}
+
+struct MeanRig {
+    std::unique_ptr<StreamBlock> mean = make_census_block(block_config("mean", "mean_filter", {{"window", 3}}));
+    AxiStreamChannel in{"in", 8, 16}, out{"out", 8, 16};
+    MeanRig() {
+        mean->connect("s_axis", &in);
+        mean->connect("m_axis", &out);
+    }
+};
+
+TEST(StreamBlock, ParametersWrittenWhileRunningApplyToTheNextFrame) {
+    MeanRig rig;
+    Bench bench("bench", {rig.mean.get()});
+    const k::Image8 a = texture(40, 20, 3), b2 = texture(24, 10, 4);
+    bench.body = [&](Bench& b) {
+        b.start(0, 40, 20);
+        sc_core::sc_spawn([&] { feed(rig.in, a, 40); });
+        sc_core::wait(sc_time(2, sc_core::SC_US));
+        b.wr(0, mr::WIDTH::offset, 24);  // mid-frame: latched at the next ap_start
+        b.wr(0, mr::HEIGHT::offset, 10);
+        EXPECT_EQ(collect(rig.out, 40, 20), k::mean_filter(a, k::MeanParams{3}));
+        b.wr(0, mr::CTRL::offset, mr::CTRL::AP_START::mask);
+        sc_core::sc_spawn([&] { feed(rig.in, b2, 64); });
+        EXPECT_EQ(collect(rig.out, 24, 10), k::mean_filter(b2, k::MeanParams{3}));
+    };
+    sc_core::sc_start();
+    EXPECT_EQ(rig.mean->report().at("writes_while_running"), 2);
+    EXPECT_EQ(rig.mean->report().at("frames"), 2);
+}
+
+TEST(StreamBlock, OutOfRangeSizeCompletesAtOnceAndShortImageIsZeroFilled) {
+    MeanRig rig;
+    Bench bench("bench", {rig.mean.get()});
+    const k::Image8 full = texture(40, 20, 6);
+    k::Image8 shorter(40, 12);
+    std::copy(full.pixels.begin(), full.pixels.begin() + 40 * 12, shorter.pixels.begin());
+    bench.body = [&](Bench& b) {
+        b.start(0, 65, 20);  // max_width is 64
+        sc_core::wait(sc_time(1, sc_core::SC_NS));
+        EXPECT_TRUE(b.rd(0, mr::CTRL::offset) & mr::CTRL::AP_DONE::mask) << "rejected start: done at once";
+        b.start(0, 40, 20);
+        sc_core::sc_spawn([&] { feed(rig.in, shorter, 40); });  // TLAST after 12 of 20 lines
+        k::Image8 padded(40, 20, 0);
+        std::copy(shorter.pixels.begin(), shorter.pixels.end(), padded.pixels.begin());
+        EXPECT_EQ(collect(rig.out, 40, 20), k::mean_filter(padded, k::MeanParams{3}));
+    };
+    sc_core::sc_start();
+    const auto r = rig.mean->report();
+    EXPECT_EQ(r.at("rejected_starts"), 1);
+    EXPECT_EQ(r.at("tlast_early"), 1);
+    EXPECT_EQ(r.at("frames"), 1);
+}
+
+TEST(StreamBlock, CensusChainEqualsFramePipelineBitForBit) {
+    const nlohmann::json size = {{"max_width", 64}, {"max_height", 32}};
+    std::vector<std::unique_ptr<StreamBlock>> blocks;
+    blocks.push_back(make_census_block(block_config("mean_l", "mean_filter", {{"window", 3}})));
+    blocks.push_back(make_census_block(block_config("mean_r", "mean_filter", {{"window", 3}})));
+    blocks.push_back(make_census_block(block_config("census_l", "census_transform", {{"window", 7}})));
+    blocks.push_back(make_census_block(block_config("census_r", "census_transform", {{"window", 7}})));
+    blocks.push_back(make_census_block(
+        block_config("corr", "hamming_correlation", {{"max_disparity", 15}, {"census_bits", 48}})));
+    blocks.push_back(make_census_block(block_config("lrc", "lr_check", {{"max_disparity", 15}})));
+    blocks.push_back(make_census_block(block_config("median", "median_filter", {{"window", 3}})));
+    std::deque<AxiStreamChannel> ch;
+    auto link = [&](StreamBlock* from, const char* out, StreamBlock* to, const char* in, unsigned bits) {
+        ch.emplace_back(std::string(out) + "->" + in, bits, 16);
+        if (from) from->connect(out, &ch.back());
+        if (to) to->connect(in, &ch.back());
+        return &ch.back();
+    };
+    AxiStreamChannel* left = link(nullptr, "", blocks[0].get(), "s_axis", 8);
+    AxiStreamChannel* right = link(nullptr, "", blocks[1].get(), "s_axis", 8);
+    link(blocks[0].get(), "m_axis", blocks[2].get(), "s_axis", 8);
+    link(blocks[1].get(), "m_axis", blocks[3].get(), "s_axis", 8);
+    link(blocks[2].get(), "m_axis", blocks[4].get(), "s_axis_left", 64);
+    link(blocks[3].get(), "m_axis", blocks[4].get(), "s_axis_right", 64);
+    link(blocks[4].get(), "m_axis_disp_lr", blocks[5].get(), "s_axis_disp_lr", 8);
+    link(blocks[4].get(), "m_axis_disp_rl", blocks[5].get(), "s_axis_disp_rl", 8);
+    link(blocks[5].get(), "m_axis", blocks[6].get(), "s_axis", 8);
+    AxiStreamChannel* result = link(blocks[6].get(), "m_axis", nullptr, "", 8);
+    std::vector<StreamBlock*> raw;
+    for (auto& b : blocks) raw.push_back(b.get());
+    Bench bench("bench", raw);
+    const k::Image8 l = texture(48, 24, 2);
+    k::Image8 r(48, 24);
+    for (int y = 0; y < 24; ++y)
+        for (int x = 0; x < 48; ++x) r.at(x, y) = l.at(std::min(47, x + 5), y);  // disparity 5
+    k::PipelineParams p;
+    p.max_disparity = 15;
+    p.lr_delta = 2;
+    bench.body = [&](Bench& b) {
+        b.wr(5, regs::lr_check::DELTA::offset, 2);
+        for (int frame = 0; frame < 2; ++frame) {
+            for (unsigned i = 0; i < blocks.size(); ++i) b.start(i, 48, 24);
+            sc_core::sc_spawn([&] { feed(*left, l, 128); });
+            sc_core::sc_spawn([&] { feed(*right, r, 100); });
+            EXPECT_EQ(collect(*result, 48, 24), k::census_pipeline(l, r, p)) << "frame " << frame;
+        }
+    };
+    sc_core::sc_start();
+    EXPECT_EQ(blocks[2]->report().at("bram18k"), 2) << "6 rows x 8 bits = 48 bits x 64 deep: two 512x36 tiles";
+}
+
+}  // namespace
+}  // namespace stereovp
