@@ -29,12 +29,13 @@ components:
   uart0: {type: cadence_uart, base: 0xFF000000, irq: 53, ref_clock: 100MHz}
   gic: {type: gic400, base: 0xF9010000, cpu_interface: 0xF9020000}
   # Left image in (MM2S) and the disparity map out (S2MM); 8-bit pixels on the streams.
-  # length_width 23: one 640x480 frame (307200 bytes) per transfer.
+  # length_width 23: one 640x480 frame (307200 bytes) per transfer; 2 KiB bursts
+  # (256 beats, the AXI4 maximum) keep the DMA at 450 bursts per image.
   dma_left: {type: axi_dma, base: 0xA0000000, port: hp0, clock: 100MHz, data_width: 64,
-             stream_width: 8, max_burst: 16, outstanding: 4, length_width: 23,
+             stream_width: 8, max_burst: 256, outstanding: 4, length_width: 23,
              irq_mm2s: 121, irq_s2mm: 122}
   dma_right: {type: axi_dma, base: 0xA0010000, port: hp1, clock: 100MHz, data_width: 64,
-              stream_width: 8, max_burst: 16, outstanding: 4, length_width: 23,
+              stream_width: 8, max_burst: 256, outstanding: 4, length_width: 23,
               irq_mm2s: 123, irq_s2mm: 124}
   mean_left: {type: mean_filter, base: 0xA0100000, clock: 100MHz, ii: 1, max_width: 640,
               max_height: 480, window: 3, irq: 125}

@@ -1,5 +1,6 @@
 // Registry entries of the PL's streaming HLS blocks (models/accel).
 #include "models/accel/census_blocks.h"
+#include "models/bus/interconnect.h"
 #include "platform/model_registry.h"
 
 namespace stereovp {
@@ -14,6 +15,7 @@ public:
     AccelComponent(const nlohmann::json& cfg, BuildContext& ctx) : block_(make_census_block(cfg)) {
         const std::string name = cfg.at("name");
         for (const std::string& port : block_->port_names()) block_->connect(port, ctx.stream(name + "." + port));
+        block_->set_trace(ctx.interconnect->trace());
         const auto irq = cfg.find("irq");
         if (irq != cfg.end() && irq->is_number_unsigned()) {
             InterruptLine& line = ctx.interrupt(irq->get<unsigned>());

@@ -14,7 +14,16 @@ namespace stereovp {
 
 namespace {
 
-const char* const kFormats = "png8, pgm8, raw8, jet";
+const char* const kFormats = "png8, pgm8, raw8, jet, jetN (e.g. jet64)";
+
+// "jetN": N >= 1, the largest valid value; 0 for plain "jet"; -1 for anything else.
+int jet_range(const std::string& format) {
+    if (format.rfind("jet", 0) != 0) return -1;
+    if (format.size() == 3) return 0;
+    char* end = nullptr;
+    const long n = std::strtol(format.c_str() + 3, &end, 10);
+    return *end == '\0' && n >= 1 && n <= 255 ? int(n) : -1;
+}
 
 uint64_t parse_address(const std::string& text, const std::string& option) {
     char* end = nullptr;
@@ -67,7 +76,7 @@ DumpSpec parse_dump(const std::string& text) {
     parse_size(text.substr(c1 + 1, c2 - c1 - 1), option, s.width, s.height);
     s.format = text.substr(c2 + 1, at - c2 - 1);
     s.file = text.substr(at + 1);
-    if (s.format != "png8" && s.format != "pgm8" && s.format != "raw8" && s.format != "jet")
+    if (s.format != "png8" && s.format != "pgm8" && s.format != "raw8" && jet_range(s.format) < 0)
         throw InputError(option + ": unknown format '" + s.format + "' (known: " + kFormats + ")");
     return s;
 }
@@ -109,12 +118,13 @@ void dump_image(Platform& platform, const DumpSpec& spec) {
     bool ok = true;
     if (spec.format == "raw8") {
         bytes.assign(img.data, img.data + img.total());
-    } else if (spec.format == "jet") {
-        double max = 0;
-        cv::minMaxLoc(img, nullptr, &max);
+    } else if (spec.format.rfind("jet", 0) == 0) {
+        double max = jet_range(spec.format);
+        if (max == 0) cv::minMaxLoc(img, nullptr, &max);
         cv::Mat scaled, colour;
         img.convertTo(scaled, CV_8U, max > 0 ? 255.0 / max : 1.0);
         cv::applyColorMap(scaled, colour, cv::COLORMAP_JET);
+        if (jet_range(spec.format) > 0) colour.setTo(cv::Scalar(0, 0, 0), img > max);  // invalid: black
         ok = cv::imencode(".png", colour, bytes);
     } else {
         ok = cv::imencode(spec.format == "pgm8" ? ".pgm" : ".png", img, bytes);

@@ -19,8 +19,9 @@ struct LoadSpec {
 
 /// @brief --dump ADDR:WxH:FORMAT@FILE: W x H bytes read after the run.
 /// Formats: png8 and pgm8 (the bytes as 8-bit grey), raw8 (the bytes), jet
-/// (8-bit colour PNG: values scaled so the largest maps to 255, then
-/// cv::COLORMAP_JET; a disparity map's invalid D+1 shows as the largest).
+/// (colour PNG: values scaled so the largest maps to 255, then
+/// cv::COLORMAP_JET), jetN (0..N scaled to the colour map, values above N
+/// black: jet64 shows a D = 64 disparity map with its invalid 65 in black).
 struct DumpSpec {
     uint64_t address = 0;
     int width = 0, height = 0;

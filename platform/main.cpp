@@ -103,7 +103,7 @@ int sc_main(int argc, char** argv) {
     cmd->add_option("--trace", run.trace, "write a Perfetto / Chrome trace-event timeline of bus and DMA activity to FILE");
     cmd->add_option("--load", run.loads, "before the run, store an image as 8-bit grey: FILE@ADDR[:WxH] (repeatable)");
     cmd->add_option("--dump", run.dumps,
-                    "after the run, write memory as an image: ADDR:WxH:FORMAT@FILE, FORMAT png8|pgm8|raw8|jet (repeatable)");
+                    "after the run, write memory as an image: ADDR:WxH:FORMAT@FILE, FORMAT png8|pgm8|raw8|jet|jetN (repeatable)");
     CLI::App* eval = app.add_subcommand("eval", "accuracy of a disparity map: bad-1, bad-2, density")->allow_extras();
     eval->footer("  --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...");
     try {

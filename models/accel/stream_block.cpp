@@ -5,6 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "models/bus/trace_recorder.h"
 #include "models/common/register_access.h"
 
 namespace stereovp {
@@ -29,6 +30,11 @@ StreamBlock::StreamBlock(sc_core::sc_module_name name, const RegisterSpec* specs
     watch_parameter(layout_.width);
     watch_parameter(layout_.height);
     SC_THREAD(thread);
+}
+
+void StreamBlock::set_trace(TraceRecorder* trace) {
+    trace_ = trace;
+    if (trace_) track_ = trace_->add_track(std::string(name()) + " (HLS block)");
 }
 
 void StreamBlock::watch_parameter(uint32_t offset) {
@@ -125,6 +131,12 @@ void StreamBlock::run_frame() {
     emit_ready(height_ - 1, true);
     regs_.set_bits(layout_.ctrl, layout_.ap_done | layout_.ap_idle);
     set_event(layout_.irq_done);
+    if (trace_) {
+        // Started before its data arrived (the firmware starts blocks first): show the wait apart.
+        if (first_in_ > frame_start_) trace_->span(track_, "wait for input", frame_start_, first_in_ - frame_start_, 0);
+        trace_->span(track_, "frame", first_in_, sc_time_stamp() - first_in_,
+                     uint64_t(width_) * uint64_t(height_) * (outputs_.empty() ? 0 : outputs_[0].bytes_per_pixel));
+    }
     if (stats_.frames == 0) stats_.first_start = frame_start_;
     ++stats_.frames;
     stats_.last_first_in = first_in_;
@@ -137,19 +149,33 @@ void StreamBlock::run_frame() {
 // Fills `line` with one image line of the port, reassembled from packets of any size.
 StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& line) {
     const std::size_t need = static_cast<std::size_t>(width_) * port.bytes_per_pixel;
-    line.assign(need, 0);
-    if (!port.channel || input_ended_) return LineEnd::none;
+    line.resize(need);
+    if (!port.channel || input_ended_) {
+        std::fill(line.begin(), line.end(), 0);
+        return LineEnd::none;
+    }
+    // A short line (TLAST before its end) reads as zeros from there on.
+    auto ended = [&](std::size_t have) {
+        std::fill(line.begin() + static_cast<std::ptrdiff_t>(have), line.end(), 0);
+        return have == need ? LineEnd::tlast : LineEnd::short_line;
+    };
     // TLAST marks the packet's last byte, which may lie beyond this line (in carry).
     std::size_t have = std::min(need, port.carry.size());
     std::memcpy(line.data(), port.carry.data(), have);
     port.carry.erase(port.carry.begin(), port.carry.begin() + static_cast<std::ptrdiff_t>(have));
     if (have > 0 && port.carry.empty() && port.carry_last) {
         port.carry_last = false;
-        return have == need ? LineEnd::tlast : LineEnd::short_line;
+        return ended(have);
     }
     while (have < need) {
         StreamPacket p;
         port.channel->read(p);
+        if (have == 0 && p.data.size() == need) {
+            // A whole line in one packet (block to block): take its buffer instead of copying.
+            line.swap(p.data);
+            port.carry.clear();
+            return p.last ? LineEnd::tlast : LineEnd::none;
+        }
         const std::size_t n = std::min(need - have, p.data.size());
         std::memcpy(line.data() + have, p.data.data(), n);
         port.carry.assign(p.data.begin() + static_cast<std::ptrdiff_t>(n), p.data.end());
@@ -159,7 +185,7 @@ StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& li
             port.carry_last = true;
             return LineEnd::none;
         }
-        return have == need ? LineEnd::tlast : LineEnd::short_line;
+        return ended(have);
     }
     return LineEnd::none;
 }

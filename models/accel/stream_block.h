@@ -18,6 +18,8 @@
 
 namespace stereovp {
 
+class TraceRecorder;
+
 /// @brief Offsets and bits of the ap_ctrl_hs registers of one generated table.
 struct HlsLayout {
     uint32_t ctrl, gie, ier, isr, width, height;
@@ -82,6 +84,8 @@ public:
     const std::vector<std::string>& port_names() const { return port_names_; }
 
     nlohmann::json report() const;
+    /// Frame spans on a track of its own in trace.json (null: no trace).
+    void set_trace(TraceRecorder* trace);
     const StreamBlockParams& params() const { return params_; }
     sc_core::sc_time period() const { return period_; }
 
@@ -147,6 +151,8 @@ private:
     sc_core::sc_time frame_start_, first_in_, last_emit_;
     std::vector<sc_core::sc_time> line_done_;  // when input line y was taken
     Stats stats_;
+    TraceRecorder* trace_ = nullptr;
+    unsigned track_ = 0;
 };
 
 }  // namespace stereovp

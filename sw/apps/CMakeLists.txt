@@ -42,3 +42,5 @@ stereovp_firmware(census_stereo CONFIG census_640x480 SOURCES census_stereo/main
 # (tests/integration/test_census.py): the blocks accept any size up to max_width/max_height.
 stereovp_firmware(census_stereo_small CONFIG census_640x480 SOURCES census_stereo/main.c
   DEFINES CENSUS_FRAMES=2u CENSUS_WIDTH=96u CENSUS_HEIGHT=64u)
+# 20 frames for bench/census_speed.py: the VP's per-frame wall time by difference with census_stereo.
+stereovp_firmware(census_stereo_bench CONFIG census_640x480 SOURCES census_stereo/main.c DEFINES CENSUS_FRAMES=20u)

@@ -88,7 +88,7 @@ def test_640x480_accelerator_is_about_325_fps(stereovp, tmp_path):
         pytest.skip("opencv-doc's Aloe images are not installed")
     r = stereovp("run", CONFIG, "--load", f"{aloe / 'aloeL.jpg'}@{LEFT:#x}:640x480",
                  "--load", f"{aloe / 'aloeR.jpg'}@{RIGHT:#x}:640x480",
-                 "--dump", f"{OUT:#x}:640x480:jet@{tmp_path / 'disparity.png'}", firmware="census_stereo")
+                 "--dump", f"{OUT:#x}:640x480:jet64@{tmp_path / 'disparity.png'}", firmware="census_stereo")
     assert r.rc == 0, r.err
     p = r.report["pipeline"]
     assert p["fps"] == pytest.approx(100e6 / (640 * 480))  # 325.5
@@ -103,7 +103,7 @@ def test_640x480_accelerator_is_about_325_fps(stereovp, tmp_path):
     (["--load", "LEFT@0xa0000000"], "is in dma_left.regs, which is not a memory"),
     (["--load", "LEFT@0x10000000:64y48"], "is not a size WIDTHxHEIGHT"),
     (["--load", "LEFT"], "expected FILE@ADDR[:WxH]"),
-    (["--dump", "0x12000000:96x64:tiff@x.tif"], "unknown format 'tiff' (known: png8, pgm8, raw8, jet)"),
+    (["--dump", "0x12000000:96x64:tiff@x.tif"], "unknown format 'tiff' (known: png8, pgm8, raw8, jet, jetN (e.g. jet64))"),
     (["--dump", "0x12000000:96x64@x.png"], "expected ADDR:WxH:FORMAT@FILE"),
     (["--dump", "0xf0000000:96x64:png8@x.png"], "is not in any memory region"),
     (["--set", "components.census_left.window=6"], "window"),
