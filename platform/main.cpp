@@ -79,8 +79,9 @@ int run_command(const RunArgs& a) {
     if (!a.report.empty()) write_json(make_report(platform, result), a.report);
     if (!a.trace.empty()) platform.write_trace(a.trace);
     for (const auto& d : dumps) dump_image(platform, d);
-    const std::string summary = platform.bus_summary() +
-                                pipeline_summary(pipeline_report(platform.config(), platform.component_reports()));
+    const std::string pipeline = pipeline_summary(pipeline_report(platform.config(), platform.component_reports()));
+    const std::string summary =
+        platform.bus_summary() + pipeline + (pipeline.empty() ? "" : bus_headline(platform.bus_report()));
     if (!summary.empty()) std::fprintf(stderr, "%s", summary.c_str());  // stderr: stdout is the UART's
     return result.exit_status;
 }

@@ -96,4 +96,26 @@ std::string pipeline_summary(const nlohmann::json& p) {
     return std::string(buf) + "\n";
 }
 
+std::string bus_headline(const nlohmann::json& bus) {
+    const double elapsed = bus.value("elapsed_ps", 0.0) * 1e-12;
+    if (elapsed <= 0 || !bus.contains("links")) return {};
+    std::string line;
+    char buf[200];
+    for (const auto& [name, t] : bus.at("targets").items()) {
+        if (!t.is_object()) continue;
+        const double bytes = t.value("bytes_read", 0.0) + t.value("bytes_written", 0.0);
+        std::snprintf(buf, sizeof buf, "%s%s %.1f MB/s", line.empty() ? "" : ", ", name.c_str(), bytes / elapsed / 1e6);
+        line += buf;
+    }
+    std::string busiest;
+    double busy = -1;
+    for (const auto& [name, l] : bus.at("links").items())
+        if (l.is_object() && l.value("busy_fraction", 0.0) > busy) busy = l.value("busy_fraction", 0.0), busiest = name;
+    if (busiest.empty()) return {};
+    const auto& l = bus.at("links").at(busiest);
+    std::snprintf(buf, sizeof buf, "; busiest port %s %.1f%% busy, wait mean %.1f ns, max %.1f ns", busiest.c_str(),
+                  busy * 100, l.value("wait_mean_ps", 0.0) / 1e3, l.value("wait_max_ps", 0.0) / 1e3);
+    return "bus: " + line + buf + "\n";
+}
+
 }  // namespace stereovp

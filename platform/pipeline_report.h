@@ -23,4 +23,8 @@ nlohmann::json pipeline_report(const nlohmann::json& config, const nlohmann::jso
 /// One human line for the run summary (empty for an empty report).
 std::string pipeline_summary(const nlohmann::json& pipeline);
 
+/// One line from report.json's `bus`: each memory target's bandwidth over the
+/// run and the busiest port (link) with its wait; empty without traffic.
+std::string bus_headline(const nlohmann::json& bus);
+
 }  // namespace stereovp

@@ -44,3 +44,6 @@ stereovp_firmware(census_stereo_small CONFIG census_640x480 SOURCES census_stere
   DEFINES CENSUS_FRAMES=2u CENSUS_WIDTH=96u CENSUS_HEIGHT=64u)
 # 20 frames for bench/census_speed.py: the VP's per-frame wall time by difference with census_stereo.
 stereovp_firmware(census_stereo_bench CONFIG census_640x480 SOURCES census_stereo/main.c DEFINES CENSUS_FRAMES=20u)
+# Aloe at x0.3 (385x333, where D = 64 covers every disparity), delta 2: bench/aloe_vp.py.
+stereovp_firmware(census_stereo_aloe CONFIG census_640x480 SOURCES census_stereo/main.c
+  DEFINES CENSUS_FRAMES=1u CENSUS_WIDTH=385u CENSUS_HEIGHT=333u CENSUS_LR_DELTA=2u)
