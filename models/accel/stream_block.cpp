@@ -192,6 +192,7 @@ StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& li
 
 void StreamBlock::consume_line(int y, std::vector<std::vector<uint8_t>>& lines) {
     const bool final_line = y == height_ - 1;
+    const sc_time asked = sc_time_stamp();  // after any blocked output write: that is output stall
     bool early = false;
     for (std::size_t i = 0; i < inputs_.size(); ++i) {
         Port& port = inputs_[i];
@@ -208,7 +209,7 @@ void StreamBlock::consume_line(int y, std::vector<std::vector<uint8_t>>& lines) 
     const sc_time target = (y == 0 ? frame_start_ : line_done_[y - 1]) + pace;
     const sc_time now = sc_time_stamp();
     if (now < target) sc_core::wait(target - now);
-    else stats_.stall_in += now - target;
+    else stats_.stall_in += now - std::max(target, asked);
     line_done_[y] = sc_time_stamp();
     if (y == 0) {
         const sc_time first = period_ * double(uint64_t(width_ - 1) * params_.ii);

@@ -134,3 +134,18 @@ def test_eval_subcommand_prints_bad_pixels_and_density(stereovp, tmp_path, pair)
     assert bad1 == bad2 and bad1 + density == pytest.approx(100, abs=0.02)
     bad = stereovp("eval", "--disparity", tmp_path / "missing.png", "--gt", tmp_path / "disparity.pgm", report=False)
     assert bad.rc == 2 and "cannot read" in bad.err
+
+
+def test_a_slower_block_sets_the_frame_time_and_back_pressures_upstream(stereovp, tmp_path, pair):
+    # 13 Hamming units for 65 candidates: II 5 (the validator requires ii >= 65/13).
+    r = run_small(stereovp, tmp_path, *pair, "--set", "components.hamming.parallel_units=13",
+                  "--set", "components.hamming.ii=5")
+    assert r.rc == 0, r.err
+    p, blocks = r.report["pipeline"], r.report["components"]
+    assert p["accelerator_frame_s"] == pytest.approx(W * H * 5 / 100e6)
+    assert p["measured_frame_s"] == pytest.approx(p["accelerator_latency_s"], rel=0.02)
+    frame_ps = 2 * W * H * 10000  # two frames at II 1
+    assert blocks["census_left"]["stall_out_ps"] > frame_ps, "upstream waits for the slow block"
+    # Its input stall is only the wait for the DMAs to start, not the back-pressure.
+    assert blocks["census_left"]["stall_in_ps"] < blocks["census_left"]["stall_out_ps"] / 4
+    assert blocks["lr_check"]["stall_in_ps"] > frame_ps, "downstream starves"
