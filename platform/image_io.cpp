@@ -108,6 +108,9 @@ void check_dump(Platform& platform, const DumpSpec& spec) {
     } catch (const InputError& e) {
         throw InputError("--dump " + spec.file + ": " + e.what());
     }
+    // Fail before the run, not after it, when the file cannot be created.
+    std::ofstream probe(spec.file, std::ios::binary | std::ios::app);
+    if (!probe) throw InputError("--dump " + spec.file + ": cannot open the file for writing");
 }
 
 void dump_image(Platform& platform, const DumpSpec& spec) {

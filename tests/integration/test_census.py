@@ -106,6 +106,7 @@ def test_640x480_accelerator_is_about_325_fps(stereovp, tmp_path):
     (["--dump", "0x12000000:96x64:tiff@x.tif"], "unknown format 'tiff' (known: png8, pgm8, raw8, jet, jetN (e.g. jet64))"),
     (["--dump", "0x12000000:96x64@x.png"], "expected ADDR:WxH:FORMAT@FILE"),
     (["--dump", "0xf0000000:96x64:png8@x.png"], "is not in any memory region"),
+    (["--dump", "0x12000000:96x64:png8@no/such/dir/x.png"], "no/such/dir/x.png: cannot open the file for writing"),
     (["--set", "components.census_left.window=6"], "window"),
     (["--set", "components.lr_check.max_disparity=255"], "does not fit 8 output bits"),
 ])
