@@ -129,6 +129,11 @@ void StreamBlock::run_frame() {
     if (!inputs_.empty() && inputs_[0].channel && !saw_tlast_ && !input_ended_) ++stats_.tlast_missing;
     end_frame();
     emit_ready(height_ - 1, true);
+    finish_frame();
+}
+
+// ap_done, statistics and the frame's trace spans.
+void StreamBlock::finish_frame() {
     regs_.set_bits(layout_.ctrl, layout_.ap_done | layout_.ap_idle);
     set_event(layout_.irq_done);
     if (trace_) {

@@ -126,6 +126,7 @@ private:
     void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
     void thread();
     void run_frame();
+    void finish_frame();
     enum class LineEnd { none, tlast, short_line };  // how the packets of one line ended
     LineEnd read_line(Port& port, std::vector<uint8_t>& line);
     void consume_line(int y, std::vector<std::vector<uint8_t>>& lines);

@@ -182,7 +182,6 @@ TEST(StreamBlock, OutOfRangeSizeCompletesAtOnceAndShortImageIsZeroFilled) {
 }
 
 TEST(StreamBlock, CensusChainEqualsFramePipelineBitForBit) {
-    const nlohmann::json size = {{"max_width", 64}, {"max_height", 32}};
     std::vector<std::unique_ptr<StreamBlock>> blocks;
     blocks.push_back(make_census_block(block_config("mean_l", "mean_filter", {{"window", 3}})));
     blocks.push_back(make_census_block(block_config("mean_r", "mean_filter", {{"window", 3}})));
