@@ -150,3 +150,16 @@ def test_a_slower_block_sets_the_frame_time_and_back_pressures_upstream(stereovp
     # Its input stall is only the wait for the DMAs to start, not the back-pressure.
     assert blocks["census_left"]["stall_in_ps"] < blocks["census_left"]["stall_out_ps"] / 4
     assert blocks["lr_check"]["stall_in_ps"] > frame_ps, "downstream starves"
+
+
+def test_runs_are_deterministic(stereovp, tmp_path, pair):
+    def strip(report):
+        report.pop("wall_time_s")
+        report["cpu"].pop("mips")
+        return report
+    first = run_small(stereovp, tmp_path, *pair)
+    image = (tmp_path / "disparity.pgm").read_bytes()
+    second = run_small(stereovp, tmp_path, *pair)
+    assert first.rc == second.rc == 0
+    assert (tmp_path / "disparity.pgm").read_bytes() == image
+    assert strip(first.report) == strip(second.report)
