@@ -38,8 +38,14 @@ case "${1:-}" in
   demo)
     install_missing
     build
+    # The census pipeline on Middlebury Aloe (from opencv-doc), 640x480.
+    data=/usr/share/doc/opencv-doc/examples/data
     mkdir -p out
-    build/platform/stereovp run configs/zu9eg.yaml --firmware build/sw/apps/hello.elf --report out/report.json
+    build/platform/stereovp run configs/census_640x480.yaml --firmware build/sw/apps/census_stereo.elf \
+      --load "$data/aloeL.jpg@0x10000000:640x480" --load "$data/aloeR.jpg@0x11000000:640x480" \
+      --dump 0x12000000:640x480:jet64@out/disparity.png \
+      --report out/report.json --trace out/trace.json
+    echo "stereovp: wrote out/disparity.png, out/report.json, out/trace.json"
     ;;
   test)
     install_missing
