@@ -45,7 +45,4 @@ CensusImage census_transform(const Image8& in, const CensusParams& p) {
   return out;
 }
 
-CensusStream::CensusStream(const CensusParams& p, int width)
-    : size_(p.size), kernel_(p, width), stream_(p.size, width) {}
-
 }  // namespace stereovp::kernels

@@ -39,19 +39,7 @@ CensusImage census_transform(const Image8& in, const CensusParams& p);
 /// Frame form into a reused image (resized when needed).
 void census_transform(const Image8& in, const CensusParams& p, CensusImage& out);
 
-/// @brief Line-streaming census transform; same protocol as MeanFilterStream.
-class CensusStream {
- public:
-  CensusStream(const CensusParams& p, int width);
-  const std::uint64_t* push(const std::uint8_t* line) { return stream_.push(line, kernel_); }
-  const std::uint64_t* flush() { return stream_.flush(kernel_); }
-  void reset() { stream_.reset(); }
-  int line_buffers() const { return size_ - 1; }
-
- private:
-  int size_;
-  CensusRowKernel kernel_;
-  detail::WindowLineStream<std::uint8_t, std::uint64_t> stream_;
-};
+/// Line-streaming form (see WindowFilterStream).
+using CensusStream = WindowFilterStream<CensusRowKernel, CensusParams, std::uint8_t, std::uint64_t>;
 
 }  // namespace stereovp::kernels

@@ -57,7 +57,4 @@ Image8 mean_filter(const Image8& in, const MeanParams& p) {
   return out;
 }
 
-MeanFilterStream::MeanFilterStream(const MeanParams& p, int width)
-    : size_(p.size), kernel_(p, width), stream_(p.size, width) {}
-
 }  // namespace stereovp::kernels

@@ -48,23 +48,7 @@ Image8 mean_filter(const Image8& in, const MeanParams& p);
 /// Frame form into a reused image (resized when needed).
 void mean_filter(const Image8& in, const MeanParams& p, Image8& out);
 
-/// @brief Line-streaming mean filter: push() input lines top to bottom; each
-/// returns the output line it completes (nullptr while the k-1 line buffers
-/// fill). After the last line call flush() until it returns nullptr; the stream
-/// is then ready for the next frame. Returned pointers stay valid until the
-/// next call.
-class MeanFilterStream {
- public:
-  MeanFilterStream(const MeanParams& p, int width);
-  const std::uint8_t* push(const std::uint8_t* line) { return stream_.push(line, kernel_); }
-  const std::uint8_t* flush() { return stream_.flush(kernel_); }
-  void reset() { stream_.reset(); }
-  int line_buffers() const { return size_ - 1; }
-
- private:
-  int size_;
-  MeanRowKernel kernel_;
-  detail::WindowLineStream<std::uint8_t, std::uint8_t> stream_;
-};
+/// Line-streaming form (see WindowFilterStream).
+using MeanFilterStream = WindowFilterStream<MeanRowKernel, MeanParams, std::uint8_t, std::uint8_t>;
 
 }  // namespace stereovp::kernels

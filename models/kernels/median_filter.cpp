@@ -88,7 +88,4 @@ Image8 median_filter(const Image8& in, const MedianParams& p) {
   return out;
 }
 
-MedianFilterStream::MedianFilterStream(const MedianParams& p, int width)
-    : size_(p.size), kernel_(p, width), stream_(p.size, width) {}
-
 }  // namespace stereovp::kernels

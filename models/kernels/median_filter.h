@@ -41,19 +41,7 @@ Image8 median_filter(const Image8& in, const MedianParams& p);
 /// Frame form into a reused image (resized when needed).
 void median_filter(const Image8& in, const MedianParams& p, Image8& out);
 
-/// @brief Line-streaming median filter; same protocol as MeanFilterStream.
-class MedianFilterStream {
- public:
-  MedianFilterStream(const MedianParams& p, int width);
-  const std::uint8_t* push(const std::uint8_t* line) { return stream_.push(line, kernel_); }
-  const std::uint8_t* flush() { return stream_.flush(kernel_); }
-  void reset() { stream_.reset(); }
-  int line_buffers() const { return size_ - 1; }
-
- private:
-  int size_;
-  MedianRowKernel kernel_;
-  detail::WindowLineStream<std::uint8_t, std::uint8_t> stream_;
-};
+/// Line-streaming form (see WindowFilterStream).
+using MedianFilterStream = WindowFilterStream<MedianRowKernel, MedianParams, std::uint8_t, std::uint8_t>;
 
 }  // namespace stereovp::kernels

@@ -124,4 +124,25 @@ class WindowLineStream {
 };
 
 }  // namespace detail
+
+/// @brief Line-streaming form of a k x k window block, built from its row
+/// kernel: push() input lines top to bottom; each returns the output line it
+/// completes (nullptr while the k-1 line buffers fill). After the last line
+/// call flush() until it returns nullptr; the stream is then ready for the
+/// next frame. Returned pointers stay valid until the next call.
+template <typename RowKernel, typename Params, typename TIn, typename TOut>
+class WindowFilterStream {
+ public:
+  WindowFilterStream(const Params& p, int width) : size_(p.size), kernel_(p, width), stream_(p.size, width) {}
+  const TOut* push(const TIn* line) { return stream_.push(line, kernel_); }
+  const TOut* flush() { return stream_.flush(kernel_); }
+  void reset() { stream_.reset(); }
+  int line_buffers() const { return size_ - 1; }
+
+ private:
+  int size_;
+  RowKernel kernel_;
+  detail::WindowLineStream<TIn, TOut> stream_;
+};
+
 }  // namespace stereovp::kernels
