@@ -5,18 +5,18 @@
 #include "models/mem/memory.h"
 #include "models/periph/cadence_uart.h"
 #include "models/periph/gic400.h"
+#include "platform/config.h"
 #include "platform/model_registry.h"
 
 namespace stereovp {
 
 namespace {
 
-sc_core::sc_time ps(const nlohmann::json& v) { return sc_core::sc_time::from_value(v.get<uint64_t>()); }
 
 // The memory side of the interconnect: DDR has a bandwidth, on-chip RAM only a latency.
 TargetParams memory_timing(const nlohmann::json& cfg) {
     TargetParams t;
-    t.latency = ps(cfg.at("latency"));
+    t.latency = config_time(cfg.at("latency"));
     if (cfg.contains("transfer_rate"))
         t.bytes_per_second = cfg.at("transfer_rate").get<double>() * cfg.at("data_width").get<double>() / 8 *
                              cfg.at("efficiency").get<double>();
@@ -27,7 +27,8 @@ TargetParams memory_timing(const nlohmann::json& cfg) {
 class MemoryComponent : public Component {
 public:
     MemoryComponent(const nlohmann::json& cfg, BuildContext& ctx)
-        : memory_(cfg.at("name").get<std::string>().c_str(), cfg.at("size").get<uint64_t>(), ps(cfg.at("latency"))) {
+        : memory_(cfg.at("name").get<std::string>().c_str(), cfg.at("size").get<uint64_t>(),
+                  config_time(cfg.at("latency"))) {
         const std::string name = cfg.at("name");
         ctx.interconnect->add_target(name + ".mem", name, memory_timing(cfg));
     }

@@ -19,6 +19,9 @@ class AxiStreamChannel;
 /// @brief What the builder hands every model factory: the resolved config,
 /// the interconnect, interrupt wires by GIC ID and the console.
 struct BuildContext {
+    BuildContext(const nlohmann::json& cfg, Router& bus, Console& console, sc_core::sc_time mmio)
+        : config(cfg), router(bus), uart_console(console), mmio_latency(mmio) {}
+
     const nlohmann::json& config;
     Router& router;
     Console& uart_console;

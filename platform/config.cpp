@@ -65,10 +65,4 @@ nlohmann::json load_config(const std::string& path, const std::vector<std::strin
     }
 }
 
-const nlohmann::json* find_component(const nlohmann::json& config, const std::string& name) {
-    for (const auto& c : config.at("components"))
-        if (c.at("name") == name) return &c;
-    return nullptr;
-}
-
 }  // namespace stereovp

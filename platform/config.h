@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <systemc>
 
 namespace stereovp {
 
@@ -21,7 +22,9 @@ public:
 /// Throws InputError carrying the validator's FILE:LINE:COL messages.
 nlohmann::json load_config(const std::string& path, const std::vector<std::string>& overrides);
 
-/// Component of the resolved config by instance name, or nullptr.
-const nlohmann::json* find_component(const nlohmann::json& config, const std::string& name);
+/// A resolved time value (integer picoseconds) as an sc_time.
+inline sc_core::sc_time config_time(const nlohmann::json& ps) {
+    return sc_core::sc_time::from_value(ps.get<uint64_t>());
+}
 
 }  // namespace stereovp

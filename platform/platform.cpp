@@ -7,13 +7,12 @@
 namespace stereovp {
 
 namespace {
-sc_core::sc_time ps(const nlohmann::json& v) { return sc_core::sc_time::from_value(v.get<uint64_t>()); }
 
 CpuParams cpu_params(const nlohmann::json& cpu) {
     CpuParams p;
     p.frequency_hz = cpu.at("frequency").get<uint64_t>();
     p.cpi = cpu.at("cpi").get<double>();
-    p.quantum = ps(cpu.at("quantum"));
+    p.quantum = config_time(cpu.at("quantum"));
     p.timer_frequency_hz = cpu.at("timer_frequency").get<uint64_t>();
     return p;
 }
@@ -24,7 +23,8 @@ Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, 
     : config_(config) {
     console_ = options.uart_out.empty() ? std::make_unique<Console>() : std::make_unique<Console>(options.uart_out);
     router_ = std::make_unique<Router>("bus");
-    context_.reset(new BuildContext{config_, *router_, *console_, ps(config_.at("interconnect").at("mmio_latency")), {}, {}});
+    context_ = std::make_unique<BuildContext>(config_, *router_, *console_,
+                                              config_time(config_.at("interconnect").at("mmio_latency")));
     if (options.trace) trace_ = std::make_unique<TraceRecorder>();
     build_interconnect();
     build_streams();
@@ -67,7 +67,7 @@ void Platform::build_components(const ModelRegistry& registry) {
 
 void Platform::build_interconnect() {
     const auto& cfg = config_.at("interconnect");
-    interconnect_ = std::make_unique<Interconnect>(*router_, ps(cfg.at("stats_window")));
+    interconnect_ = std::make_unique<Interconnect>(*router_, config_time(cfg.at("stats_window")));
     interconnect_->set_trace(trace_.get());
     for (const auto& [name, port] : cfg.at("ports").items()) {
         if (name == "_loc") continue;

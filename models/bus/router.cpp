@@ -14,7 +14,6 @@ Router::MasterSocket& Router::add_master(const std::string& name) {
     h->socket.register_transport_dbg(this, &Router::transport_dbg, id);
     h->socket.register_get_direct_mem_ptr(this, &Router::get_direct_mem_ptr, id);
     masters_.push_back(std::move(h));
-    master_names_.push_back(name);
     return masters_.back()->socket;
 }
 

@@ -42,7 +42,6 @@ public:
     /// Region holding `address`, if any.
     const Region* decode(uint64_t address) const;
     const std::vector<Region>& regions() const { return regions_; }
-    const std::string& master_name(unsigned id) const { return master_names_.at(id); }
 
 private:
     void b_transport(int master, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
@@ -61,7 +60,6 @@ private:
     };
     std::deque<std::unique_ptr<SocketHolder<MasterSocket>>> masters_;
     std::deque<std::unique_ptr<SocketHolder<TargetSocket>>> targets_;
-    std::vector<std::string> master_names_;
     std::vector<Region> regions_;
 };
 

@@ -78,6 +78,8 @@ ArmCpu::ArmCpu(sc_core::sc_module_name name, const CpuParams& params, std::vecto
       firmware_(std::move(firmware)),
       semihosting_host_(std::make_unique<SemihostingHost>(*this)) {
     uc_ = open_unicorn_a53();
+    quantum_instructions_ =
+        static_cast<uint64_t>(params_.quantum.to_seconds() * static_cast<double>(params_.frequency_hz) / params_.cpi);
     qk_.set_global_quantum(params_.quantum);
     qk_.reset();
     SC_HAS_PROCESS(ArmCpu);

@@ -113,7 +113,7 @@ private:
     std::unique_ptr<Semihosting::Host> semihosting_host_;
     Console semihosting_console_;
 
-    sc_core::sc_time instruction_time_;
+    uint64_t quantum_instructions_;  // instructions in one quantum at the configured CPI
     sc_core::sc_time time_limit_ = sc_core::sc_max_time();
     uint64_t icount_ = 0;         // instructions executed
     uint64_t accounted_ = 0;      // instructions already added to the quantum keeper

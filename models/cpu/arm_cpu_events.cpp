@@ -75,8 +75,7 @@ uint64_t ArmCpu::mmio_read(const AddressWindow& w, uint64_t offset, unsigned siz
 void ArmCpu::mmio_write(const AddressWindow& w, uint64_t offset, unsigned size, uint64_t value) {
     if (!bus_access(w, offset, size, value, true)) return;
     // The device may have scheduled work: return to normal quantum steps.
-    const uint64_t quantum = static_cast<uint64_t>(params_.quantum.to_seconds() * params_.frequency_hz / params_.cpi);
-    if (slice_limit_ > icount_ + quantum) slice_limit_ = icount_ + quantum;
+    if (slice_limit_ > icount_ + quantum_instructions_) slice_limit_ = icount_ + quantum_instructions_;
 }
 
 void ArmCpu::on_semihosting(uint64_t address) {
