@@ -74,7 +74,11 @@ int sc_main(int, char**) {
     bus.add_port("hp0", {128, 250'000'000, 1, 0});
     bus.add_target("ddr.mem", "ddr", {2400e6 * 8 * 0.8, sc_core::sc_time(60, sc_core::SC_NS), Arbitration::round_robin});
     const MasterParams master{128, 250'000'000, 4};
-    AxiDma dma("dma0", {128, 256, 26}, bus.add_master("dma0.mm2s", "hp0", master), bus.add_master("dma0.s2mm", "hp0", master));
+    model::axi_dma::Params dma_params;
+    dma_params.data_width = 128;
+    dma_params.max_burst = 256;
+    dma_params.length_width = 26;
+    AxiDma dma("dma0", dma_params, bus.add_master("dma0.mm2s", "hp0", master), bus.add_master("dma0.s2mm", "hp0", master));
     AxiStreamChannel loop("loop", 128, 16);
     dma.connect_mm2s(&loop);
     dma.connect_s2mm(&loop);

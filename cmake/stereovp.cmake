@@ -31,4 +31,18 @@ function(stereovp_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+# stereovp_catalog_sources(OUT_VAR DIR SUFFIX)
+# The files DIR/<type>SUFFIX that exist, for every catalog type: a block
+# type's model, kernel and tests are found by its name (gen/blocks/<type>.yaml),
+# so adding one needs no edit here or in the folders' lists.
+function(stereovp_catalog_sources out_var dir suffix)
+  set(_found)
+  foreach(_type IN LISTS STEREOVP_CATALOG_TYPES)
+    if(EXISTS ${dir}/${_type}${suffix})
+      list(APPEND _found ${dir}/${_type}${suffix})
+    endif()
+  endforeach()
+  set(${out_var} ${_found} PARENT_SCOPE)
+endfunction()
+
 include(GoogleTest)

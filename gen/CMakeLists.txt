@@ -23,8 +23,21 @@ if(NOT _gen_py_ok EQUAL 0)
   message(FATAL_ERROR "gen/: no Python 3 with PyYAML and Jinja2 (apt-get install python3-yaml python3-jinja2)")
 endif()
 set(STEREOVP_GEN_PYTHON ${STEREOVP_GEN_PYTHON} CACHE INTERNAL "Python running the generator")
-# Every input of the generator, listed explicitly so a change re-runs it.
+# The block catalog: one file per type, discovered, so adding a type touches no
+# list here. STEREOVP_CATALOG_TYPES names them for the folders whose sources
+# follow the type names (models/accel/<type>.cpp, ...; cmake/stereovp.cmake).
+file(GLOB _catalog_files CONFIGURE_DEPENDS ${_gen_src}/blocks/*.yaml)
+list(SORT _catalog_files)
+set(_catalog_types)
+foreach(_file IN LISTS _catalog_files)
+  get_filename_component(_type ${_file} NAME_WE)
+  list(APPEND _catalog_types ${_type})
+endforeach()
+set(STEREOVP_CATALOG_TYPES ${_catalog_types} CACHE INTERNAL "block catalog types (gen/blocks/*.yaml)")
+
+# Every input of the generator, listed so a change re-runs it.
 set(STEREOVP_GEN_DEPENDS
+  ${_catalog_files}
   ${_gen_src}/__init__.py
   ${_gen_src}/__main__.py
   ${_gen_src}/catalog.py
@@ -42,23 +55,15 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/generators/__init__.py
   ${_gen_src}/generators/base.py
   ${_gen_src}/generators/cxx_regs.py
+  ${_gen_src}/generators/cxx_model.py
   ${_gen_src}/generators/soc_header.py
   ${_gen_src}/generators/rtl.py
   ${_gen_src}/generators/docs.py
   ${_gen_src}/generators/pl_top.py
   ${_gen_src}/schema/soc.yaml
   ${_gen_src}/schema/hls.yaml
-  ${_gen_src}/blocks/axi_dma.yaml
-  ${_gen_src}/blocks/cadence_uart.yaml
-  ${_gen_src}/blocks/census_transform.yaml
-  ${_gen_src}/blocks/ddr4.yaml
-  ${_gen_src}/blocks/gic400.yaml
-  ${_gen_src}/blocks/hamming_correlation.yaml
-  ${_gen_src}/blocks/lr_check.yaml
-  ${_gen_src}/blocks/mean_filter.yaml
-  ${_gen_src}/blocks/median_filter.yaml
-  ${_gen_src}/blocks/sram.yaml
   ${_gen_src}/templates/cxx_regs.h.j2
+  ${_gen_src}/templates/cxx_model.h.j2
   ${_gen_src}/templates/soc.h.j2
   ${_gen_src}/templates/soc_memory.ld.j2
   ${_gen_src}/templates/block.v.j2
@@ -72,22 +77,21 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/templates/resources.md.j2
   CACHE INTERNAL "inputs of the stereovp generator")
 
-# One header per catalog register window (namespace stereovp::regs::<name>).
+# The C++ headers of every catalog type: stereovp/regs/<window>.h (registers)
+# and stereovp/model/<type>.h (parameters, ports, latency, resources). Their
+# names follow from the catalog, so the stamp stands for them; headers whose
+# bytes did not change keep their timestamps.
 set(_cxx_dir ${CMAKE_BINARY_DIR}/gen/cxx)
-set(_cxx_headers)
-foreach(_ns axi_dma cadence_uart census_transform gic400_cpu_interface gic400_distributor
-            hamming_correlation lr_check mean_filter median_filter)
-  list(APPEND _cxx_headers ${_cxx_dir}/stereovp/regs/${_ns}.h)
-endforeach()
-
+set(_cxx_stamp ${CMAKE_BINARY_DIR}/gen/cxx.stamp)
 add_custom_command(
-  OUTPUT ${_cxx_headers}
+  OUTPUT ${_cxx_stamp}
   COMMAND ${STEREOVP_GEN_PYTHON} -m gen --cxx-regs ${_cxx_dir}
+  COMMAND ${CMAKE_COMMAND} -E touch ${_cxx_stamp}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   DEPENDS ${STEREOVP_GEN_DEPENDS}
-  COMMENT "Generating C++ register definitions from gen/blocks"
+  COMMENT "Generating C++ register and model headers from gen/blocks"
   VERBATIM)
-add_custom_target(stereovp_gen_cxx DEPENDS ${_cxx_headers})
+add_custom_target(stereovp_gen_cxx DEPENDS ${_cxx_stamp})
 set(STEREOVP_GEN_CXX_DIR ${_cxx_dir} PARENT_SCOPE)
 
 function(stereovp_generate_soc CONFIG_NAME)

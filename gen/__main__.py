@@ -12,14 +12,16 @@ from typing import List, Optional
 from . import catalog as catalog_mod
 from .config import load_config
 from .errors import GenError
-from .generators import CONFIG_GENERATORS, CxxRegs, OutputDir, make_env
+from .generators import CONFIG_GENERATORS, CxxModel, CxxRegs, OutputDir, make_env
 
 
 def generate_cxx(outdir: str) -> List[str]:
     cat = catalog_mod.load()
-    gen = CxxRegs(cat, make_env())
-    with OutputDir(outdir) as out:
-        gen.generate(None, out)
+    env = make_env()
+    # Unchanged headers keep their timestamps, so a catalog edit recompiles only its users.
+    with OutputDir(outdir, keep_unchanged=True) as out:
+        for gen in (CxxRegs(cat, env), CxxModel(cat, env)):
+            gen.generate(None, out)
     return out.files
 
 
@@ -44,7 +46,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser.add_argument("--set", dest="sets", action="append", default=[], metavar="KEY.PATH=VALUE",
                         help="override a config value (validated like the file)")
     parser.add_argument("--cxx-regs", metavar="OUTDIR",
-                        help="write the C++ register headers of every catalog type (no config)")
+                        help="write the C++ register and model headers of every catalog type (no config)")
     args = parser.parse_args(argv)
     if not args.cxx_regs and not (args.config and args.output):
         parser.print_usage(sys.stderr)

@@ -140,8 +140,18 @@ class Block:
 class Catalog:
     """All block types, by name. Immutable after load()."""
 
-    def __init__(self, blocks: Dict[str, Block]):
+    def __init__(self, blocks: Dict[str, Block], hls_control: Tuple[str, ...] = ()):
         self.blocks = dict(sorted(blocks.items()))
+        self.hls_control = hls_control   # the registers gen/schema/hls.yaml gives every hls block
+
+    def hls_control_window(self) -> Optional[Window]:
+        """The ap_ctrl_hs block and WIDTH/HEIGHT, identical in every hls type's window."""
+        block = next((b for b in self if b.kind == "hls"), None)
+        if block is None:
+            return None
+        w = block.windows[0]
+        return Window(name=w.name, base_param=w.base_param, size=w.size, c_prefix="HLS",
+                      registers=tuple(r for r in w.registers if r.name in self.hls_control))
 
     def get(self, name: str) -> Optional[Block]:
         return self.blocks.get(name)
@@ -170,7 +180,9 @@ def load(directory: str = BLOCKS_DIR) -> Catalog:
         blocks[block.type] = block
     _check_prefixes(blocks, errors)
     errors.raise_if_any()
-    return Catalog(blocks)
+    hls_plain = hls.plain()
+    control = tuple(r["name"] for r in hls_plain["registers"] + hls_plain["leading_registers"])
+    return Catalog(blocks, control)
 
 
 class _Loader:
@@ -205,7 +217,25 @@ class _Loader:
                       windows=self._windows(is_hls, params), streams=self._streams(params),
                       interrupts=self._interrupts(is_hls, params), checks=self._checks(params))
         self._resources(block)
+        if is_hls:
+            self._latency_param(block)
         return block
+
+    def _latency_param(self, block: Block) -> None:
+        """Every HLS block takes a per-instance `latency`: the pipeline depth from its
+        synthesis report, defaulting to the catalog's formula."""
+        if "latency" in block.params:
+            self.err(block.param_locs["latency"], "params.latency",
+                     "'latency' is implicit for hls blocks (the catalog key `latency` is its default)")
+            return
+        formula = block.latency if block.latency else 1
+        spec: Dict[str, Any] = {"type": "int", "min": 0, "max": 1000000,
+                                "description": f"pipeline depth in cycles, e.g. from the HLS synthesis "
+                                               f"report (default: the catalog formula {formula})"}
+        spec["default" if isinstance(formula, int) else "default_expr"] = formula
+        block.params["latency"] = spec
+        node = self.node.get("latency")
+        block.param_locs["latency"] = node.loc if node is not None else self.node.loc
 
     def _str(self, node: Node, key: str, required: bool = False) -> Optional[str]:
         child = node.get(key)

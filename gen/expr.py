@@ -125,3 +125,65 @@ def _verilog(node: ast.AST, rename: Callable[[str], str], src: str) -> str:
         op = ">" if node.func.id == "max" else "<"
         return f"(({a}) {op} ({b}) ? ({a}) : ({b}))"
     raise ExprError(f"expression '{src}' cannot be expressed in Verilog")
+
+
+_CXX_BINOPS = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.LShift: "<<", ast.RShift: ">>",
+               ast.BitAnd: "&", ast.BitOr: "|"}
+# Operators whose Python meaning C++ lacks (true division, floor division and
+# modulo, power) map onto helpers of models/common/catalog_model.h.
+_CXX_HELPER_BINOPS = {ast.Div: "truediv", ast.FloorDiv: "floordiv", ast.Mod: "mod", ast.Pow: "power"}
+_CXX_CMPOPS = {ast.Eq: "==", ast.NotEq: "!=", ast.Lt: "<", ast.LtE: "<=", ast.Gt: ">", ast.GtE: ">="}
+
+
+def to_cxx(text: Any, rename: Callable[[str], str]) -> str:
+    """A catalog expression as a C++17 expression with Python's semantics.
+
+    Every parameter is read through catalog::num() (int64_t for integers,
+    double for floats), so the C++ value equals what evaluate() computes;
+    the generated model headers and the validator therefore agree.
+    """
+    if isinstance(text, bool):
+        return "true" if text else "false"
+    if isinstance(text, (int, float)):
+        return _cxx_number(text)
+    return _cxx(compile_expr(text).body, rename, str(text))
+
+
+def _cxx_number(value: Any) -> str:
+    if isinstance(value, float):
+        return repr(value)
+    return f"std::int64_t{{{value}}}"
+
+
+def _cxx(node: ast.AST, rename: Callable[[str], str], src: str) -> str:
+    def sub(n: ast.AST) -> str:
+        return _cxx(n, rename, src)
+    if isinstance(node, ast.Constant) and isinstance(node.value, bool):
+        return "true" if node.value else "false"
+    if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)):
+        return _cxx_number(node.value)
+    if isinstance(node, ast.Name):
+        if node.id in ("true", "false"):
+            return node.id
+        return f"catalog::num({rename(node.id)})"
+    if isinstance(node, ast.BinOp) and type(node.op) in _CXX_BINOPS:
+        return f"({sub(node.left)} {_CXX_BINOPS[type(node.op)]} {sub(node.right)})"
+    if isinstance(node, ast.BinOp) and type(node.op) in _CXX_HELPER_BINOPS:
+        return f"catalog::{_CXX_HELPER_BINOPS[type(node.op)]}({sub(node.left)}, {sub(node.right)})"
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+        return f"(-{sub(node.operand)})"
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.Not):
+        return f"(!{sub(node.operand)})"
+    if isinstance(node, ast.BoolOp):
+        op = " && " if isinstance(node.op, ast.And) else " || "
+        return "(" + op.join(sub(v) for v in node.values) + ")"
+    if isinstance(node, ast.Compare) and all(type(o) in _CXX_CMPOPS for o in node.ops):
+        terms = [node.left] + list(node.comparators)
+        parts = [f"({sub(a)} {_CXX_CMPOPS[type(op)]} {sub(b)})"
+                 for a, op, b in zip(terms, node.ops, terms[1:])]
+        return "(" + " && ".join(parts) + ")"
+    if isinstance(node, ast.IfExp):
+        return f"({sub(node.test)} ? {sub(node.body)} : {sub(node.orelse)})"
+    if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in FUNCTIONS:
+        return f"catalog::{node.func.id}(" + ", ".join(sub(a) for a in node.args) + ")"
+    raise ExprError(f"expression '{src}' cannot be expressed in C++")

@@ -10,7 +10,7 @@
 #include "platform/config.h"
 #include "platform/image_io.h"
 #include "platform/pipeline_report.h"
-#include "platform/model_registry.h"
+#include "models/common/model_registry.h"
 #include "platform/platform.h"
 #include "platform/report.h"
 #include "platform/simulation.h"
@@ -60,8 +60,6 @@ int run_command(const RunArgs& a) {
     } catch (const ElfError& e) {
         throw InputError(e.what());
     }
-    ModelRegistry registry;
-    register_builtin_models(registry);
     PlatformOptions options;
     options.uart_out = a.uart_out;
     options.trace = !a.trace.empty();
@@ -70,7 +68,7 @@ int run_command(const RunArgs& a) {
     std::vector<DumpSpec> dumps;
     for (const auto& l : a.loads) loads.push_back(parse_load(l));
     for (const auto& d : a.dumps) dumps.push_back(parse_dump(d));
-    Platform platform(config, registry, std::move(elf), options);
+    Platform platform(config, ModelRegistry::global(), std::move(elf), options);
     for (const auto& l : loads) warn_size_mismatch(config, l.file, load_image(platform, l));
     for (const auto& d : dumps) check_dump(platform, d);
     const RunResult result = simulate(platform, *max_time);

@@ -14,8 +14,8 @@
 #include "models/stream/axi_stream.h"
 #include "models/common/console.h"
 #include "models/cpu/arm_cpu.h"
-#include "platform/component.h"
-#include "platform/model_registry.h"
+#include "models/common/component.h"
+#include "models/common/model_registry.h"
 
 namespace stereovp {
 

@@ -41,6 +41,11 @@ def _has_files(path: str) -> bool:
     return any(files for _, _, files in os.walk(path))
 
 
+def _same_bytes(a: str, b: str) -> bool:
+    with open(a, "rb") as fa, open(b, "rb") as fb:
+        return fa.read() == fb.read()
+
+
 class OutputDir:
     """Collects files in a staging directory; commit() moves it into place at once.
 
@@ -48,8 +53,9 @@ class OutputDir:
     as it was, so a failed run never leaves partial output.
     """
 
-    def __init__(self, dest: str):
+    def __init__(self, dest: str, keep_unchanged: bool = False):
         self.dest = os.path.abspath(dest)
+        self.keep_unchanged = keep_unchanged
         parent = os.path.dirname(self.dest)
         os.makedirs(parent, exist_ok=True)
         self.stage = tempfile.mkdtemp(prefix=".gen-", dir=parent)
@@ -70,11 +76,21 @@ class OutputDir:
                 self.discard()
                 raise GenError([Diagnostic(Loc(self.dest, 1, 1), "", "output directory exists and was not "
                                            "made by gen; refusing to replace it (remove it or pick another)")])
+            if self.keep_unchanged:
+                self._keep_timestamps()
             old = self.dest + f".old-{os.getpid()}"
             os.rename(self.dest, old)
         os.rename(self.stage, self.dest)
         if old:
             shutil.rmtree(old, ignore_errors=True)
+
+    def _keep_timestamps(self) -> None:
+        """Give every file whose bytes did not change its old modification time."""
+        for rel in self.files:
+            old, new = os.path.join(self.dest, rel), os.path.join(self.stage, rel)
+            if os.path.isfile(old) and _same_bytes(old, new):
+                stat = os.stat(old)
+                os.utime(new, ns=(stat.st_atime_ns, stat.st_mtime_ns))
 
     def discard(self) -> None:
         shutil.rmtree(self.stage, ignore_errors=True)

@@ -7,6 +7,13 @@ from typing import Any, Dict, Optional
 from .base import Generator, OutputDir
 
 
+class _HlsControl:
+    description = "Vitis HLS ap_ctrl_hs control and WIDTH/HEIGHT: the registers every hls block shares."
+
+
+HLS_CONTROL = _HlsControl()
+
+
 class CxxRegs(Generator):
     """cxx/stereovp/regs/<namespace>.h for every catalog window with registers."""
 
@@ -23,3 +30,8 @@ class CxxRegs(Generator):
                                namespace=block.namespace(window),
                                source=os.path.relpath(block.file))
             out.write(rel, text)
+        window = self.catalog.hls_control_window()
+        if window:
+            out.write("stereovp/regs/hls_control.h", self.render(
+                "cxx_regs.h.j2", block=HLS_CONTROL, window=window, namespace="hls_control",
+                source="gen/schema/hls.yaml"))

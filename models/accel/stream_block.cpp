@@ -7,29 +7,39 @@
 
 #include "models/bus/trace_recorder.h"
 #include "models/common/register_access.h"
+#include "stereovp/regs/hls_control.h"
 
 namespace stereovp {
 
 using sc_core::sc_time;
 using sc_core::sc_time_stamp;
+namespace hc = regs::hls_control;
 
-StreamBlock::StreamBlock(sc_core::sc_module_name name, const RegisterSpec* specs, std::size_t spec_count,
-                         const HlsLayout& layout, StreamBlockParams params)
+StreamBlock::StreamBlock(sc_core::sc_module_name name, const HlsBlockSpec& spec)
     : sc_module(name),
       target_socket("target_socket"),
-      params_(std::move(params)),
-      layout_(layout),
-      regs_(this->name(), specs, spec_count),
+      params_(spec.params),
+      resources_(spec.resources),
+      regs_(this->name(), spec.registers, spec.register_count),
       period_(sc_time::from_value(static_cast<uint64_t>(std::llround(1e12 / double(params_.clock_hz))))) {
     if (params_.ii == 0 || params_.window % 2 == 0)
         throw std::invalid_argument(std::string(this->name()) + ": ii must be >= 1 and the window odd");
+    for (const catalog::StreamPort& s : spec.ports) {
+        if (s.width % 8) throw std::invalid_argument(std::string(this->name()) + ": stream " + s.name + " is not whole bytes");
+        Port port;
+        port.name = s.name;
+        port.bytes_per_pixel = s.bytes();
+        (s.dir == catalog::PortDir::in ? inputs_ : outputs_).push_back(std::move(port));
+        port_names_.push_back(s.name);
+    }
     target_socket.register_b_transport(this, &StreamBlock::b_transport);
-    regs_.on_write(layout_.ctrl, [this](uint32_t, uint32_t old, uint32_t) { on_ctrl_write(old); });
-    for (uint32_t r : {layout_.gie, layout_.ier, layout_.isr})
+    regs_.on_write(hc::CTRL::offset, [this](uint32_t, uint32_t old, uint32_t) { on_ctrl_write(old); });
+    for (uint32_t r : {hc::GIE::offset, hc::IER::offset, hc::ISR::offset})
         regs_.on_write(r, [this](uint32_t, uint32_t, uint32_t) { update_irq(); });
-    watch_parameter(layout_.width);
-    watch_parameter(layout_.height);
+    watch_parameter(hc::WIDTH::offset);
+    watch_parameter(hc::HEIGHT::offset);
     SC_THREAD(thread);
+    SC_THREAD(output_thread);
 }
 
 void StreamBlock::set_trace(TraceRecorder* trace) {
@@ -41,20 +51,6 @@ void StreamBlock::watch_parameter(uint32_t offset) {
     regs_.on_write(offset, [this](uint32_t, uint32_t, uint32_t) {
         if (running_) ++stats_.writes_while_running;
     });
-}
-
-void StreamBlock::add_input(const std::string& name, unsigned bytes_per_pixel) {
-    inputs_.emplace_back();
-    inputs_.back().name = name;
-    inputs_.back().bytes_per_pixel = bytes_per_pixel;
-    port_names_.push_back(name);
-}
-
-void StreamBlock::add_output(const std::string& name, unsigned bytes_per_pixel) {
-    outputs_.emplace_back();
-    outputs_.back().name = name;
-    outputs_.back().bytes_per_pixel = bytes_per_pixel;
-    port_names_.push_back(name);
 }
 
 void StreamBlock::connect(const std::string& port, AxiStreamChannel* channel) {
@@ -70,23 +66,23 @@ void StreamBlock::connect(const std::string& port, AxiStreamChannel* channel) {
 void StreamBlock::b_transport(tlm::tlm_generic_payload& trans, sc_time&) { serve_register_access(regs_, trans); }
 
 void StreamBlock::on_ctrl_write(uint32_t old) {
-    const bool start = regs_.get(layout_.ctrl) & layout_.ap_start;
-    if (start && !(old & layout_.ap_start) && !running_) start_.notify(sc_core::SC_ZERO_TIME);
+    const bool start = regs_.get(hc::CTRL::offset) & hc::CTRL::AP_START::mask;
+    if (start && !(old & hc::CTRL::AP_START::mask) && !running_) start_.notify(sc_core::SC_ZERO_TIME);
 }
 
 void StreamBlock::set_event(uint32_t isr_bit) {
-    if (regs_.get(layout_.ier) & isr_bit) regs_.set_bits(layout_.isr, isr_bit);
+    if (regs_.get(hc::IER::offset) & isr_bit) regs_.set_bits(hc::ISR::offset, isr_bit);
     update_irq();
 }
 
 void StreamBlock::update_irq() {
-    const bool enabled = regs_.get(layout_.gie) & layout_.gie_enable;
-    irq.set(enabled && (regs_.get(layout_.isr) & regs_.get(layout_.ier)) != 0);
+    const bool enabled = regs_.get(hc::GIE::offset) & hc::GIE::ENABLE::mask;
+    irq.set(enabled && (regs_.get(hc::ISR::offset) & regs_.get(hc::IER::offset)) != 0);
 }
 
 void StreamBlock::thread() {
     for (;;) {
-        while (!(regs_.get(layout_.ctrl) & layout_.ap_start)) sc_core::wait(start_);
+        while (!(regs_.get(hc::CTRL::offset) & hc::CTRL::AP_START::mask)) sc_core::wait(start_);
         run_frame();
     }
 }
@@ -94,22 +90,26 @@ void StreamBlock::thread() {
 void StreamBlock::run_frame() {
     running_ = true;
     frame_start_ = sc_time_stamp();
-    width_ = static_cast<int>(regs_.get(layout_.width));
-    height_ = static_cast<int>(regs_.get(layout_.height));
+    width_ = static_cast<int>(regs_.get(hc::WIDTH::offset));
+    height_ = static_cast<int>(regs_.get(hc::HEIGHT::offset));
     latch_parameters();
-    regs_.clear_bits(layout_.ctrl, layout_.ap_idle | layout_.ap_ready);
+    regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_IDLE::mask | hc::CTRL::AP_READY::mask);
     const bool bad_size = width_ == 0 || height_ == 0 || unsigned(width_) > params_.max_width ||
                           unsigned(height_) > params_.max_height;
     if (bad_size) {
         // Nothing to stream; clearing ap_start even with auto_restart keeps it from spinning.
         ++stats_.rejected_starts;
-        regs_.clear_bits(layout_.ctrl, layout_.ap_start);
-        regs_.set_bits(layout_.ctrl, layout_.ap_ready | layout_.ap_done | layout_.ap_idle);
-        set_event(layout_.irq_ready | layout_.irq_done);
+        regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_START::mask);
+        regs_.set_bits(hc::CTRL::offset, hc::CTRL::AP_READY::mask | hc::CTRL::AP_DONE::mask | hc::CTRL::AP_IDLE::mask);
+        set_event(hc::ISR::AP_READY::mask | hc::ISR::AP_DONE::mask);
         running_ = false;
         return;
     }
     begin_frame(width_, height_);
+    // Lines whose pixels are still in the pipeline: its depth plus the window's
+    // look-ahead into the next row, in lines, and the line being written.
+    const uint64_t row_cycles = uint64_t(width_) * params_.ii;
+    pending_limit_ = std::size_t((params_.depth + (params_.window / 2) * params_.ii) / row_cycles) + 2;
     line_done_.assign(static_cast<std::size_t>(height_), sc_time());
     emitted_ = 0;
     saw_tlast_ = false;
@@ -123,19 +123,20 @@ void StreamBlock::run_frame() {
         emit_ready(y, false);
     }
     // ap_ready: the last input pixel is in; HLS clears ap_start here unless auto_restart.
-    if (!(regs_.get(layout_.ctrl) & layout_.auto_restart)) regs_.clear_bits(layout_.ctrl, layout_.ap_start);
-    regs_.set_bits(layout_.ctrl, layout_.ap_ready);
-    set_event(layout_.irq_ready);
+    if (!(regs_.get(hc::CTRL::offset) & hc::CTRL::AUTO_RESTART::mask)) regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_START::mask);
+    regs_.set_bits(hc::CTRL::offset, hc::CTRL::AP_READY::mask);
+    set_event(hc::ISR::AP_READY::mask);
     if (!inputs_.empty() && inputs_[0].channel && !saw_tlast_ && !input_ended_) ++stats_.tlast_missing;
     end_frame();
     emit_ready(height_ - 1, true);
+    while (!pending_.empty()) sc_core::wait(pending_popped_);  // ap_done: the last pixel is out
     finish_frame();
 }
 
 // ap_done, statistics and the frame's trace spans.
 void StreamBlock::finish_frame() {
-    regs_.set_bits(layout_.ctrl, layout_.ap_done | layout_.ap_idle);
-    set_event(layout_.irq_done);
+    regs_.set_bits(hc::CTRL::offset, hc::CTRL::AP_DONE::mask | hc::CTRL::AP_IDLE::mask);
+    set_event(hc::ISR::AP_DONE::mask);
     if (trace_) {
         // Started before its data arrived (the firmware starts blocks first): show the wait apart.
         if (first_in_ > frame_start_) trace_->span(track_, "wait for input", frame_start_, first_in_ - frame_start_, 0);
@@ -197,7 +198,7 @@ StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& li
 
 void StreamBlock::consume_line(int y, std::vector<std::vector<uint8_t>>& lines) {
     const bool final_line = y == height_ - 1;
-    const sc_time asked = sc_time_stamp();  // after any blocked output write: that is output stall
+    const sc_time asked = sc_time_stamp();  // after any wait for room in the pipeline: back-pressure, not input stall
     bool early = false;
     for (std::size_t i = 0; i < inputs_.size(); ++i) {
         Port& port = inputs_[i];
@@ -238,31 +239,49 @@ void StreamBlock::emit_ready(int y_done, bool tail) {
         bool have = true;
         for (const Port& p : outputs_) have = have && !p.queued.empty();
         if (!have) break;
-        emit_line(emitted_);
+        // The pipeline is full of lines the output cannot take: the input waits.
+        while (pending_.size() >= pending_limit_) sc_core::wait(pending_popped_);
+        OutputLine line;
+        line.index = emitted_;
+        line.ready = ready_time(emitted_);
+        for (Port& p : outputs_) {
+            line.data.push_back(std::move(p.queued.front()));
+            p.queued.pop_front();
+        }
+        pending_.push_back(std::move(line));
+        pending_pushed_.notify(sc_core::SC_ZERO_TIME);
+        ++emitted_;
     }
 }
 
-void StreamBlock::emit_line(int j) {
-    const sc_time ready = ready_time(j);
-    if (sc_time_stamp() < ready) sc_core::wait(ready - sc_time_stamp());
-    if (j == 0) {
-        const sc_time line = period_ * double(uint64_t(width_ - 1) * params_.ii);
-        const sc_time first_out = ready > line ? ready - line : sc_time();
+void StreamBlock::output_thread() {
+    for (;;) {
+        while (pending_.empty()) sc_core::wait(pending_pushed_);
+        write_line(pending_.front());
+        pending_.pop_front();
+        pending_popped_.notify(sc_core::SC_ZERO_TIME);
+    }
+}
+
+void StreamBlock::write_line(OutputLine& line) {
+    if (sc_time_stamp() < line.ready) sc_core::wait(line.ready - sc_time_stamp());
+    if (line.index == 0) {
+        const sc_time row = period_ * double(uint64_t(width_ - 1) * params_.ii);
+        const sc_time first_out = line.ready > row ? line.ready - row : sc_time();
         stats_.first_latency = first_out > first_in_ ? first_out - first_in_ : sc_time();
     }
-    for (Port& p : outputs_) {
+    for (std::size_t i = 0; i < outputs_.size(); ++i) {
+        Port& p = outputs_[i];
         StreamPacket packet;
-        packet.data = std::move(p.queued.front());
-        p.queued.pop_front();
-        packet.user = j == 0;
-        packet.last = j == height_ - 1;
+        packet.data = std::move(line.data[i]);
+        packet.user = line.index == 0;
+        packet.last = line.index == height_ - 1;
         if (!p.channel) continue;  // unconnected output: TREADY tied high
         const sc_time start = sc_time_stamp();
         p.channel->write(std::move(packet));
         stats_.stall_out += sc_time_stamp() - start;
     }
     ++stats_.lines_out;
-    ++emitted_;
 }
 
 void StreamBlock::produce(unsigned port, const void* line) {
@@ -276,11 +295,7 @@ nlohmann::json StreamBlock::report() const {
     const unsigned h = height_ ? unsigned(height_) : params_.max_height;
     const uint64_t lag = uint64_t(params_.window - 1) * w + (params_.window - 1) / 2;
     nlohmann::json buffers = nlohmann::json::array();
-    unsigned bram = 0;
-    for (const LineBuffer& b : params_.line_buffers) {
-        buffers.push_back(b.report());
-        bram += b.bram18k();
-    }
+    for (const catalog::LineBuffer& b : resources_.line_buffers) buffers.push_back(b.report());
     const double cycle_s = period_.to_seconds();
     return {{"clock_hz", params_.clock_hz},
             {"ii", params_.ii},
@@ -305,7 +320,8 @@ nlohmann::json StreamBlock::report() const {
             {"frame_cycles", uint64_t(w) * h * params_.ii},
             {"frame_time_s", double(uint64_t(w) * h * params_.ii) * cycle_s},
             {"line_buffers", buffers},
-            {"bram18k", bram}};
+            {"bram18k", resources_.bram18k},
+            {"resources", resources_.report()}};
 }
 
 }  // namespace stereovp

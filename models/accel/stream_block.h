@@ -11,7 +11,7 @@
 #include <tlm>
 #include <tlm_utils/simple_target_socket.h>
 
-#include "models/accel/line_buffer.h"
+#include "models/common/catalog_model.h"
 #include "models/common/interrupt_line.h"
 #include "models/common/register_bank.h"
 #include "models/stream/axi_stream.h"
@@ -20,31 +20,41 @@ namespace stereovp {
 
 class TraceRecorder;
 
-/// @brief Offsets and bits of the ap_ctrl_hs registers of one generated table.
-struct HlsLayout {
-    uint32_t ctrl, gie, ier, isr, width, height;
-    uint32_t ap_start, ap_done, ap_idle, ap_ready, auto_restart;
-    uint32_t gie_enable, irq_done, irq_ready;
-};
-/// Collects an HlsLayout from a generated namespace (stereovp::regs::<type>).
-#define STEREOVP_HLS_LAYOUT(NS)                                                                             \
-    ::stereovp::HlsLayout {                                                                                 \
-        NS::CTRL::offset, NS::GIE::offset, NS::IER::offset, NS::ISR::offset, NS::WIDTH::offset,             \
-            NS::HEIGHT::offset, NS::CTRL::AP_START::mask, NS::CTRL::AP_DONE::mask, NS::CTRL::AP_IDLE::mask, \
-            NS::CTRL::AP_READY::mask, NS::CTRL::AUTO_RESTART::mask, NS::GIE::ENABLE::mask,                  \
-            NS::IER::AP_DONE::mask, NS::IER::AP_READY::mask                                                 \
-    }
-
 /// @brief Build-time parameters every streaming block has.
 struct StreamBlockParams {
     uint64_t clock_hz = 100000000;  ///< the block's clock
     unsigned ii = 1;                ///< initiation interval: cycles per pixel
     unsigned window = 1;            ///< k of a k x k window block, 1 for row blocks
-    unsigned depth = 0;             ///< pipeline depth in cycles (the catalog's `latency`)
+    unsigned depth = 0;             ///< pipeline depth in cycles (the instance's `latency`)
     unsigned max_width = 0;         ///< largest WIDTH the line buffers hold
     unsigned max_height = 0;
-    std::vector<LineBuffer> line_buffers;
 };
+
+/// @brief Everything a StreamBlock takes from its catalog type and instance.
+struct HlsBlockSpec {
+    const RegisterSpec* registers = nullptr;  ///< the type's generated register table
+    std::size_t register_count = 0;
+    StreamBlockParams params;
+    std::vector<catalog::StreamPort> ports;  ///< in catalog order; inputs and outputs keep it
+    catalog::Resources resources;
+};
+
+/// The spec of an instance of catalog type M (a generated stereovp::model::<type>::Model).
+template <typename M>
+HlsBlockSpec hls_block_spec(const typename M::Params& p) {
+    HlsBlockSpec s;
+    s.registers = M::registers;
+    s.register_count = M::register_count;
+    s.params.clock_hz = p.clock;
+    s.params.ii = unsigned(p.ii);
+    s.params.window = unsigned(M::window_size(p));
+    s.params.depth = unsigned(M::latency(p));
+    s.params.max_width = unsigned(p.max_width);
+    s.params.max_height = unsigned(p.max_height);
+    s.ports = M::stream_ports(p);
+    s.resources = M::resources(p);
+    return s;
+}
 
 /// @brief A Vitis HLS streaming block with an ap_ctrl_hs s_axi_control port.
 ///
@@ -70,14 +80,21 @@ struct StreamBlockParams {
 /// TLAST before the frame's last pixel (a short image) ends the input: the rest
 /// of the frame is zeros (`tlast_early`); a frame whose last pixel came without
 /// TLAST counts `tlast_missing` (excess data stays queued for the next frame).
+/// One output line of every output port, due when its last pixel leaves the pipeline.
+struct OutputLine {
+    int index = 0;
+    sc_core::sc_time ready;
+    std::vector<std::vector<uint8_t>> data;  // per output port
+};
+
 class StreamBlock : public sc_core::sc_module {
 public:
     SC_HAS_PROCESS(StreamBlock);
     tlm_utils::simple_target_socket<StreamBlock> target_socket;  ///< s_axi_control
     InterruptLine irq;                                           ///< interrupt (ap_done / ap_ready)
 
-    StreamBlock(sc_core::sc_module_name name, const RegisterSpec* specs, std::size_t spec_count,
-                const HlsLayout& layout, StreamBlockParams params);
+    /// Declares the spec's stream ports: inputs and outputs are numbered in catalog order.
+    StreamBlock(sc_core::sc_module_name name, const HlsBlockSpec& spec);
 
     /// Binds a catalog stream port by name; unknown names throw.
     void connect(const std::string& port, AxiStreamChannel* channel);
@@ -90,9 +107,6 @@ public:
     sc_core::sc_time period() const { return period_; }
 
 protected:
-    /// Declares a stream port; bytes per pixel on it. Call in the constructor.
-    void add_input(const std::string& name, unsigned bytes_per_pixel);
-    void add_output(const std::string& name, unsigned bytes_per_pixel);
     RegisterBank& regs() { return regs_; }
     /// Registers whose writes while running are counted (beside WIDTH/HEIGHT).
     void watch_parameter(uint32_t offset);
@@ -100,7 +114,7 @@ protected:
     /// Subclass hooks, called from the block's thread.
     virtual void latch_parameters() {}
     virtual void begin_frame(int width, int height) = 0;
-    /// One input line per input port (in declaration order).
+    /// One input line per input port (in catalog order).
     virtual void process_line(const std::vector<const uint8_t*>& inputs) = 0;
     /// After the last input line: produce the remaining output lines.
     virtual void end_frame() = 0;
@@ -131,14 +145,15 @@ private:
     LineEnd read_line(Port& port, std::vector<uint8_t>& line);
     void consume_line(int y, std::vector<std::vector<uint8_t>>& lines);
     void emit_ready(int y_done, bool tail);
-    void emit_line(int j);
+    void output_thread();
+    void write_line(OutputLine& line);
     sc_core::sc_time ready_time(int j) const;
     void on_ctrl_write(uint32_t old);
     void set_event(uint32_t isr_bit);
     void update_irq();
 
     StreamBlockParams params_;
-    HlsLayout layout_;
+    catalog::Resources resources_;
     RegisterBank regs_;
     sc_core::sc_time period_;
     std::vector<std::string> port_names_;
@@ -148,8 +163,15 @@ private:
     bool input_ended_ = false;  // TLAST seen early in this frame
     bool saw_tlast_ = false;
     int width_ = 0, height_ = 0;
-    int emitted_ = 0;  // output lines written in this frame
-    sc_core::sc_time frame_start_, first_in_, last_emit_;
+    int emitted_ = 0;  // output lines handed to the output thread in this frame
+    sc_core::sc_time frame_start_, first_in_;
+    // Output lines computed but not yet out, with the time their last pixel
+    // leaves the pipeline: the output thread writes them then, so a deep
+    // pipeline does not hold up the input. At most pending_limit_ wait (the
+    // pipeline's own storage); beyond that, back-pressure stalls the input.
+    std::deque<OutputLine> pending_;
+    std::size_t pending_limit_ = 2;
+    sc_core::sc_event pending_pushed_, pending_popped_;
     std::vector<sc_core::sc_time> line_done_;  // when input line y was taken
     Stats stats_;
     TraceRecorder* trace_ = nullptr;

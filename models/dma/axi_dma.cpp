@@ -12,7 +12,7 @@ namespace dma = regs::axi_dma;
 namespace cr_bits = dma::MM2S_DMACR;
 namespace sr_bits = dma::MM2S_DMASR;
 
-AxiDma::AxiDma(sc_core::sc_module_name name, const AxiDmaParams& params, BusMaster& mm2s_bus, BusMaster& s2mm_bus)
+AxiDma::AxiDma(sc_core::sc_module_name name, const model::axi_dma::Params& params, BusMaster& mm2s_bus, BusMaster& s2mm_bus)
     : sc_module(name),
       target_socket("target_socket"),
       initiator_socket("initiator_socket"),

@@ -12,18 +12,12 @@
 #include "models/common/interrupt_line.h"
 #include "models/common/register_bank.h"
 #include "models/stream/axi_stream.h"
+#include "stereovp/model/axi_dma.h"
 
 namespace stereovp {
 
 class BusMaster;
 class TraceRecorder;
-
-/// Build-time parameters of one AXI DMA instance (the catalog's axi_dma params).
-struct AxiDmaParams {
-    unsigned data_width_bits = 32;  ///< memory-map data width: bytes per beat x 8
-    unsigned max_burst = 16;        ///< beats per burst
-    unsigned length_width = 14;     ///< LENGTH holds at most 2^length_width - 1 bytes
-};
 
 /// @brief Xilinx AXI DMA (PG021) in direct register mode.
 ///
@@ -47,7 +41,7 @@ public:
     InterruptLine mm2s_irq;
     InterruptLine s2mm_irq;
 
-    AxiDma(sc_core::sc_module_name name, const AxiDmaParams& params, BusMaster& mm2s_bus, BusMaster& s2mm_bus);
+    AxiDma(sc_core::sc_module_name name, const model::axi_dma::Params& params, BusMaster& mm2s_bus, BusMaster& s2mm_bus);
 
     /// The stream MM2S writes into; unconnected, MM2S data is dropped (TREADY tied high).
     void connect_mm2s(AxiStreamChannel* stream) { mm2s_.stream = stream; }
@@ -111,7 +105,7 @@ private:
     Response move_data(uint64_t address, uint8_t* data, uint32_t bytes, bool write);
     uint64_t channel_address(const Channel& ch) const;
 
-    AxiDmaParams params_;
+    model::axi_dma::Params params_;
     RegisterBank regs_;
     Channel mm2s_;
     Channel s2mm_;

@@ -18,7 +18,7 @@ uint64_t AxiDma::channel_address(const Channel& ch) const {
 }
 
 uint32_t AxiDma::burst_bytes(uint64_t address, uint64_t remaining) const {
-    const uint64_t max_bytes = uint64_t{params_.max_burst} * (params_.data_width_bits / 8);
+    const uint64_t max_bytes = uint64_t(params_.max_burst) * uint64_t(params_.data_width / 8);
     const uint64_t to_boundary = axi_boundary - (address % axi_boundary);
     return static_cast<uint32_t>(std::min({remaining, max_bytes, to_boundary}));
 }

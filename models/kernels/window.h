@@ -7,11 +7,13 @@
 // The frame form and the line-streaming form only differ in where the k row
 // pointers come from, so they cannot disagree.
 //
-// Border rule shared by all window blocks: replicate the edge pixel
+// Border rule of the window blocks: by default replicate the edge pixel
 // (coordinates clamped to the image), i.e. OpenCV's BORDER_REPLICATE. A
 // line-buffer RTL gets this by re-reading its first line at the top, holding
 // the last line at the bottom, and holding the edge pixel of its shift
-// register at the left and right ends.
+// register at the left and right ends. A block may instead reflect rows
+// without repeating the edge (BORDER_REFLECT_101: row -1 is row 1), as OpenCV's
+// StereoBM prefilter does; the horizontal rule stays the row kernel's own.
 #pragma once
 
 #include <algorithm>
@@ -27,6 +29,17 @@ namespace stereovp::kernels {
 namespace detail {
 
 inline int clamp_index(int i, int n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
+
+/// Which input row stands for row i of an n-row image at the top and bottom.
+enum class VerticalBorder { replicate, reflect101 };
+
+inline int border_index(int i, int n, VerticalBorder border) {
+  if (border == VerticalBorder::reflect101 && n > 1) {
+    if (i < 0) i = -i;
+    if (i >= n) i = 2 * (n - 1) - i;
+  }
+  return clamp_index(i, n);
+}
 
 /// Checks a window size: odd and within [lo, hi]; the message names the block.
 inline void check_window(const char* block, int k, int lo, int hi) {
@@ -54,12 +67,13 @@ void pad_row(const T* src, int width, int r, T* dst) {
 
 /// Frame form: runs a row kernel over a whole image with clamped rows.
 template <typename TIn, typename TOut, typename RowKernel>
-void run_window_frame(const Image<TIn>& in, int k, RowKernel& kernel, Image<TOut>& out) {
+void run_window_frame(const Image<TIn>& in, int k, RowKernel& kernel, Image<TOut>& out,
+                      VerticalBorder border = VerticalBorder::replicate) {
   const int r = k / 2;
   out.resize(in.width, in.height);
   std::vector<const TIn*> rows(static_cast<std::size_t>(k));
   for (int y = 0; y < in.height; ++y) {
-    for (int i = 0; i < k; ++i) rows[i] = in.row(clamp_index(y - r + i, in.height));
+    for (int i = 0; i < k; ++i) rows[i] = in.row(border_index(y - r + i, in.height, border));
     kernel(rows.data(), out.row(y));
   }
 }
@@ -70,8 +84,8 @@ void run_window_frame(const Image<TIn>& in, int k, RowKernel& kernel, Image<TOut
 template <typename TIn, typename TOut>
 class WindowLineStream {
  public:
-  WindowLineStream(int k, int width)
-      : k_(k), r_(k / 2), width_(width),
+  WindowLineStream(int k, int width, VerticalBorder border = VerticalBorder::replicate)
+      : k_(k), r_(k / 2), width_(width), border_(border),
         ring_(static_cast<std::size_t>(k - 1) * width), out_(static_cast<std::size_t>(width)),
         rows_(static_cast<std::size_t>(k)) {}
 
@@ -81,8 +95,10 @@ class WindowLineStream {
     const TOut* result = nullptr;
     if (n >= r_) {
       const int y = n - r_;
+      // Rows above the image: replicated row 0, or reflected rows that are
+      // already in (reflecting row -j gives row j <= r = n - y).
       for (int i = 0; i < k_; ++i) {
-        const int src = std::max(0, y - r_ + i);
+        const int src = border_index(y - r_ + i, n + 1, border_);
         rows_[i] = src == n ? line : slot(src);
       }
       kernel(rows_.data(), out_.data());
@@ -101,7 +117,7 @@ class WindowLineStream {
       return nullptr;
     }
     const int y = rows_out_;
-    for (int i = 0; i < k_; ++i) rows_[i] = slot(clamp_index(y - r_ + i, rows_in_));
+    for (int i = 0; i < k_; ++i) rows_[i] = slot(border_index(y - r_ + i, rows_in_, border_));
     kernel(rows_.data(), out_.data());
     ++rows_out_;
     return out_.data();
@@ -116,6 +132,7 @@ class WindowLineStream {
   TIn* slot(int n) { return ring_.data() + static_cast<std::size_t>(n % (k_ - 1)) * width_; }
 
   int k_, r_, width_;
+  VerticalBorder border_;
   std::vector<TIn> ring_;
   std::vector<TOut> out_;
   std::vector<const TIn*> rows_;
@@ -130,14 +147,18 @@ class WindowLineStream {
 /// completes (nullptr while the k-1 line buffers fill). After the last line
 /// call flush() until it returns nullptr; the stream is then ready for the
 /// next frame. Returned pointers stay valid until the next call.
-template <typename RowKernel, typename Params, typename TIn, typename TOut>
+template <typename RowKernel, typename Params, typename TIn, typename TOut,
+          detail::VerticalBorder Border = detail::VerticalBorder::replicate>
 class WindowFilterStream {
  public:
-  WindowFilterStream(const Params& p, int width) : size_(p.size), kernel_(p, width), stream_(p.size, width) {}
+  WindowFilterStream(const Params& p, int width)
+      : size_(p.size), kernel_(p, width), stream_(p.size, width, Border) {}
   const TOut* push(const TIn* line) { return stream_.push(line, kernel_); }
   const TOut* flush() { return stream_.flush(kernel_); }
   void reset() { stream_.reset(); }
   int line_buffers() const { return size_ - 1; }
+  int rows_in() const { return stream_.rows_in(); }
+  int rows_out() const { return stream_.rows_out(); }
 
  private:
   int size_;

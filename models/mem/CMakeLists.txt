@@ -1,1 +1,1 @@
-stereovp_add_component(mem SOURCES memory.cpp DEPS PkgConfig::SystemC)
+stereovp_add_component(mem SOURCES memory.cpp memory_component.cpp DEPS PkgConfig::SystemC stereovp_common stereovp_bus)

@@ -18,9 +18,19 @@ def reg(block, name, window=0):
 
 
 def test_shipped_catalog_types(catalog):
-    assert {b.type for b in catalog} == {
-        "ddr4", "sram", "cadence_uart", "gic400", "axi_dma", "mean_filter",
-        "census_transform", "hamming_correlation", "lr_check", "median_filter"}
+    files = {os.path.splitext(f)[0] for f in os.listdir(os.path.join(ROOT, "gen", "blocks")) if f.endswith(".yaml")}
+    assert {b.type for b in catalog} == files
+    assert {"ddr4", "sram", "cadence_uart", "gic400", "axi_dma", "mean_filter", "census_transform",
+            "hamming_correlation", "lr_check", "median_filter"} <= files
+
+
+def test_every_hls_block_has_a_latency_parameter(catalog):
+    """The catalog formula is the default of a per-instance key (an HLS report's figure)."""
+    for block in catalog:
+        if block.kind == "hls":
+            spec = block.params["latency"]
+            assert spec["type"] == "int" and spec["min"] == 0
+            assert spec.get("default_expr", spec.get("default")) == (block.latency or 1)
 
 
 def test_uart_registers(catalog):

@@ -27,7 +27,8 @@ def cxx(tmp_path_factory):
 
 def test_cxx_headers_compile_and_agree(cxx, tmp_path, catalog):
     headers = sorted(os.listdir(cxx / "stereovp" / "regs"))
-    assert headers == sorted(f"{b.namespace(w)}.h" for b in catalog for w in b.register_windows())
+    assert headers == sorted([f"{b.namespace(w)}.h" for b in catalog for w in b.register_windows()] +
+                             ["hls_control.h"])
     src = tmp_path / "t.cpp"
     src.write_text("\n".join(f'#include "stereovp/regs/{h}"' for h in headers) + """
 namespace r = stereovp::regs;
@@ -138,3 +139,79 @@ def test_accepts_directories_pre_created_by_the_build(tmp_path):
     r = run("-m", "gen", "--cxx-regs", str(out))
     assert r.returncode == 0, r.stderr
     assert (out / "stereovp" / "regs" / "axi_dma.h").exists()
+
+
+def _parameter_points(block):
+    """The defaults, then each integer parameter alone at its minimum and maximum."""
+    from gen.values import bound
+    points = [{}]
+    for name, spec in block.params.items():
+        if spec["type"] != "int" or name == "latency":
+            continue
+        for key in ("min", "max"):
+            value = bound(spec, key)
+            if value is not None:
+                points.append({name: value})
+    return points
+
+
+def _python_view(block, point):
+    """What the validator derives for one instance: every parameter, latency, ports, resources."""
+    from gen import expr
+    from gen.resources import estimate
+    from gen.values import convert
+    values = {}
+    for name, spec in block.params.items():
+        if name in point:
+            values[name] = point[name]
+        elif "default" in spec:
+            values[name] = convert(spec, spec["default"])
+        else:
+            values[name] = None
+    for name, spec in block.params.items():
+        if "default_expr" in spec and name not in point:
+            values[name] = expr.evaluate(spec["default_expr"], values)
+    res = estimate(block, values)
+    view = {"ports": {s.name: int(expr.evaluate(s.width, values)) for s in block.streams},
+            "bram18k": res["bram18k"], **{k: res[k] for k in ("lut", "ff", "dsp") if k in res}}
+    if block.kind == "hls":
+        view["latency"] = values["latency"]
+    return view
+
+
+def test_cxx_model_headers_compute_what_the_validator_computes(cxx, tmp_path, catalog):
+    """Every catalog formula, translated to C++, gives Python's value at every probed point."""
+    import json
+    cases, expected = [], []
+    for block in catalog:
+        for point in _parameter_points(block):
+            cases.append((block, point))
+            expected.append(_python_view(block, point))
+    body = []
+    for i, (block, point) in enumerate(cases):
+        ns = f"stereovp::model::{block.type}"
+        cfg = json.dumps(json.dumps(point))
+        latency = f'v["latency"] = {ns}::latency(p);' if block.kind == "hls" else ""
+        body.append(f"""  {{
+    const auto p = {ns}::from_config(nlohmann::json::parse({cfg}));
+    const auto r = {ns}::resources(p);
+    nlohmann::json v;
+    for (const auto& s : {ns}::stream_ports(p)) v["ports"][s.name] = s.width;
+    if (v.is_null()) v["ports"] = nlohmann::json::object();
+    v["bram18k"] = r.bram18k;
+    if (r.lut) v["lut"] = *r.lut;
+    if (r.ff) v["ff"] = *r.ff;
+    if (r.dsp) v["dsp"] = *r.dsp;
+    {latency}
+    out.push_back(v);
+  }}""")
+    includes = "".join(f'#include "stereovp/model/{b.type}.h"\n' for b in catalog)
+    src = tmp_path / "models.cpp"
+    src.write_text(includes + "#include <iostream>\nint main() {\n  nlohmann::json out = nlohmann::json::array();\n" +
+                   "\n".join(body) + "\n  std::cout << out.dump();\n}\n")
+    exe = tmp_path / "models"
+    subprocess.run(["g++", "-std=c++17", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-O0",
+                    f"-I{ROOT}", f"-I{cxx}", str(src), "-o", str(exe)], check=True)
+    got = json.loads(subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout)
+    for (block, point), want, have in zip(cases, expected, got):
+        assert have == want, f"{block.type} at {point or 'defaults'}"

@@ -17,20 +17,42 @@ from gen.resources import estimate
 
 CONFIGS = sorted(glob.glob(os.path.join(ROOT, "configs", "*.yaml"))) + [
     os.path.join(ROOT, "tests", "configs", "pipeline_small.yaml")]
-PIPELINE = os.path.join(ROOT, "tests", "configs", "pipeline_small.yaml")
+CONFIG_NAMES = [os.path.splitext(os.path.basename(c))[0] for c in CONFIGS] + ["all_blocks"]
+
+# Narrower than the catalog defaults where the default would only make the
+# simulations and syntheses slower; any other hls type runs at its defaults.
+SMALL_PARAMS = {"hamming_correlation": {"max_disparity": 15, "census_bits": 24},
+                "lr_check": {"max_disparity": 15}, "census_transform": {"window": 5}}
+
+
+def all_blocks_config(catalog):
+    """A config with one instance of every hls type of the catalog, 64x32 frames:
+    a new block type is linted, simulated and synthesised without a test edit."""
+    lines = ["platform: {name: all_blocks, description: every hls block type once}",
+             "cpu: {frequency: 1.2GHz}",
+             "interconnect: {ports: {hp0: {data_width: 128, clock: 250MHz}}}",
+             "components:", "  ddr: {type: ddr4, base: 0x0, size: 2GiB}"]
+    hls = [b for b in catalog if b.kind == "hls"]
+    for i, block in enumerate(hls):
+        params = {"type": block.type, "base": hex(0xA0000000 + i * 0x10000), "max_width": 64, "max_height": 32}
+        params.update(SMALL_PARAMS.get(block.type, {}))
+        lines.append(f"  {block.type}_0: {{" + ", ".join(f"{k}: {v}" for k, v in params.items()) + "}")
+    return "\n".join(lines) + "\n"
 
 need = pytest.mark.skipif(not all(shutil.which(t) for t in ("verilator", "iverilog", "vvp")),
                           reason="verilator/iverilog not installed")
 
 
 @pytest.fixture(scope="session")
-def generated(tmp_path_factory):
+def generated(tmp_path_factory, catalog):
     """Every config generated once: name -> output directory."""
     base = tmp_path_factory.mktemp("rtl")
     out = {}
-    for cfg in CONFIGS:
+    synthetic = base / "all_blocks.yaml"
+    synthetic.write_text(all_blocks_config(catalog))
+    for cfg in CONFIGS + [str(synthetic)]:
         name = os.path.splitext(os.path.basename(cfg))[0]
-        r = run("-m", "gen", os.path.relpath(cfg, ROOT), "-o", str(base / name))
+        r = run("-m", "gen", os.path.relpath(cfg, ROOT) if cfg.startswith(ROOT) else cfg, "-o", str(base / name))
         assert r.returncode == 0, r.stderr
         out[name] = base / name
     return out
@@ -46,7 +68,7 @@ def modules(outdir):
 
 
 @need
-@pytest.mark.parametrize("config", [os.path.splitext(os.path.basename(c))[0] for c in CONFIGS])
+@pytest.mark.parametrize("config", CONFIG_NAMES)
 def test_verilator_lint_clean(generated, config):
     files = rtl_files(generated[config])
 
@@ -61,7 +83,7 @@ def test_verilator_lint_clean(generated, config):
 
 
 @need
-@pytest.mark.parametrize("config", [os.path.splitext(os.path.basename(c))[0] for c in CONFIGS])
+@pytest.mark.parametrize("config", CONFIG_NAMES)
 def test_iverilog_compiles(generated, config, tmp_path):
     r = subprocess.run(["iverilog", "-g2005", "-Wall", "-o", str(tmp_path / "a.vvp"),
                         *rtl_files(generated[config])], capture_output=True, text=True)
@@ -98,9 +120,10 @@ def test_every_register_of_every_block(generated, catalog, tmp_path):
             assert out.strip().endswith("PASS"), f"{module}:\n{out}"
 
 
-def pipeline_instances(catalog):
+def hls_instances(generated, catalog):
+    """One resolved instance of every hls type (from the all_blocks config)."""
     from gen.config import load_config
-    cfg = load_config(os.path.relpath(PIPELINE, ROOT), catalog=catalog)
+    cfg = load_config(str(generated["all_blocks"]) + ".yaml", catalog=catalog)
     seen, result = set(), []
     for comp in cfg["components"]:
         if comp["kind"] == "hls" and comp["type"] not in seen:
@@ -112,20 +135,20 @@ def pipeline_instances(catalog):
 @need
 def test_block_control_and_streams(generated, catalog, tmp_path):
     """ap_start self-clears, ap_done clear-on-read, ISR toggle, interrupt, latency, tlast/tuser."""
-    files = rtl_files(generated["pipeline_small"])
+    files = rtl_files(generated["all_blocks"])
 
     def one(comp):
         block = catalog.get(comp["type"])
         model = skeleton_model(block)
         params = {p["param"]: comp[p["param"]] for p in model["params"]}
-        latency = expr.evaluate(block.latency, comp)
+        latency = comp["latency"]
         work = tmp_path / comp["type"]
         work.mkdir()
         tb = rtl_tb.block_testbench(model, params, width=8, height=6, latency=latency)
         return comp["type"], rtl_tb.run_icarus(str(work), files, tb)
 
     with ThreadPoolExecutor(max_workers=2) as pool:
-        for name, out in pool.map(one, pipeline_instances(catalog)):
+        for name, out in pool.map(one, hls_instances(generated, catalog)):
             assert out.strip().endswith("PASS"), f"{name}:\n{out}"
 
 
@@ -201,7 +224,7 @@ def yosys_bram(files, module, params, workdir):
 @pytest.mark.skipif(shutil.which("yosys") is None, reason="yosys not installed")
 def test_yosys_infers_estimated_bram(generated, catalog, tmp_path):
     """Each block skeleton, at one small configuration, synthesises to the estimated BRAM18K."""
-    files = rtl_files(generated["pipeline_small"])
+    files = rtl_files(generated["all_blocks"])
 
     def one(comp):
         block = catalog.get(comp["type"])
@@ -215,8 +238,9 @@ def test_yosys_infers_estimated_bram(generated, catalog, tmp_path):
     mean = catalog.get("mean_filter")
     big = {n: s.get("default") for n, s in mean.params.items()}
     big.update(name="mean_1080p_5x5", type="mean_filter", max_width=1920, window=5)
+    big["latency"] = expr.evaluate(mean.params["latency"]["default_expr"], big)
     with ThreadPoolExecutor(max_workers=2) as pool:
-        for name, got, want in pool.map(one, pipeline_instances(catalog) + [big]):
+        for name, got, want in pool.map(one, hls_instances(generated, catalog) + [big]):
             assert got == want, f"{name}: yosys {got} BRAM18K, estimate {want}"
 
 

@@ -1,20 +1,16 @@
 // Streaming HLS blocks: ap_ctrl_hs semantics, bit-exact output against the
 // frame kernels (one block and the whole census chain), the timing physics of
 // DESIGN.md, and the documented bad-input behaviour. One simulation per TEST.
-#include "models/accel/census_blocks.h"
-
 #include <gtest/gtest.h>
 
-#include <functional>
+#include <deque>
 #include <memory>
-#include <random>
-
-#include <tlm_utils/simple_initiator_socket.h>
 
 #include "models/kernels/pipeline.h"
+#include "stereovp/model/census_transform.h"
+#include "stereovp/model/mean_filter.h"
 #include "stereovp/regs/lr_check.h"
-#include "stereovp/regs/mean_filter.h"
-#include "tests/support/register_io.h"
+#include "tests/models/accel/accel_bench.h"
 
 namespace stereovp {
 namespace {
@@ -22,76 +18,21 @@ namespace {
 namespace k = kernels;
 namespace mr = regs::mean_filter;
 using sc_core::sc_time;
+using test::Bench;
+using test::block_config;
+using test::collect;
+using test::feed;
+using test::texture;
 
-nlohmann::json block_config(const std::string& name, const std::string& type, nlohmann::json extra) {
-    nlohmann::json c = {{"name", name}, {"type", type}, {"clock", 100000000}, {"ii", 1},
-                        {"max_width", 64}, {"max_height", 32}};
-    c.update(extra);
-    return c;
-}
-
-k::Image8 texture(int w, int h, unsigned seed) {
-    std::mt19937 rng(seed);
-    k::Image8 img(w, h);
-    for (auto& p : img.pixels) p = static_cast<uint8_t>(rng());
-    return img;
-}
-
-/// @brief Drives blocks' registers from one initiator socket per block and
-/// feeds/collects whole images through channels.
-struct Bench : sc_core::sc_module {
-    SC_HAS_PROCESS(Bench);
-    std::vector<std::unique_ptr<tlm_utils::simple_initiator_socket<Bench>>> sockets;
-    std::function<void(Bench&)> body;
-    // Sockets exist only if made in the constructor (SystemC's rule for ports).
-    Bench(sc_core::sc_module_name n, const std::vector<StreamBlock*>& blocks) : sc_module(n) {
-        for (StreamBlock* b : blocks) {
-            sockets.push_back(std::make_unique<tlm_utils::simple_initiator_socket<Bench>>(
-                ("socket_" + std::to_string(sockets.size())).c_str()));
-            sockets.back()->bind(b->target_socket);
-        }
-        SC_THREAD(run);
-    }
-    uint32_t rd(unsigned block, uint32_t offset) {
-        uint32_t v = 0;
-        test::register_access(*sockets.at(block), false, offset, v);
-        return v;
-    }
-    void wr(unsigned block, uint32_t offset, uint32_t v) { test::register_access(*sockets.at(block), true, offset, v); }
-    void start(unsigned block, int w, int h) {
-        wr(block, mr::WIDTH::offset, uint32_t(w));
-        wr(block, mr::HEIGHT::offset, uint32_t(h));
-        wr(block, mr::CTRL::offset, mr::CTRL::AP_START::mask);
-    }
-    void run() { body(*this); }
-};
-
-// Writes an image in packets of `chunk` bytes (not line-aligned), TLAST on the last.
-void feed(AxiStreamChannel& ch, const k::Image8& img, std::size_t chunk) {
-    const auto& px = img.pixels;
-    for (std::size_t at = 0; at < px.size(); at += chunk) {
-        StreamPacket p;
-        p.data.assign(px.begin() + long(at), px.begin() + long(std::min(px.size(), at + chunk)));
-        p.last = at + chunk >= px.size();
-        ch.write(std::move(p));
-    }
-}
-
-k::Image8 collect(AxiStreamChannel& ch, int w, int h, bool* framing_ok = nullptr) {
-    k::Image8 out(w, h);
-    bool ok = true;
-    for (int y = 0; y < h; ++y) {
-        StreamPacket p;
-        ch.read(p);
-        ok = ok && p.data.size() == std::size_t(w) && p.user == (y == 0) && p.last == (y == h - 1);
-        std::copy(p.data.begin(), p.data.end(), out.row(y));
-    }
-    if (framing_ok) *framing_ok = ok;
-    return out;
+// The pipeline depth the catalog gives a 3x3 mean filter (gen/blocks/mean_filter.yaml).
+int mean3_depth() {
+    model::mean_filter::Params p;
+    p.window = 3;
+    return model::mean_filter::default_latency(p);
 }
 
 TEST(StreamBlock, MeanFilterIsBitExactAndFollowsTheTimingPhysics) {
-    auto mean = make_census_block(block_config("mean", "mean_filter", {{"window", 3}, {"irq", 125}}));
+    auto mean = make_hls_block(block_config("mean", "mean_filter", {{"window", 3}, {"irq", 125}}));
     AxiStreamChannel in("in", 8, 16), out("out", 8, 16);
     mean->connect("s_axis", &in);
     mean->connect("m_axis", &out);
@@ -113,9 +54,9 @@ TEST(StreamBlock, MeanFilterIsBitExactAndFollowsTheTimingPhysics) {
         EXPECT_EQ(collect(out, 40, 20, &framing), k::mean_filter(img, k::MeanParams{3}));
         EXPECT_TRUE(framing) << "one line per packet, TUSER first, TLAST last";
         sc_core::wait(sc_time(1, sc_core::SC_NS));
-        // W*H cycles + fill ((k-1) rows + (k-1)/2 pixels + depth 6) at 10 ns; the feeder runs unthrottled.
+        // W*H cycles + fill ((k-1) rows + (k-1)/2 pixels + depth) at 10 ns; the feeder runs unthrottled.
         const double cycles = (sc_core::sc_time_stamp() - t0).to_seconds() / 10e-9;
-        EXPECT_NEAR(cycles, 40 * 20 + 2 * 40 + 1 + 6, 2.0);
+        EXPECT_NEAR(cycles, 40 * 20 + 2 * 40 + 1 + mean3_depth(), 2.0);
         EXPECT_TRUE(irq) << "ap_done interrupt";
         const uint32_t ctrl = b.rd(0, mr::CTRL::offset);
         EXPECT_TRUE(ctrl & mr::CTRL::AP_DONE::mask);
@@ -123,14 +64,14 @@ TEST(StreamBlock, MeanFilterIsBitExactAndFollowsTheTimingPhysics) {
         b.wr(0, mr::ISR::offset, mr::ISR::AP_DONE::mask);
         EXPECT_FALSE(irq) << "ISR toggles on write 1";
     };
-    sc_core::sc_start();
+    bench.run();
     const auto r = mean->report();
     EXPECT_EQ(r.at("frames"), 1);
-    EXPECT_EQ(r.at("first_pixel_latency_cycles"), 2 * 40 + 1 + 6) << "of the last frame's width";
+    EXPECT_EQ(r.at("first_pixel_latency_cycles"), 2 * 40 + 1 + mean3_depth()) << "of the last frame's width";
 }
 
 struct MeanRig {
-    std::unique_ptr<StreamBlock> mean = make_census_block(block_config("mean", "mean_filter", {{"window", 3}}));
+    std::unique_ptr<StreamBlock> mean = make_hls_block(block_config("mean", "mean_filter", {{"window", 3}}));
     AxiStreamChannel in{"in", 8, 16}, out{"out", 8, 16};
     MeanRig() {
         mean->connect("s_axis", &in);
@@ -153,7 +94,7 @@ TEST(StreamBlock, ParametersWrittenWhileRunningApplyToTheNextFrame) {
         sc_core::sc_spawn([&] { feed(rig.in, b2, 64); });
         EXPECT_EQ(collect(rig.out, 24, 10), k::mean_filter(b2, k::MeanParams{3}));
     };
-    sc_core::sc_start();
+    bench.run();
     EXPECT_EQ(rig.mean->report().at("writes_while_running"), 2);
     EXPECT_EQ(rig.mean->report().at("frames"), 2);
 }
@@ -174,23 +115,45 @@ TEST(StreamBlock, OutOfRangeSizeCompletesAtOnceAndShortImageIsZeroFilled) {
         std::copy(shorter.pixels.begin(), shorter.pixels.end(), padded.pixels.begin());
         EXPECT_EQ(collect(rig.out, 40, 20), k::mean_filter(padded, k::MeanParams{3}));
     };
-    sc_core::sc_start();
+    bench.run();
     const auto r = rig.mean->report();
     EXPECT_EQ(r.at("rejected_starts"), 1);
     EXPECT_EQ(r.at("tlast_early"), 1);
     EXPECT_EQ(r.at("frames"), 1);
 }
 
+TEST(StreamBlock, LatencyKeyOverridesTheCatalogFormula) {
+    // A depth taken from an HLS synthesis report instead of the catalog's formula.
+    auto mean = make_hls_block(block_config("mean", "mean_filter", {{"window", 3}, {"latency", 40}}));
+    AxiStreamChannel in("in", 8, 16), out("out", 8, 16);
+    mean->connect("s_axis", &in);
+    mean->connect("m_axis", &out);
+    Bench bench("bench", {mean.get()});
+    const k::Image8 img = texture(40, 20, 5);
+    sc_time elapsed;
+    bench.body = [&](Bench& b) {
+        b.start(0, 40, 20);
+        sc_core::sc_spawn([&] { feed(in, img, 40); });
+        const sc_time t0 = sc_core::sc_time_stamp();
+        collect(out, 40, 20);
+        elapsed = sc_core::sc_time_stamp() - t0;
+    };
+    bench.run();
+    EXPECT_EQ(mean->report().at("depth_cycles"), 40);
+    EXPECT_EQ(mean->report().at("first_pixel_latency_cycles"), 2 * 40 + 1 + 40);
+    EXPECT_NEAR(elapsed.to_seconds() / 10e-9, 40 * 20 + 2 * 40 + 1 + 40, 2.0);
+}
+
 TEST(StreamBlock, CensusChainEqualsFramePipelineBitForBit) {
     std::vector<std::unique_ptr<StreamBlock>> blocks;
-    blocks.push_back(make_census_block(block_config("mean_l", "mean_filter", {{"window", 3}})));
-    blocks.push_back(make_census_block(block_config("mean_r", "mean_filter", {{"window", 3}})));
-    blocks.push_back(make_census_block(block_config("census_l", "census_transform", {{"window", 7}})));
-    blocks.push_back(make_census_block(block_config("census_r", "census_transform", {{"window", 7}})));
-    blocks.push_back(make_census_block(
+    blocks.push_back(make_hls_block(block_config("mean_l", "mean_filter", {{"window", 3}})));
+    blocks.push_back(make_hls_block(block_config("mean_r", "mean_filter", {{"window", 3}})));
+    blocks.push_back(make_hls_block(block_config("census_l", "census_transform", {{"window", 7}})));
+    blocks.push_back(make_hls_block(block_config("census_r", "census_transform", {{"window", 7}})));
+    blocks.push_back(make_hls_block(
         block_config("corr", "hamming_correlation", {{"max_disparity", 15}, {"census_bits", 48}})));
-    blocks.push_back(make_census_block(block_config("lrc", "lr_check", {{"max_disparity", 15}})));
-    blocks.push_back(make_census_block(block_config("median", "median_filter", {{"window", 3}})));
+    blocks.push_back(make_hls_block(block_config("lrc", "lr_check", {{"max_disparity", 15}})));
+    blocks.push_back(make_hls_block(block_config("median", "median_filter", {{"window", 3}})));
     std::deque<AxiStreamChannel> ch;
     auto link = [&](StreamBlock* from, const char* out, StreamBlock* to, const char* in, unsigned bits) {
         ch.emplace_back(std::string(out) + "->" + in, bits, 16);
@@ -227,8 +190,11 @@ TEST(StreamBlock, CensusChainEqualsFramePipelineBitForBit) {
             EXPECT_EQ(collect(*result, 48, 24), k::census_pipeline(l, r, p)) << "frame " << frame;
         }
     };
-    sc_core::sc_start();
+    bench.run();
     EXPECT_EQ(blocks[2]->report().at("bram18k"), 2) << "6 rows x 8 bits = 48 bits x 64 deep: two 512x36 tiles";
+    model::census_transform::Params census;
+    census.window = 7;
+    EXPECT_EQ(blocks[2]->report().at("depth_cycles"), model::census_transform::default_latency(census));
 }
 
 }  // namespace

@@ -116,7 +116,7 @@ sc_time copy_time(const BenchParams& p, uint32_t bytes) {
 
 TEST(AxiDma, LinkBoundCopyTakesBytesOverLinkBandwidthPlusLatencies) {
     BenchParams p;
-    p.dma = {128, 256, 26};
+    p.dma.data_width = 128;
     p.master = {128, 250'000'000, 8};
     p.port = {64, 250'000'000, 1, 0};  // 2 GB/s less one address cycle per 512 beats
     const uint32_t bytes = 1 << 20, n = bytes / 4096;
@@ -129,7 +129,7 @@ TEST(AxiDma, LinkBoundCopyTakesBytesOverLinkBandwidthPlusLatencies) {
 
 TEST(AxiDma, DdrBoundCopyTakesReadPlusWriteBytesOverDdrBandwidth) {
     BenchParams p;
-    p.dma = {128, 256, 26};
+    p.dma.data_width = 128;
     p.master = {128, 250'000'000, 8};
     p.ddr.bytes_per_second = 800e6 * 8 * 0.25;  // 1.6 GB/s shared by the reads and the writes
     const uint32_t bytes = 1 << 20;

@@ -31,8 +31,16 @@ struct ErrorSlave : sc_core::sc_module {
     void b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time&) { t.set_response_status(tlm::TLM_GENERIC_ERROR_RESPONSE); }
 };
 
+inline model::axi_dma::Params bench_dma_params() {
+    model::axi_dma::Params p;
+    p.data_width = 64;
+    p.max_burst = 256;
+    p.length_width = 26;
+    return p;
+}
+
 struct BenchParams {
-    AxiDmaParams dma{64, 256, 26};
+    model::axi_dma::Params dma = bench_dma_params();
     MasterParams master{64, 250'000'000, 4};
     PortParams port{128, 250'000'000, 1, 0};
     TargetParams ddr{2400e6 * 8 * 0.8, sc_core::sc_time(60, sc_core::SC_NS), Arbitration::round_robin};
@@ -47,7 +55,7 @@ struct DmaBench : sc_core::sc_module {
           ddr("ddr", ddr_size, sc_core::SC_ZERO_TIME),
           error_slave("error_slave"),
           bus(router, sc_core::sc_time(10, sc_core::SC_US)),
-          stream("loop", p.dma.data_width_bits, p.stream_depth),
+          stream("loop", p.dma.data_width, p.stream_depth),
           params(p),
           body_(std::move(body)) {
         router.add_target("ddr.mem", 0, ddr_size).bind(ddr.target_socket);
