@@ -21,7 +21,7 @@ def test_shipped_catalog_types(catalog):
     files = {os.path.splitext(f)[0] for f in os.listdir(os.path.join(ROOT, "gen", "blocks")) if f.endswith(".yaml")}
     assert {b.type for b in catalog} == files
     assert {"ddr4", "sram", "cadence_uart", "gic400", "axi_dma", "mean_filter", "census_transform",
-            "hamming_correlation", "lr_check", "median_filter"} <= files
+            "hamming_correlation", "lr_check", "median_filter", "xsobel_prefilter"} <= files
 
 
 def test_every_hls_block_has_a_latency_parameter(catalog):
