@@ -78,8 +78,9 @@ int sc_main(int, char**) {
     dma_params.data_width = 128;
     dma_params.max_burst = 256;
     dma_params.length_width = 26;
+    dma_params.clock = 250'000'000;
     AxiDma dma("dma0", dma_params, bus.add_master("dma0.mm2s", "hp0", master), bus.add_master("dma0.s2mm", "hp0", master));
-    AxiStreamChannel loop("loop", 128, 16);
+    AxiStreamChannel loop("loop", 128, 16, dma_params.clock);
     dma.connect_mm2s(&loop);
     dma.connect_s2mm(&loop);
     router.add_target("dma0.regs", regs_base, 0x10000).bind(dma.target_socket);

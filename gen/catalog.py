@@ -98,6 +98,10 @@ class StreamPort:
     name: str
     direction: str       # "in" or "out"
     width: Any           # int or expression over params
+    # What the data means, as expressions over params (e.g. max_disparity):
+    # the two ends of a stream must agree on every key both declare.
+    carries: Tuple[Tuple[str, Any], ...] = ()
+    max_value: Any = None   # largest value a beat carries; must fit `width` bits
 
 
 @dataclass(frozen=True)
@@ -462,7 +466,18 @@ class _Loader:
                 self.err(snode.loc, f"{path}.name", f"an '{direction}' stream is named {prefix}[_*] (AMBA), got '{name}'")
                 continue
             self._expr_ok(width, params, snode.loc, f"{path}.width")
-            ports.append(StreamPort(name, direction, width))
+            unknown = set(s) - {"name", "dir", "width", "carries", "max_value"}
+            for key in sorted(unknown):
+                self.err(snode.key_loc(key), f"{path}.{key}", f"unknown key '{key}'")
+            carries = s.get("carries") or {}
+            if not isinstance(carries, dict):
+                self.err(snode.loc, f"{path}.carries", "carries is a map of name: expression")
+                carries = {}
+            for key, text in carries.items():
+                self._expr_ok(text, params, snode.loc, f"{path}.carries.{key}")
+            if s.get("max_value") is not None:
+                self._expr_ok(s["max_value"], params, snode.loc, f"{path}.max_value")
+            ports.append(StreamPort(name, direction, width, tuple(sorted(carries.items())), s.get("max_value")))
         return ports
 
     def _interrupts(self, is_hls: bool, params: Dict[str, Any]) -> List[Tuple[str, str]]:

@@ -4,6 +4,7 @@
 set(_model_libraries stereovp_mem stereovp_periph stereovp_dma stereovp_accel)
 stereovp_add_component(platform
   SOURCES config.cpp units.cpp platform.cpp simulation.cpp report.cpp image_io.cpp pipeline_report.cpp
+    pipeline_stages.cpp
   DEPS PkgConfig::SystemC nlohmann_json::nlohmann_json stereovp_cpu stereovp_bus stereovp_stream stereovp_common
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,${_model_libraries}>"
        opencv_core opencv_imgproc opencv_imgcodecs)

@@ -27,6 +27,7 @@ struct RunArgs {
     std::string quantum;
     std::string uart_out;
     std::string report;
+    std::string report_level = "full";
     std::string trace;
     std::vector<std::string> loads;
     std::vector<std::string> dumps;
@@ -62,7 +63,7 @@ int run_command(const RunArgs& a) {
     }
     PlatformOptions options;
     options.uart_out = a.uart_out;
-    options.trace = !a.trace.empty();
+    options.trace = a.trace;
     // Image options are parsed before elaboration so a typo costs no simulation.
     std::vector<LoadSpec> loads;
     std::vector<DumpSpec> dumps;
@@ -74,12 +75,19 @@ int run_command(const RunArgs& a) {
     const RunResult result = simulate(platform, *max_time);
     std::fflush(stdout);
     if (!result.message.empty()) std::fprintf(stderr, "stereovp: %s\n", result.message.c_str());
-    if (!a.report.empty()) write_json(make_report(platform, result), a.report);
-    if (!a.trace.empty()) platform.write_trace(a.trace);
+    if (result.end == RunResult::End::time_limit || result.end == RunResult::End::hang) {
+        const std::vector<std::string> blocked = platform.blocked();
+        if (!blocked.empty()) std::fprintf(stderr, "stereovp: blocked when the run stopped:\n");
+        for (const auto& line : blocked) std::fprintf(stderr, "  %s\n", line.c_str());
+    }
+    nlohmann::json report = make_report(platform, result);
+    const std::string pipeline = pipeline_summary(report.at("pipeline"));
+    if (a.report_level == "summary") strip_series(report);
+    if (!a.report.empty()) write_json(report, a.report);
+    platform.finish_trace();
     for (const auto& d : dumps) dump_image(platform, d);
-    const std::string pipeline = pipeline_summary(pipeline_report(platform.config(), platform.component_reports()));
     const std::string summary =
-        platform.bus_summary() + pipeline + (pipeline.empty() ? "" : bus_headline(platform.bus_report()));
+        platform.bus_summary() + pipeline + (pipeline.empty() ? "" : bus_headline(report.at("bus")));
     if (!summary.empty()) std::fprintf(stderr, "%s", summary.c_str());  // stderr: stdout is the UART's
     return result.exit_status;
 }
@@ -99,7 +107,10 @@ int sc_main(int argc, char** argv) {
     cmd->add_option("--quantum", run.quantum, "CPU quantum, same as --set cpu.quantum=T");
     cmd->add_option("--uart-out", run.uart_out, "write UART output to FILE instead of stdout");
     cmd->add_option("--report", run.report, "write the run's report as JSON to FILE");
-    cmd->add_option("--trace", run.trace, "write a Perfetto / Chrome trace-event timeline of bus and DMA activity to FILE");
+    cmd->add_option("--report-level", run.report_level,
+                    "full (default) or summary: without the per-window, per-burst and per-frame series")
+        ->check(CLI::IsMember({"full", "summary"}));
+    cmd->add_option("--trace", run.trace, "write a Perfetto / Chrome trace-event timeline (CPU, interrupts, DMAs, blocks, streams, ports, memories) to FILE while running");
     cmd->add_option("--load", run.loads, "before the run, store an image as 8-bit grey: FILE@ADDR[:WxH] (repeatable)");
     cmd->add_option("--dump", run.dumps,
                     "after the run, write memory as an image: ADDR:WxH:FORMAT@FILE, FORMAT png8|pgm8|raw8|jet|jetN (repeatable)");

@@ -1,14 +1,22 @@
 #include "platform/pipeline_report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <map>
 #include <set>
 
+#include "platform/pipeline_stages.h"
+
 namespace stereovp {
 
 namespace {
+
+// Beyond this the measured rate is not the bound, and the summary says why.
+constexpr double kBoundTolerance = 0.01;
+// A stage this busy is the one holding the rate.
+constexpr double kSaturated = 0.95;
 
 struct Graph {
     std::map<std::string, std::vector<std::string>> next;  // block -> downstream blocks
@@ -17,10 +25,8 @@ struct Graph {
 
 Graph pipeline_graph(const nlohmann::json& config) {
     Graph g;
-    std::map<std::string, std::string> kind;
-    for (const auto& c : config.at("components")) kind[c.at("name")] = c.value("kind", "");
-    for (const auto& [name, k] : kind)
-        if (k == "hls") g.blocks.insert(name);
+    for (const auto& c : config.at("components"))
+        if (c.value("kind", "") == "hls") g.blocks.insert(c.at("name").get<std::string>());
     for (const auto& s : config.at("streams")) {
         const std::string from = s.at("from_instance"), to = s.at("to_instance");
         const bool from_block = g.blocks.count(from), to_block = g.blocks.count(to);
@@ -31,69 +37,214 @@ Graph pipeline_graph(const nlohmann::json& config) {
     return g;
 }
 
-double seconds(const nlohmann::json& block, const char* key) { return block.at(key).get<double>() * 1e-12; }
+// Per-pixel time of every stage (its time per frame over the frame's pixels),
+// and the streams between blocks, for the fill below.
+struct Rates {
+    std::map<std::string, double> stage;                         // block or stream -> s per pixel
+    std::map<std::string, std::vector<std::string>> in, out;     // block -> its streams
+};
 
-}  // namespace
+Rates pixel_rates(const nlohmann::json& config, const std::vector<PipelineStage>& stages, double pixels) {
+    Rates r;
+    for (const auto& s : stages) r.stage[s.name] = pixels > 0 ? s.frame_s / pixels : 0;
+    for (const auto& s : config.at("streams")) {
+        const std::string name = s.at("from").get<std::string>() + "->" + s.at("to").get<std::string>();
+        r.out[s.at("from_instance")].push_back(name);
+        r.in[s.at("to_instance")].push_back(name);
+    }
+    return r;
+}
 
-nlohmann::json pipeline_report(const nlohmann::json& config, const nlohmann::json& components) {
-    const Graph g = pipeline_graph(config);
-    if (g.blocks.empty() || g.sources.empty() || g.sinks.empty()) return nlohmann::json::object();
-    auto latency_s = [&](const std::string& b) {
-        const auto& r = components.at(b);
-        return r.at("first_pixel_latency_cycles").get<double>() / r.at("clock_hz").get<double>();
+// The pipeline's fill: the sink's last pixel leaves this long after the bottleneck
+// has taken its last. Each block holds `lag` pixels of look-ahead (its window) and
+// `depth` cycles: its look-ahead fills at the pace of the slowest stage before it
+// and drains at the pace of the slowest after it, whichever is faster, so only
+// the blocks beside a slow stage pay for it. Longest source-to-sink chain (a DAG).
+double fill_seconds(const Graph& g, const nlohmann::json& components, const Rates& rates) {
+    auto rate = [&](const std::string& n) {
+        auto it = rates.stage.find(n);
+        return it == rates.stage.end() ? 0.0 : it->second;
     };
-    // Longest fill from `b` to any sink (the graph is a DAG: streams run downstream).
-    std::map<std::string, double> memo;
+    std::map<std::string, double> up_memo, down_memo, fill_memo;
+    std::function<double(const std::string&)> up = [&](const std::string& b) {
+        if (auto it = up_memo.find(b); it != up_memo.end()) return it->second;
+        double t = rate(b);
+        if (auto it = rates.in.find(b); it != rates.in.end())
+            for (const auto& s : it->second) {
+                t = std::max(t, rate(s));
+                const std::string from = s.substr(0, s.find('.'));
+                if (g.blocks.count(from)) t = std::max(t, up(from));
+            }
+        return up_memo[b] = t;
+    };
+    std::function<double(const std::string&)> down = [&](const std::string& b) {
+        if (auto it = down_memo.find(b); it != down_memo.end()) return it->second;
+        double t = rate(b);
+        if (auto it = rates.out.find(b); it != rates.out.end())
+            for (const auto& s : it->second) {
+                t = std::max(t, rate(s));
+                const std::string to = s.substr(s.find("->") + 2, s.find('.', s.find("->")) - s.find("->") - 2);
+                if (g.blocks.count(to)) t = std::max(t, down(to));
+            }
+        return down_memo[b] = t;
+    };
     std::function<double(const std::string&)> fill = [&](const std::string& b) {
-        if (auto it = memo.find(b); it != memo.end()) return it->second;
+        if (auto it = fill_memo.find(b); it != fill_memo.end()) return it->second;
         double best = 0;
         if (auto it = g.next.find(b); it != g.next.end())
             for (const auto& n : it->second) best = std::max(best, fill(n));
-        return memo[b] = latency_s(b) + best;
+        const auto& r = components.at(b);
+        const double clock = r.at("clock_hz").get<double>(), k = r.at("window").get<double>();
+        const double lag = (k - 1) * r.at("width").get<double>() + std::floor((k - 1) / 2);
+        return fill_memo[b] = lag * std::min(up(b), down(b)) + r.at("depth_cycles").get<double>() / clock + best;
     };
-    double fill_s = 0, stream_s = 0, first_in = 1e300, last_done = 0, first_start = 1e300;
-    uint64_t frames = 0;
-    for (const auto& s : g.sources) {
-        fill_s = std::max(fill_s, fill(s));
-        first_in = std::min(first_in, seconds(components.at(s), "last_first_input_ps"));
-        first_start = std::min(first_start, seconds(components.at(s), "first_start_ps"));
+    double best = 0;
+    for (const auto& s : g.sources) best = std::max(best, fill(s));
+    return best;
+}
+
+struct Frame {
+    double start = 1e300, done = 0;
+};
+
+// Frame i: the first ap_start of any block to the last ap_done of the sinks.
+std::vector<Frame> frames_of(const Graph& g, const nlohmann::json& components) {
+    std::size_t n = SIZE_MAX;
+    for (const auto& s : g.sinks) n = std::min(n, components.at(s).at("frame_log_ps").size());
+    if (n == SIZE_MAX) n = 0;
+    std::vector<Frame> frames(n);
+    for (const auto& b : g.blocks) {
+        const auto& log = components.at(b).at("frame_log_ps");
+        for (std::size_t i = 0; i < n && i < log.size(); ++i) {
+            frames[i].start = std::min(frames[i].start, log[i].at(0).get<double>() * 1e-12);
+            if (g.sinks.count(b)) frames[i].done = std::max(frames[i].done, log[i].at(2).get<double>() * 1e-12);
+        }
     }
-    for (const auto& b : g.blocks) stream_s = std::max(stream_s, components.at(b).at("frame_time_s").get<double>());
-    for (const auto& s : g.sinks) {
-        last_done = std::max(last_done, seconds(components.at(s), "last_done_ps"));
-        frames = std::max<uint64_t>(frames, components.at(s).at("frames").get<uint64_t>());
+    return frames;
+}
+
+nlohmann::json measured(const std::vector<Frame>& f) {
+    const std::size_t n = f.size();
+    bool overlapped = false;
+    double gaps = 0;
+    for (std::size_t i = 1; i < n; ++i) {
+        overlapped = overlapped || f[i].start < f[i - 1].done;
+        if (i >= 2) gaps += std::max(0.0, f[i].start - f[i - 1].done);
     }
-    const auto& any = components.at(*g.sources.begin());
-    nlohmann::json out = {{"width", any.at("width")},
-                          {"height", any.at("height")},
-                          {"frames", frames},
-                          {"accelerator_frame_s", stream_s},
-                          {"fill_s", fill_s},
-                          {"accelerator_latency_s", stream_s + fill_s},
-                          {"fps", stream_s > 0 ? 1.0 / stream_s : 0.0},
-                          {"single_frame_fps", stream_s + fill_s > 0 ? 1.0 / (stream_s + fill_s) : 0.0}};
-    if (frames > 0) {
-        out["measured_frame_s"] = last_done - first_in;
-        const double e2e = (last_done - first_start) / double(frames);
-        out["end_to_end_frame_s"] = e2e;
-        out["end_to_end_fps"] = e2e > 0 ? 1.0 / e2e : 0.0;
+    // Steady state: frames after the first, start to next start (the last: to its end).
+    const double frame_s = n >= 2 ? (f[n - 1].done - f[1].start) / double(n - 1) : f[0].done - f[0].start;
+    return {{"frames", n},
+            {"frames_counted", n >= 2 ? n - 1 : 1},
+            {"steady_state", n >= 2},
+            {"overlapped", overlapped},
+            {"frame_s", frame_s},
+            {"fps", frame_s > 0 ? 1.0 / frame_s : 0.0},
+            {"gap_between_frames_s", n >= 3 ? gaps / double(n - 2) : 0.0},
+            {"first_frame_s", f[0].done - f[0].start}};
+}
+
+const PipelineStage* slowest(const std::vector<PipelineStage>& stages) {
+    const PipelineStage* best = nullptr;
+    for (const auto& s : stages)
+        if (!best || s.frame_s > best->frame_s) best = &s;
+    return best;
+}
+
+nlohmann::json analytic(const std::vector<PipelineStage>& stages, double fill_s, bool overlapped) {
+    const PipelineStage* slow = slowest(stages);
+    const double stream_s = slow ? slow->frame_s : 0;
+    // Frames one at a time (the firmware waits for each) also pay the fill.
+    const double frame_s = overlapped ? stream_s : stream_s + fill_s;
+    return {{"bound_by", slow ? slow->name : ""},
+            {"stage_frame_s", stream_s},
+            {"fill_s", fill_s},
+            {"frame_s", frame_s},
+            {"fps", frame_s > 0 ? 1.0 / frame_s : 0.0},
+            {"throughput_fps", stream_s > 0 ? 1.0 / stream_s : 0.0},
+            {"includes_fill", !overlapped}};
+}
+
+}  // namespace
+
+nlohmann::json pipeline_report(const PipelineInputs& in) {
+    const Graph g = pipeline_graph(in.config);
+    if (g.blocks.empty() || g.sources.empty() || g.sinks.empty()) return nlohmann::json::object();
+    const auto& any = in.components.at(*g.sources.begin());
+    nlohmann::json out = {{"width", any.at("width")}, {"height", any.at("height")}};
+    const std::vector<Frame> frames = frames_of(g, in.components);
+    out["frames"] = frames.size();
+    bool started = false;
+    for (const auto& b : g.blocks) {
+        const auto& r = in.components.at(b);
+        started = started || r.at("rejected_starts").get<uint64_t>() > 0 || r.value("running", false) ||
+                  r.at("frames").get<uint64_t>() > 0;
+    }
+    out["started"] = started;
+    if (frames.empty()) return out;  // no frame completed: no rate to report
+    out["measured"] = measured(frames);
+    const double period = out["measured"]["frame_s"];
+    const std::vector<PipelineStage> stages = pipeline_stages(in, g.blocks, frames.size());
+    const double pixels = out["width"].get<double>() * out["height"].get<double>();
+    const Rates rates = pixel_rates(in.config, stages, pixels);
+    out["analytic"] = analytic(stages, fill_seconds(g, in.components, rates), out["measured"]["overlapped"]);
+    nlohmann::json list = nlohmann::json::array();
+    const PipelineStage* critical = nullptr;
+    for (const auto& s : stages) {
+        list.push_back({{"name", s.name}, {"kind", s.kind}, {"frame_s", s.frame_s},
+                        {"utilisation", period > 0 ? s.frame_s / period : 0.0}});
+        if (!critical || s.frame_s > critical->frame_s) critical = &s;
+    }
+    out["stages"] = list;
+    out["critical_stage"] = critical ? critical->name : "";
+    const double bound = out["analytic"]["fps"], fps = out["measured"]["fps"];
+    const double shortfall = bound > 0 ? (bound - fps) / bound : 0;
+    out["below_bound"] = shortfall;
+    if (shortfall > kBoundTolerance) {
+        // A saturated stage holds the rate; otherwise the time goes between frames or in the fill.
+        const double utilisation = critical && period > 0 ? critical->frame_s / period : 0;
+        if (utilisation >= kSaturated) out["bottleneck"] = critical->name;
+        else if (out["measured"]["gap_between_frames_s"].get<double>() > kBoundTolerance * period)
+            out["bottleneck"] = "firmware between frames";
+        else out["bottleneck"] = "pipeline latency";
     }
     return out;
 }
 
 std::string pipeline_summary(const nlohmann::json& p) {
     if (p.empty()) return {};
-    char buf[400];
-    int n = std::snprintf(buf, sizeof buf,
-                          "pipeline %dx%d: accelerator %.3f ms/frame + %.1f us fill = %.1f fps (%.1f fps single frame)",
-                          p.at("width").get<int>(), p.at("height").get<int>(), p.at("accelerator_frame_s").get<double>() * 1e3,
-                          p.at("fill_s").get<double>() * 1e6, p.at("fps").get<double>(),
-                          p.at("single_frame_fps").get<double>());
-    if (p.contains("end_to_end_fps") && n > 0 && n < int(sizeof buf))
-        std::snprintf(buf + n, sizeof buf - n, "; measured %.3f ms; end-to-end %.3f ms/frame = %.1f fps over %llu frames",
-                      p.at("measured_frame_s").get<double>() * 1e3, p.at("end_to_end_frame_s").get<double>() * 1e3,
-                      p.at("end_to_end_fps").get<double>(), static_cast<unsigned long long>(p.at("frames").get<uint64_t>()));
-    return std::string(buf) + "\n";
+    char buf[600];
+    const int w = p.at("width"), h = p.at("height");
+    if (p.at("frames").get<uint64_t>() == 0) {
+        if (!p.value("started", false)) return {};  // the firmware never ran the pipeline
+        std::snprintf(buf, sizeof buf, "pipeline %dx%d: no frame completed\n", w, h);
+        return buf;
+    }
+    const auto& m = p.at("measured");
+    const auto& a = p.at("analytic");
+    std::string line;
+    std::snprintf(buf, sizeof buf, "pipeline %dx%d: %.1f fps measured (%.3f ms/frame, %s)", w, h,
+                  m.at("fps").get<double>(), m.at("frame_s").get<double>() * 1e3,
+                  m.at("steady_state").get<bool>() ? "steady state" : "one frame only");
+    line = buf;
+    std::snprintf(buf, sizeof buf, "; bound %.1f fps (%s %.3f ms", a.at("fps").get<double>(),
+                  a.at("bound_by").get<std::string>().c_str(), a.at("stage_frame_s").get<double>() * 1e3);
+    line += buf;
+    if (a.at("includes_fill").get<bool>()) {
+        std::snprintf(buf, sizeof buf, " + %.1f us fill", a.at("fill_s").get<double>() * 1e6);
+        line += buf;
+    }
+    line += ")";
+    if (p.contains("bottleneck")) {
+        std::snprintf(buf, sizeof buf, "; %.1f%% below the bound: bottleneck %s",
+                      p.at("below_bound").get<double>() * 100, p.at("bottleneck").get<std::string>().c_str());
+    } else {
+        double u = 0;
+        for (const auto& s : p.at("stages"))
+            if (s.at("name") == p.at("critical_stage")) u = s.at("utilisation");
+        std::snprintf(buf, sizeof buf, "; critical stage %s (%.1f%% busy)", p.at("critical_stage").get<std::string>().c_str(),
+                      u * 100);
+    }
+    return line + buf + "\n";
 }
 
 std::string bus_headline(const nlohmann::json& bus) {

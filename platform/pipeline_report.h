@@ -1,4 +1,5 @@
-// Frame time and fps of the PL's streaming pipeline, accelerator-only and end-to-end.
+// Frame rate of the PL's streaming pipeline: what the system delivered
+// (measured), the analytic bound beside it, and the stage that limits it.
 #pragma once
 #include <string>
 
@@ -6,21 +7,33 @@
 
 namespace stereovp {
 
-/// @brief `pipeline` in report.json (docs/REPORT.md), from the resolved config
-/// and the blocks' reports; empty object when the config has no streaming blocks.
-///
-/// Accelerator-only (analytic, from parameters): a frame streams in W x H x II
-/// cycles of the slowest block, plus the fill = the sum of every block's
-/// first-pixel latency on the longest source-to-sink chain ((k-1) rows +
-/// (k-1)/2 pixels + depth each). `fps` = 1 / (W x H x II / f): frames back to
-/// back overlap their fills; `single_frame_fps` = 1 / (frame + fill).
-/// Measured: `measured_frame_s` = the sink's last output minus the sources'
-/// first input of the last frame (the modelled hardware alone);
-/// `end_to_end_frame_s` = from the first block start to the last frame's end
-/// divided by frames: DMA, firmware and interrupt handling included.
-nlohmann::json pipeline_report(const nlohmann::json& config, const nlohmann::json& components);
+/// @brief What the pipeline report is computed from: the resolved config and
+/// the run's component, stream and bus reports (report.json's sections).
+struct PipelineInputs {
+    const nlohmann::json& config;
+    const nlohmann::json& components;
+    const nlohmann::json& streams;
+    const nlohmann::json& bus;
+};
 
-/// One human line for the run summary (empty for an empty report).
+/// @brief `pipeline` in report.json (docs/REPORT.md); an empty object when
+/// the config has no streaming blocks between a source and a sink.
+///
+/// Measured: frame i runs from the first ap_start of any block to the last
+/// ap_done of the sinks. The headline `measured.fps` is the steady state: the
+/// frames after the first, from the start of one to the start of the next
+/// (the last one to its end). One frame only gives that frame's time
+/// (`steady_state` false); no completed frame gives no rate at all.
+/// Analytic: every stage's time per frame at its width x clock (block
+/// W x H x II / f, stream beats / clock, DMA and port beats / clock, DDR bytes /
+/// bandwidth); the slowest bounds the rate, plus the pipeline fill when the
+/// frames do not overlap. `stages` lists each with its utilisation (time per
+/// frame / measured frame time); `critical_stage` is the busiest, and
+/// `bottleneck` names what holds the rate when it is more than 1% below the bound.
+nlohmann::json pipeline_report(const PipelineInputs& in);
+
+/// The summary lines for stderr (empty for an empty report): the measured
+/// rate, the bound and the critical stage or bottleneck.
 std::string pipeline_summary(const nlohmann::json& pipeline);
 
 /// One line from report.json's `bus`: each memory target's bandwidth over the

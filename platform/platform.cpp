@@ -25,7 +25,17 @@ Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, 
     router_ = std::make_unique<Router>("bus");
     context_ = std::make_unique<BuildContext>(config_, *router_, *console_,
                                               config_time(config_.at("interconnect").at("mmio_latency")));
-    if (options.trace) trace_ = std::make_unique<TraceRecorder>();
+    context_->warn = [this](const std::string& message) {
+        std::fprintf(stderr, "stereovp: warning: %s\n", message.c_str());
+        warnings_.push_back(message);
+    };
+    if (!options.trace.empty()) {
+        try {
+            trace_ = std::make_unique<TraceRecorder>(options.trace);
+        } catch (const std::runtime_error& e) {
+            throw InputError(std::string("--trace ") + e.what());
+        }
+    }
     build_interconnect();
     build_streams();
     build_components(registry);
@@ -36,6 +46,10 @@ Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, 
     context_->cpu_irq.connect([this](bool level) { cpu_->set_irq(level); });
     InterruptLine& timer_line = context_->interrupt(cpu_cfg.at("timer_irq").get<unsigned>());
     cpu_->timer.physical_irq.connect([&timer_line](bool level) { timer_line.set(level); });
+    if (trace_) {
+        cpu_->set_trace(trace_.get());
+        trace_interrupts();
+    }
 }
 
 Platform::~Platform() = default;
@@ -80,7 +94,9 @@ void Platform::build_interconnect() {
 void Platform::build_streams() {
     for (const auto& s : config_.at("streams")) {
         const std::string from = s.at("from"), to = s.at("to");
-        streams_.emplace_back(from + "->" + to, s.at("width").get<unsigned>(), s.at("depth").get<unsigned>());
+        streams_.emplace_back(from + "->" + to, s.at("width").get<unsigned>(), s.at("depth").get<unsigned>(),
+                              s.at("clock").get<uint64_t>());
+        streams_.back().set_trace(trace_.get());
         context_->stream_ends[from] = &streams_.back();
         context_->stream_ends[to] = &streams_.back();
     }
@@ -131,15 +147,43 @@ nlohmann::json Platform::stream_reports() const {
 
 std::string Platform::bus_summary() const { return interconnect_->summary(); }
 
-void Platform::write_trace(const std::string& path) const {
-    if (!trace_) throw std::logic_error("write_trace without PlatformOptions::trace");
-    trace_->write(path);
+void Platform::finish_trace() {
+    if (!trace_) return;
+    cpu_->finish_trace();
+    interconnect_->finish_trace();
+    trace_->close();
+}
+
+void Platform::trace_interrupts() {
+    // One track per interrupt a component drives, and the GIC's nIRQ into the core.
+    const unsigned pid = trace_->process("IRQ");
+    auto watch = [this, pid](InterruptLine& line, const std::string& name) {
+        const unsigned track = trace_->track(pid, name);
+        auto since = std::make_shared<sc_core::sc_time>();
+        line.observe([this, track, since](bool level) {
+            if (level) *since = sc_core::sc_time_stamp();
+            else trace_->span(track, "irq", "asserted", *since, sc_core::sc_time_stamp() - *since);
+        });
+    };
+    for (const auto& c : config_.at("components"))
+        for (const auto& [line, id] : c.at("irqs").items())
+            if (line != "_loc")
+                watch(context_->interrupt(id.get<unsigned>()),
+                      std::to_string(id.get<unsigned>()) + " " + c.at("name").get<std::string>() + "." + line);
+    watch(context_->cpu_irq, "nIRQ to the core");
 }
 
 std::vector<AddressWindow> Platform::address_map() const {
     std::vector<AddressWindow> map;
     for (const auto& r : router_->regions()) map.push_back({r.name, r.base, r.size});
     return map;
+}
+
+std::vector<std::string> Platform::blocked() const {
+    std::vector<std::string> out;
+    for (const auto& [name, c] : components_)
+        for (const auto& what : c->activity()) out.push_back(name + ": " + what);
+    return out;
 }
 
 nlohmann::json Platform::component_reports() const {

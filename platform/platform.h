@@ -10,7 +10,7 @@
 
 #include "models/bus/interconnect.h"
 #include "models/bus/router.h"
-#include "models/bus/trace_recorder.h"
+#include "models/common/trace_recorder.h"
 #include "models/stream/axi_stream.h"
 #include "models/common/console.h"
 #include "models/cpu/arm_cpu.h"
@@ -22,7 +22,7 @@ namespace stereovp {
 /// @brief Options of one run that are not part of the SoC config.
 struct PlatformOptions {
     std::string uart_out;  ///< file for UART output; empty = stdout
-    bool trace = false;    ///< record a bus/DMA timeline for write_trace()
+    std::string trace;     ///< Perfetto timeline written to this file while running; empty = none
 };
 
 /// @brief The elaborated SoC: every component the config names, the
@@ -40,20 +40,26 @@ public:
     /// Interconnect statistics (`bus` in report.json, docs/REPORT.md) and stream counters.
     nlohmann::json bus_report() const;
     nlohmann::json stream_reports() const;
+    /// Warnings the models raised during the run, in order.
+    const std::vector<std::string>& warnings() const { return warnings_; }
+    /// What each component is blocked on now: "name: ..." lines (empty: nothing pending).
+    std::vector<std::string> blocked() const;
     /// Human summary table of the bus traffic (empty when there was none).
     std::string bus_summary() const;
     /// Copies [address, address+length) to (write) or from a memory component
     /// through its debug transport (no simulated time); throws InputError when
     /// the range is not inside one memory region. Usable before and after the run.
     void debug_access(uint64_t address, uint8_t* data, uint64_t length, bool write);
-    /// Writes the Perfetto / Chrome trace-event JSON (needs options.trace).
-    void write_trace(const std::string& path) const;
+    /// Ends the timeline (options.trace): the slices still open, the last
+    /// counter windows, the closing of the JSON; throws on a write error.
+    void finish_trace();
 
 private:
     void build_components(const ModelRegistry& registry);
     void build_interconnect();
     void build_streams();
     std::vector<AddressWindow> address_map() const;
+    void trace_interrupts();
 
     nlohmann::json config_;
     std::unique_ptr<Console> console_;
@@ -64,6 +70,7 @@ private:
     std::deque<AxiStreamChannel> streams_;
     std::vector<std::pair<std::string, std::unique_ptr<Component>>> components_;
     std::unique_ptr<ArmCpu> cpu_;
+    std::vector<std::string> warnings_;
 };
 
 }  // namespace stereovp

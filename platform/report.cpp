@@ -22,11 +22,36 @@ nlohmann::json make_report(Platform& platform, const RunResult& r) {
         {"frequency_hz", cpu_cfg.at("frequency")},
         {"cpi", cpu_cfg.at("cpi")},
     };
+    j["warnings"] = platform.warnings();
+    if (r.end == RunResult::End::time_limit || r.end == RunResult::End::hang) j["blocked"] = platform.blocked();
     j["components"] = platform.component_reports();
     j["bus"] = platform.bus_report();
     j["streams"] = platform.stream_reports();
-    j["pipeline"] = pipeline_report(platform.config(), j["components"]);
+    j["pipeline"] = pipeline_report({platform.config(), j["components"], j["streams"], j["bus"]});
     return j;
+}
+
+namespace {
+// Per-window, per-burst and per-frame series: most of a full report's bytes.
+bool is_series(const std::string& key) {
+    return key == "bandwidth" || key == "latency_histogram" || key == "frame_log_ps";
+}
+}  // namespace
+
+void strip_series(nlohmann::json& report) {
+    if (report.is_array()) {
+        for (auto& v : report) strip_series(v);
+        return;
+    }
+    if (!report.is_object()) return;
+    for (auto it = report.begin(); it != report.end();) {
+        if (is_series(it.key())) {
+            it = report.erase(it);
+        } else {
+            strip_series(it.value());
+            ++it;
+        }
+    }
 }
 
 void write_json(const nlohmann::json& report, const std::string& path) {

@@ -11,6 +11,10 @@ namespace stereovp {
 /// The run's report (keys documented in the README, "report.json").
 nlohmann::json make_report(Platform& platform, const RunResult& result);
 
+/// `--report-level summary`: drops the time series (bandwidth per window,
+/// latency histograms, per-frame logs) and keeps every total and figure.
+void strip_series(nlohmann::json& report);
+
 /// Writes `report` as indented JSON; throws InputError if the file cannot be written.
 void write_json(const nlohmann::json& report, const std::string& path);
 

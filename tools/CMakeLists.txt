@@ -1,6 +1,6 @@
 # Accuracy metric (bad-1, bad-2, density): one implementation for every user.
 stereovp_add_component(eval
-  SOURCES eval.cpp
+  SOURCES eval.cpp pfm.cpp
   DEPS opencv_core opencv_imgproc opencv_imgcodecs)
 
 add_executable(stereovp-eval eval_main.cpp)

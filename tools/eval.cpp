@@ -1,5 +1,7 @@
 #include "tools/eval.h"
 
+#include "tools/pfm.h"
+
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -23,7 +25,7 @@ void check_input(const cv::Mat& m, const char* what) {
 }
 
 bool estimate_invalid(double raw, const EvalOptions& opt) {
-  if (std::isnan(raw)) return true;
+  if (!std::isfinite(raw)) return true;
   if (opt.negative_estimate_invalid && raw < 0) return true;
   for (double v : opt.invalid_estimate) {
     if (raw == v) return true;
@@ -53,7 +55,8 @@ EvalResult evaluate(const cv::Mat& estimate, const cv::Mat& gt, const EvalOption
     const double* e = est64.ptr<double>(y);
     const double* g = gt64.ptr<double>(y);
     for (int x = 0; x < gt64.cols; ++x) {
-      if (g[x] == opt.invalid_gt || std::isnan(g[x])) continue;
+      // Middlebury 2014 marks unknown disparities inf; NaN is no better.
+      if (g[x] == opt.invalid_gt || !std::isfinite(g[x])) continue;
       ++r.valid_gt;
       if (estimate_invalid(e[x], opt)) {
         ++r.bad1_count;
@@ -103,6 +106,13 @@ double parse_number(const std::string& flag, const std::string& text) {
 }
 
 cv::Mat read_unchanged(const std::string& flag, const std::string& path) {
+  if (is_pfm(path)) {
+    try {
+      return read_pfm(path);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(flag + ": " + e.what());
+    }
+  }
   cv::Mat m = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
   if (m.empty()) throw std::invalid_argument(flag + ": cannot read image '" + path + "'");
   return m;

@@ -1,10 +1,13 @@
 // Disparity accuracy metric: the one implementation used by the CLI, the
 // benchmarks and the tests.
 //
-// Pixels are counted only where the ground truth is valid (raw GT value !=
-// invalid_gt). Values are converted to pixels as raw * scale. A valid-GT pixel
-// is "bad-t" when its estimate is invalid or |est - gt| > t (strictly more
-// than t pixels off). density = valid estimates among valid-GT pixels.
+// Pixels are counted only where the ground truth is valid: finite and not
+// invalid_gt (Middlebury 2006: 0; 2014 PFM files: inf). Values are converted
+// to pixels as raw * scale. A valid-GT pixel is "bad-t" when its estimate is
+// invalid or |est - gt| > t (strictly more than t pixels off). An estimate is
+// invalid when it is not finite, negative (unless allowed), or one of the
+// listed invalid values; 0 is a valid disparity unless listed. density =
+// valid estimates among valid-GT pixels.
 #pragma once
 
 #include <cstdint>
@@ -48,7 +51,7 @@ cv::Mat resize_ground_truth(const cv::Mat& gt, cv::Size size);
 std::string format_result(const EvalResult& r);
 
 /// `eval --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...`:
-/// reads both images unchanged (8/16-bit PNG), resizes GT to the estimate when
+/// reads both images unchanged (8/16-bit PNG, or PFM by its magic), resizes GT to the estimate when
 /// sizes differ (setting the GT scale from the width ratio unless --gt-scale
 /// is given), prints format_result. Returns 0, or 2 with a message on stderr.
 int run_eval_cli(const std::vector<std::string>& args);

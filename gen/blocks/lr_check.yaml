@@ -13,9 +13,9 @@ checks:
 registers:
   - {name: DELTA, reset: 1, description: "threshold: |D_LR - D_RL| < DELTA is consistent", fields: [{name: VALUE, bits: "7:0"}]}
 streams:
-  - {name: s_axis_disp_lr, dir: in, width: 8}
-  - {name: s_axis_disp_rl, dir: in, width: 8}
-  - {name: m_axis, dir: out, width: 8}
+  - {name: s_axis_disp_lr, dir: in, width: 8, carries: {max_disparity: max_disparity}}
+  - {name: s_axis_disp_rl, dir: in, width: 8, carries: {max_disparity: max_disparity}}
+  - {name: m_axis, dir: out, width: 8, carries: {max_disparity: max_disparity}}
 latency: "max_disparity + 3"
 resources:
   # The right-to-left line is delayed max_disparity+1 pixels: a shift register, no BRAM.

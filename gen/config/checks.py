@@ -109,6 +109,29 @@ class CrossChecker:
                 stream["width"] = src_w
                 stream["from_instance"], stream["from_port"] = src.split(".", 1)
                 stream["to_instance"], stream["to_port"] = dst.split(".", 1)
+                self.stream_clock(stream, path)
+                self.carried_values(stream, path)
+
+    def stream_clock(self, stream: Dict[str, Any], path: str) -> None:
+        """A link moves one beat per cycle of the slower of its two ends."""
+        clocks = [self.components[stream[f"{end}_instance"]].get("clock") for end in ("from", "to")]
+        known = [c for c in clocks if c]
+        if not known:
+            self.errors.add(self.loc(f"{path}.from"), path, "neither end of the stream has a clock")
+            return
+        stream["clock"] = min(known)
+
+    def carried_values(self, stream: Dict[str, Any], path: str) -> None:
+        """Ports declare what their data means (e.g. the disparity range); both ends must agree."""
+        src = self.components[stream["from_instance"]]["stream_ports"][stream["from_port"]]
+        dst = self.components[stream["to_instance"]]["stream_ports"][stream["to_port"]]
+        for key in sorted(set(src.get("carries", {})) & set(dst.get("carries", {}))):
+            if key == "_loc":
+                continue
+            have, want = src["carries"][key], dst["carries"][key]
+            if have != want:
+                self.errors.add(self.loc(f"{path}.to"), f"{path}.to",
+                                f"{stream['from']} carries {key} {have} but {stream['to']} expects {want}")
 
     def endpoint(self, stream: Dict[str, Any], path: str, key: str, want: str) -> Optional[Tuple[str, int]]:
         text = stream.get(key)

@@ -181,8 +181,18 @@ class Resolver:
                             "base_key": w.base_param, "registers": bool(w.registers), "_loc": loc})
         irqs = {iname: params[p] for iname, p in block.interrupts if params.get(p) is not None}
         irqs["_loc"] = loc
-        ports: Dict[str, Any] = {s.name: {"dir": s.direction, "width": int(expr.evaluate(s.width, params)),
-                                          "_loc": loc} for s in block.streams}
+        ports: Dict[str, Any] = {}
+        for s in block.streams:
+            width = int(expr.evaluate(s.width, params))
+            port: Dict[str, Any] = {"dir": s.direction, "width": width, "_loc": loc}
+            if s.carries:
+                port["carries"] = {k: expr.evaluate(v, params) for k, v in s.carries}
+            if s.max_value is not None:
+                top = int(expr.evaluate(s.max_value, params))
+                if top >= 1 << width:
+                    self.errors.add(node.loc, f"components.{name}",
+                                    f"port {s.name} carries values up to {top}, more than its {width} bits hold")
+            ports[s.name] = port
         ports["_loc"] = loc
         return {"name": name, "type": block.type, "kind": block.kind, **params,
                 "regions": regions, "irqs": irqs, "stream_ports": ports, "_loc": loc}

@@ -32,6 +32,7 @@ public:
     HlsComponent(std::unique_ptr<StreamBlock> block, const nlohmann::json& cfg, BuildContext& ctx);
     tlm::tlm_target_socket<32>* target(const std::string&) override { return &block_->target_socket; }
     void report(nlohmann::json& out) const override { out = block_->report(); }
+    std::vector<std::string> activity() const override { return block_->activity(); }
 
 private:
     std::unique_ptr<StreamBlock> block_;

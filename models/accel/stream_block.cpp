@@ -5,7 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "models/bus/trace_recorder.h"
+#include "models/common/trace_recorder.h"
 #include "models/common/register_access.h"
 #include "stereovp/regs/hls_control.h"
 
@@ -44,7 +44,7 @@ StreamBlock::StreamBlock(sc_core::sc_module_name name, const HlsBlockSpec& spec)
 
 void StreamBlock::set_trace(TraceRecorder* trace) {
     trace_ = trace;
-    if (trace_) track_ = trace_->add_track(std::string(name()) + " (HLS block)");
+    if (trace_) track_ = trace_->track(trace_->process(name()), "frames");
 }
 
 void StreamBlock::watch_parameter(uint32_t offset) {
@@ -99,6 +99,14 @@ void StreamBlock::run_frame() {
     if (bad_size) {
         // Nothing to stream; clearing ap_start even with auto_restart keeps it from spinning.
         ++stats_.rejected_starts;
+        if (warn_ && !warned_size_) {
+            warned_size_ = true;
+            warn_(std::string(name()) + " refused ap_start at " + sc_time_stamp().to_string() + ": WIDTH " +
+                  std::to_string(width_) + " x HEIGHT " + std::to_string(height_) + " is outside 1.." +
+                  std::to_string(params_.max_width) + " x 1.." + std::to_string(params_.max_height) +
+                  " (its max_width x max_height); the frame is skipped and ap_done set at once"
+                  " (later refusals are counted in rejected_starts)");
+        }
         regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_START::mask);
         regs_.set_bits(hc::CTRL::offset, hc::CTRL::AP_READY::mask | hc::CTRL::AP_DONE::mask | hc::CTRL::AP_IDLE::mask);
         set_event(hc::ISR::AP_READY::mask | hc::ISR::AP_DONE::mask);
@@ -139,20 +147,25 @@ void StreamBlock::finish_frame() {
     set_event(hc::ISR::AP_DONE::mask);
     if (trace_) {
         // Started before its data arrived (the firmware starts blocks first): show the wait apart.
-        if (first_in_ > frame_start_) trace_->span(track_, "wait for input", frame_start_, first_in_ - frame_start_, 0);
-        trace_->span(track_, "frame", first_in_, sc_time_stamp() - first_in_,
-                     uint64_t(width_) * uint64_t(height_) * (outputs_.empty() ? 0 : outputs_[0].bytes_per_pixel));
+        const uint64_t frame = stats_.frames;
+        if (first_in_ > frame_start_)
+            trace_->span(track_, "block", "wait for input", frame_start_, first_in_ - frame_start_, {{"frame", frame}});
+        const uint64_t bytes = uint64_t(width_) * uint64_t(height_) * (outputs_.empty() ? 0 : outputs_[0].bytes_per_pixel);
+        trace_->span(track_, "block", "frame", first_in_, sc_time_stamp() - first_in_,
+                     {{"frame", frame}, {"width", uint64_t(width_)}, {"height", uint64_t(height_)}, {"bytes_out", bytes}});
     }
     if (stats_.frames == 0) stats_.first_start = frame_start_;
     ++stats_.frames;
     stats_.last_first_in = first_in_;
     stats_.last_done = sc_time_stamp();
+    stats_.log.push_back({frame_start_, first_in_, sc_time_stamp()});
     stats_.frame_time = sc_time_stamp() - frame_start_;
     stats_.busy += stats_.frame_time;
     running_ = false;
 }
 
-// Fills `line` with one image line of the port, reassembled from packets of any size.
+// Fills `line` with one image line of the port, reassembled from packets of any
+// size; returns once the line's last byte has crossed the link.
 StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& line) {
     const std::size_t need = static_cast<std::size_t>(width_) * port.bytes_per_pixel;
     line.resize(need);
@@ -160,6 +173,14 @@ StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& li
         std::fill(line.begin(), line.end(), 0);
         return LineEnd::none;
     }
+    sc_time ready = sc_time_stamp();
+    const LineEnd end = assemble_line(port, line, ready);
+    if (ready > sc_time_stamp()) sc_core::wait(ready - sc_time_stamp());
+    return end;
+}
+
+StreamBlock::LineEnd StreamBlock::assemble_line(Port& port, std::vector<uint8_t>& line, sc_time& ready) {
+    const std::size_t need = line.size();
     // A short line (TLAST before its end) reads as zeros from there on.
     auto ended = [&](std::size_t have) {
         std::fill(line.begin() + static_cast<std::ptrdiff_t>(have), line.end(), 0);
@@ -167,24 +188,33 @@ StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& li
     };
     // TLAST marks the packet's last byte, which may lie beyond this line (in carry).
     std::size_t have = std::min(need, port.carry.size());
+    if (have > 0) ready = std::max(ready, port.carry_times.of_byte(port.carry_base + have - 1));
     std::memcpy(line.data(), port.carry.data(), have);
     port.carry.erase(port.carry.begin(), port.carry.begin() + static_cast<std::ptrdiff_t>(have));
+    port.carry_base += have;
     if (have > 0 && port.carry.empty() && port.carry_last) {
         port.carry_last = false;
         return ended(have);
     }
     while (have < need) {
         StreamPacket p;
-        port.channel->read(p);
+        BeatTimes times;
+        reading_ = {&port, current_line_};
+        port.channel->read_beats(p, times);
+        reading_ = {};
         if (have == 0 && p.data.size() == need) {
             // A whole line in one packet (block to block): take its buffer instead of copying.
+            ready = std::max(ready, times.arrival);
             line.swap(p.data);
             port.carry.clear();
             return p.last ? LineEnd::tlast : LineEnd::none;
         }
         const std::size_t n = std::min(need - have, p.data.size());
+        if (n > 0) ready = std::max(ready, times.of_byte(n - 1));
         std::memcpy(line.data() + have, p.data.data(), n);
         port.carry.assign(p.data.begin() + static_cast<std::ptrdiff_t>(n), p.data.end());
+        port.carry_times = times;
+        port.carry_base = n;
         have += n;
         if (!p.last) continue;
         if (!port.carry.empty()) {
@@ -198,6 +228,7 @@ StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& li
 
 void StreamBlock::consume_line(int y, std::vector<std::vector<uint8_t>>& lines) {
     const bool final_line = y == height_ - 1;
+    current_line_ = y;
     const sc_time asked = sc_time_stamp();  // after any wait for room in the pipeline: back-pressure, not input stall
     bool early = false;
     for (std::size_t i = 0; i < inputs_.size(); ++i) {
@@ -240,7 +271,9 @@ void StreamBlock::emit_ready(int y_done, bool tail) {
         for (const Port& p : outputs_) have = have && !p.queued.empty();
         if (!have) break;
         // The pipeline is full of lines the output cannot take: the input waits.
+        waiting_room_ = pending_.size() >= pending_limit_;
         while (pending_.size() >= pending_limit_) sc_core::wait(pending_popped_);
+        waiting_room_ = false;
         OutputLine line;
         line.index = emitted_;
         line.ready = ready_time(emitted_);
@@ -277,8 +310,12 @@ void StreamBlock::write_line(OutputLine& line) {
         packet.user = line.index == 0;
         packet.last = line.index == height_ - 1;
         if (!p.channel) continue;  // unconnected output: TREADY tied high
+        // The line's pixels left the pipeline over its last W x II cycles.
+        const sc_time duration = period_ * double(uint64_t(width_) * params_.ii);
         const sc_time start = sc_time_stamp();
-        p.channel->write(std::move(packet));
+        writing_ = {&p, line.index};
+        p.channel->write_produced(std::move(packet), line.ready > duration ? line.ready - duration : sc_time());
+        writing_ = {};
         stats_.stall_out += sc_time_stamp() - start;
     }
     ++stats_.lines_out;
@@ -288,6 +325,26 @@ void StreamBlock::produce(unsigned port, const void* line) {
     Port& p = outputs_.at(port);
     const auto* bytes = static_cast<const uint8_t*>(line);
     p.queued.emplace_back(bytes, bytes + static_cast<std::size_t>(width_) * p.bytes_per_pixel);
+}
+
+std::vector<std::string> StreamBlock::activity() const {
+    std::vector<std::string> out;
+    auto stream = [](const Port* p) { return p->channel ? " (stream " + p->channel->name() + ")" : std::string(); };
+    if (reading_.port)
+        out.push_back("waiting for input line " + std::to_string(reading_.line) + " of " + std::to_string(height_) +
+                      " on " + reading_.port->name + stream(reading_.port));
+    if (writing_.port)
+        out.push_back("blocked writing output line " + std::to_string(writing_.line) + " of " + std::to_string(height_) +
+                      " to " + writing_.port->name + stream(writing_.port) + ": its reader takes no data");
+    else if (waiting_room_)
+        out.push_back("input held: the pipeline is full of output lines not yet written");
+    return out;
+}
+
+nlohmann::json StreamBlock::frame_log() const {
+    nlohmann::json log = nlohmann::json::array();
+    for (const auto& f : stats_.log) log.push_back({f.start.value(), f.first_in.value(), f.done.value()});
+    return log;
 }
 
 nlohmann::json StreamBlock::report() const {
@@ -304,6 +361,7 @@ nlohmann::json StreamBlock::report() const {
             {"width", w},
             {"height", h},
             {"frames", stats_.frames},
+            {"running", running_},
             {"rejected_starts", stats_.rejected_starts},
             {"writes_while_running", stats_.writes_while_running},
             {"tlast_early", stats_.tlast_early},
@@ -321,6 +379,7 @@ nlohmann::json StreamBlock::report() const {
             {"frame_time_s", double(uint64_t(w) * h * params_.ii) * cycle_s},
             {"line_buffers", buffers},
             {"bram18k", resources_.bram18k},
+            {"frame_log_ps", frame_log()},
             {"resources", resources_.report()}};
 }
 

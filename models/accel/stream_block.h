@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,10 @@ public:
     const std::vector<std::string>& port_names() const { return port_names_; }
 
     nlohmann::json report() const;
+    /// What the block waits for now: a stream's data, room on a stream, or nothing.
+    std::vector<std::string> activity() const;
+    /// Where refused starts and similar run-time problems are reported.
+    void set_warning_sink(std::function<void(const std::string&)> warn) { warn_ = std::move(warn); }
     /// Frame spans on a track of its own in trace.json (null: no trace).
     void set_trace(TraceRecorder* trace);
     const StreamBlockParams& params() const { return params_; }
@@ -128,6 +133,8 @@ private:
         AxiStreamChannel* channel = nullptr;
         std::vector<uint8_t> carry;  // input: bytes of the last packet beyond the line
         bool carry_last = false;     // the carried bytes end with TLAST
+        BeatTimes carry_times;       // when the carried packet's beats crossed the link
+        std::size_t carry_base = 0;  // index of carry[0] in that packet
         std::deque<std::vector<uint8_t>> queued;  // output: produced, not yet sent
     };
     struct Stats {
@@ -135,6 +142,15 @@ private:
         uint64_t tlast_early = 0, tlast_missing = 0, lines_out = 0;
         sc_core::sc_time busy, stall_in, stall_out, first_latency, frame_time;
         sc_core::sc_time first_start, last_first_in, last_done;  // absolute: end-to-end figures
+        struct Frame {
+            sc_core::sc_time start, first_in, done;
+        };
+        std::vector<Frame> log;  // every completed frame (the pipeline report's measured rate)
+    };
+    // What a thread of the block is blocked on, for activity().
+    struct Blocked {
+        const Port* port = nullptr;  // null: not blocked on a stream
+        int line = 0;
     };
 
     void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
@@ -143,6 +159,7 @@ private:
     void finish_frame();
     enum class LineEnd { none, tlast, short_line };  // how the packets of one line ended
     LineEnd read_line(Port& port, std::vector<uint8_t>& line);
+    LineEnd assemble_line(Port& port, std::vector<uint8_t>& line, sc_core::sc_time& ready);
     void consume_line(int y, std::vector<std::vector<uint8_t>>& lines);
     void emit_ready(int y_done, bool tail);
     void output_thread();
@@ -151,6 +168,7 @@ private:
     void on_ctrl_write(uint32_t old);
     void set_event(uint32_t isr_bit);
     void update_irq();
+    nlohmann::json frame_log() const;
 
     StreamBlockParams params_;
     catalog::Resources resources_;
@@ -176,6 +194,11 @@ private:
     Stats stats_;
     TraceRecorder* trace_ = nullptr;
     unsigned track_ = 0;
+    std::function<void(const std::string&)> warn_;
+    bool warned_size_ = false;
+    Blocked reading_, writing_;
+    int current_line_ = 0;  // the input line being read
+    bool waiting_room_ = false;
 };
 
 }  // namespace stereovp

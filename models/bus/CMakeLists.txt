@@ -1,2 +1,2 @@
-stereovp_add_component(bus SOURCES router.cpp traffic_stats.cpp trace_recorder.cpp bus_resource.cpp interconnect.cpp
-  DEPS PkgConfig::SystemC)
+stereovp_add_component(bus SOURCES router.cpp traffic_stats.cpp bus_resource.cpp interconnect.cpp
+  DEPS PkgConfig::SystemC stereovp_common)

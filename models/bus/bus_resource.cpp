@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "models/bus/interconnect.h"
-#include "models/bus/trace_recorder.h"
+#include "models/common/trace_recorder.h"
 
 namespace stereovp {
 
@@ -28,9 +28,16 @@ unsigned BusResource::add_requester(const std::string& name, unsigned priority) 
     return static_cast<unsigned>(requesters_.size() - 1);
 }
 
-void BusResource::set_trace(TraceRecorder* trace) {
+void BusResource::set_trace(TraceRecorder* trace, const std::string& process, const std::string& track) {
     trace_ = trace;
-    if (trace_) track_ = trace_->add_track(name_);
+    if (!trace_) return;
+    const unsigned pid = trace_->process(process);
+    track_ = trace_->track(pid, track);
+    rate_ = std::make_unique<RateCounter>(trace_, pid, track + " MB/s", stats_.window());
+}
+
+void BusResource::finish_trace() {
+    if (rate_) rate_->flush();
 }
 
 void BusResource::request(unsigned requester, Burst* burst, sc_core::sc_time service) {
@@ -75,7 +82,11 @@ void BusResource::on_service_end() {
     const sc_core::sc_time now = sc_core::sc_time_stamp();
     stats_.record(done.burst->bytes, done.burst->write, done.arrival, now);
     stats_.add_busy(done.service);
-    if (trace_) trace_->span(track_, done.burst->write ? "write" : "read", current_start_, done.service, done.burst->bytes);
+    if (trace_) {
+        trace_->span(track_, "bus", done.burst->write ? "write" : "read", current_start_, done.service,
+                     {{"address", done.burst->address}, {"bytes", done.burst->bytes}, {"wait_ps", done.arrival.value()}});
+        rate_->add(done.burst->bytes, now);
+    }
     busy_ = false;
     // Grant the next burst before passing this one on, so the resource restarts at once.
     if (waiting_) grant_next();

@@ -1,12 +1,14 @@
 #pragma once
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include <systemc>
 
+#include "models/common/trace_recorder.h"
 #include "models/bus/traffic_stats.h"
 
 namespace stereovp {
@@ -39,7 +41,10 @@ public:
     /// Adds a requester (a master on a link, a port at a target); returns its index.
     unsigned add_requester(const std::string& name, unsigned priority);
     void request(unsigned requester, Burst* burst, sc_core::sc_time service);
-    void set_trace(TraceRecorder* trace);
+    /// Slices on track `track` of process `process`, and a bandwidth counter beside them.
+    void set_trace(TraceRecorder* trace, const std::string& process, const std::string& track);
+    /// Writes what the trace still holds (the last bandwidth window).
+    void finish_trace();
 
     const std::string& name() const { return name_; }
     const TrafficStats& stats() const { return stats_; }
@@ -77,6 +82,7 @@ private:
     TrafficStats stats_;
     TraceRecorder* trace_ = nullptr;
     unsigned track_ = 0;
+    std::unique_ptr<RateCounter> rate_;
 };
 
 }  // namespace stereovp

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "models/bus/router.h"
-#include "models/bus/trace_recorder.h"
+#include "models/common/trace_recorder.h"
 
 namespace stereovp {
 
@@ -53,8 +53,8 @@ void Interconnect::add_port(const std::string& name, const PortParams& params) {
     port->params = params;
     port->read = std::make_unique<BusResource>(name + ".read", Arbitration::round_robin, window_, advance_burst());
     port->write = std::make_unique<BusResource>(name + ".write", Arbitration::round_robin, window_, advance_burst());
-    port->read->set_trace(trace_);
-    port->write->set_trace(trace_);
+    port->read->set_trace(trace_, name, "read");
+    port->write->set_trace(trace_, name, "write");
     for (auto& t : targets_)
         if (t->resource) t->requester_of_port.push_back(t->resource->add_requester(name, params.priority));
     ports_.push_back(std::move(port));
@@ -67,11 +67,21 @@ void Interconnect::add_target(const std::string& region, const std::string& name
     target->params = params;
     if (params.bytes_per_second > 0) {
         target->resource = std::make_unique<BusResource>(name, params.arbitration, window_, advance_burst());
-        target->resource->set_trace(trace_);
+        target->resource->set_trace(trace_, name, "service");
         for (auto& p : ports_)
             target->requester_of_port.push_back(target->resource->add_requester(p->name, p->params.priority));
     }
     targets_.push_back(std::move(target));
+}
+
+void Interconnect::finish_trace() {
+    for (auto& p : ports_) {
+        p->read->finish_trace();
+        p->write->finish_trace();
+    }
+    for (auto& t : targets_)
+        if (t->resource) t->resource->finish_trace();
+    for (auto& m : masters_) m->interface_.finish_trace();
 }
 
 BusMaster& Interconnect::add_master(const std::string& name, const std::string& port, const MasterParams& params) {
@@ -169,7 +179,14 @@ BusMaster::BusMaster(Interconnect& bus, std::string name, unsigned port, const M
       stats_(window) {
     if (params.outstanding == 0) throw std::invalid_argument(name_ + ": outstanding must be at least 1");
     interface_.add_requester(name_, 0);
-    interface_.set_trace(bus.trace());
+    if (bus.trace()) {
+        // Its slices go with the component it belongs to (the DMA "dma0" of master "dma0.mm2s").
+        const auto dot = name_.find('.');
+        const std::string owner = name_.substr(0, dot), channel = dot == std::string::npos ? "bus" : name_.substr(dot + 1);
+        interface_.set_trace(bus.trace(), owner, channel + " AXI");
+        trace_pid_ = bus.trace()->process(owner);
+        outstanding_name_ = channel + " outstanding bursts";
+    }
     for (auto& s : slots_) free_.push_back(&s);
     sc_core::sc_spawn_options options;
     options.spawn_method();
@@ -191,10 +208,12 @@ void BusMaster::issue(uint64_t tag, uint64_t address, uint32_t bytes, bool write
     b->tag = tag;
     b->bytes = bytes;
     b->write = write;
+    b->address = address;
     b->issued = sc_core::sc_time_stamp();
     b->path[b->stages++] = {&interface_, 0, beats_time(bytes)};
     bus_.route(*b, *bus_.ports_[port_], address);
     if (in_flight_++ == 0) busy_since_ = b->issued;
+    if (bus_.trace()) bus_.trace()->counter(trace_pid_, outstanding_name_, b->issued, double(in_flight_));
     advance(b);
 }
 
@@ -220,6 +239,7 @@ void BusMaster::finish_due() {
         stats_.record(b->bytes, b->write, b->wait, end);
         stats_.record_latency(end - b->issued);
         if (--in_flight_ == 0) stats_.add_busy(end - busy_since_);
+        if (bus_.trace()) bus_.trace()->counter(trace_pid_, outstanding_name_, end, double(in_flight_));
         const uint64_t tag = b->tag;
         free_.push_back(b);
         completed_event_.notify(sc_core::SC_ZERO_TIME);

@@ -51,6 +51,7 @@ struct Burst {
     };
     BusMaster* master = nullptr;
     uint64_t tag = 0;
+    uint64_t address = 0;
     uint32_t bytes = 0;
     bool write = false;
     sc_core::sc_time issued;
@@ -84,6 +85,8 @@ public:
     BusMaster& add_master(const std::string& name, const std::string& port, const MasterParams& params);
     /// Records every resource's service spans; call before the first add_* (or never).
     void set_trace(TraceRecorder* trace) { trace_ = trace; }
+    /// Writes what the trace still holds (the last bandwidth windows).
+    void finish_trace();
     TraceRecorder* trace() const { return trace_; }
 
     /// `bus` section of report.json (keys in docs/REPORT.md).
@@ -145,6 +148,8 @@ private:
     std::vector<Burst> slots_;
     std::vector<Burst*> free_;
     unsigned in_flight_ = 0;
+    unsigned trace_pid_ = 0;  // the owning component's process in the trace
+    std::string outstanding_name_;
     sc_core::sc_time busy_since_;
     // Bursts in their target's latency, earliest first (ties in issue order).
     using Due = std::pair<uint64_t, uint64_t>;  // (due time in ps, sequence)

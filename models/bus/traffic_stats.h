@@ -29,6 +29,7 @@ public:
     sc_core::sc_time wait_total() const { return wait_total_; }
     sc_core::sc_time wait_max() const { return wait_max_; }
     sc_core::sc_time wait_mean() const;
+    sc_core::sc_time window() const { return window_; }
 
     /// Report section; `elapsed` is the simulated time the busy fraction is taken over.
     nlohmann::json to_json(sc_core::sc_time elapsed) const;

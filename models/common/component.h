@@ -1,5 +1,7 @@
 #pragma once
+#include <functional>
 #include <map>
+#include <vector>
 #include <memory>
 #include <string>
 
@@ -40,6 +42,8 @@ struct BuildContext {
         return it == stream_ends.end() ? nullptr : it->second;
     }
     std::map<std::string, AxiStreamChannel*> stream_ends;
+    /// Reports a run-time problem a model detects (stderr now, and report.json).
+    std::function<void(const std::string&)> warn = [](const std::string&) {};
 };
 
 /// @brief Anything a config's `components` entry instantiates.
@@ -52,6 +56,9 @@ public:
     virtual tlm::tlm_target_socket<32>* target(const std::string& region) = 0;
     /// Statistics for report.json under components.<name>.
     virtual void report(nlohmann::json&) const {}
+    /// What the component is blocked on right now (empty: idle or not
+    /// blocked), for the report of a run stopped while work was pending.
+    virtual std::vector<std::string> activity() const { return {}; }
 };
 
 }  // namespace stereovp

@@ -20,11 +20,15 @@ public:
         if (level == level_) return;
         level_ = level;
         if (sink_) sink_(level_);
+        if (observer_) observer_(level_);
     }
+    /// A second listener that only watches (the trace's interrupt tracks).
+    void observe(Sink observer) { observer_ = std::move(observer); }
     bool level() const { return level_; }
 
 private:
     Sink sink_;
+    Sink observer_;
     bool level_ = false;
 };
 

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "models/common/trace_recorder.h"
 #include "models/cpu/unicorn_util.h"
 
 namespace stereovp {
@@ -246,9 +247,22 @@ void ArmCpu::account() {
     if (delta) qk_.inc(sc_time::from_value(delta));
 }
 
+void ArmCpu::set_trace(TraceRecorder* trace) {
+    trace_ = trace;
+    if (trace_) trace_track_ = trace_->track(trace_->process("CPU"), "core");
+}
+
+void ArmCpu::finish_trace() {
+    if (trace_ && !in_wfi_ && sc_core::sc_time_stamp() > running_since_)
+        trace_->span(trace_track_, "cpu", "running", running_since_, sc_core::sc_time_stamp() - running_since_);
+}
+
 void ArmCpu::idle_until_interrupt() {
     in_wfi_ = true;
     qk_.sync();
+    const sc_time idle_from = sc_core::sc_time_stamp();
+    if (trace_ && idle_from > running_since_)
+        trace_->span(trace_track_, "cpu", "running", running_since_, idle_from - running_since_, {{"pc", pc()}});
     while (!irq_level_ && stop_.kind == CpuStop::Kind::none && sc_core::sc_time_stamp() < time_limit_) {
         if (time_limit_ == sc_core::sc_max_time())
             wait(irq_event_);
@@ -256,6 +270,9 @@ void ArmCpu::idle_until_interrupt() {
             wait(time_limit_ - sc_core::sc_time_stamp(), irq_event_);
     }
     in_wfi_ = false;
+    running_since_ = sc_core::sc_time_stamp();
+    if (trace_ && running_since_ > idle_from)
+        trace_->span(trace_track_, "cpu", "WFI", idle_from, running_since_ - idle_from, {{"pc", pc()}});
 }
 
 bool ArmCpu::on_block(uint64_t address, uint32_t size) {

@@ -61,6 +61,10 @@ public:
 
     /// Level of the IRQ input (the GIC's nIRQ output, active high here).
     void set_irq(bool level);
+    /// Running and WFI slices on a "CPU" process of the trace (null: none).
+    void set_trace(class TraceRecorder* trace);
+    /// Ends the last running slice at the current time.
+    void finish_trace();
     /// Simulated time after which the core stops on its own (--max-time).
     void set_time_limit(const sc_core::sc_time& limit) { time_limit_ = limit; }
 
@@ -122,6 +126,9 @@ private:
     std::optional<uint64_t> resume_pc_;  // block the slice stopped in front of
     bool irq_level_ = false;
     bool in_wfi_ = false;
+    class TraceRecorder* trace_ = nullptr;
+    unsigned trace_track_ = 0;
+    sc_core::sc_time running_since_;
     bool wfi_hit_ = false;
     sc_core::sc_event irq_event_;
     CpuStop stop_;

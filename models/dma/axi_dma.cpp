@@ -1,7 +1,7 @@
 #include "models/dma/axi_dma.h"
 
 #include "models/bus/interconnect.h"
-#include "models/bus/trace_recorder.h"
+#include "models/common/trace_recorder.h"
 #include "models/common/register_access.h"
 #include "stereovp/regs/axi_dma.h"
 
@@ -35,8 +35,9 @@ AxiDma::AxiDma(sc_core::sc_module_name name, const model::axi_dma::Params& param
 void AxiDma::set_trace(TraceRecorder* trace) {
     trace_ = trace;
     if (!trace_) return;
-    mm2s_.track = trace_->add_track(std::string(name()) + " MM2S channel");
-    s2mm_.track = trace_->add_track(std::string(name()) + " S2MM channel");
+    const unsigned pid = trace_->process(name());
+    mm2s_.track = trace_->track(pid, "MM2S transfers");
+    s2mm_.track = trace_->track(pid, "S2MM transfers");
 }
 
 void AxiDma::attach_channel_hooks(Channel& ch) {
@@ -119,9 +120,23 @@ void AxiDma::finish(Channel& ch, uint32_t error_bit) {
         ++ch.transfers;
         regs_.set_bits(ch.sr, sr_bits::IDLE::mask | sr_bits::IOC_IRQ::mask);
     }
-    if (trace_) trace_->span(ch.track, error_bit ? "error" : "transfer", ch.started, sc_core::sc_time_stamp() - ch.started,
-                            ch.transfer_bytes);
+    if (trace_)
+        trace_->span(ch.track, "dma", error_bit ? "error" : "transfer", ch.started, sc_core::sc_time_stamp() - ch.started,
+                     {{"address", channel_address(ch)}, {"bytes", ch.transfer_bytes}});
     update_irq(ch);
+}
+
+std::vector<std::string> AxiDma::activity() const {
+    std::vector<std::string> out;
+    for (const Channel* ch : {&mm2s_, &s2mm_}) {
+        if (!ch->on_stream) continue;
+        const std::string stream = ch->stream ? ch->stream->name() : std::string("(unconnected)");
+        const std::string done = std::to_string(ch->transfer_bytes) + " of " + std::to_string(regs_.get(ch->length)) +
+                                 " bytes " + (ch->s2mm ? "received" : "read");
+        out.push_back(std::string(ch->label) + (ch->s2mm ? ": waiting for data on stream " : ": blocked writing stream ") +
+                      stream + " (" + done + ")");
+    }
+    return out;
 }
 
 nlohmann::json AxiDma::report() const {

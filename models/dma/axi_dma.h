@@ -51,6 +51,8 @@ public:
 
     /// Per-channel transfers, bytes and errors for report.json.
     nlohmann::json report() const;
+    /// The channels blocked on their stream right now, and how far their transfer got.
+    std::vector<std::string> activity() const;
 
 private:
     struct Channel {
@@ -79,6 +81,7 @@ private:
         std::deque<std::pair<uint64_t, StreamPacket>> in_flight;  // MM2S: (tag, data) in issue order
         std::deque<uint64_t> done_tags;
         uint64_t next_tag = 0;
+        bool on_stream = false;  // blocked in a read (S2MM) or write (MM2S) of its stream
     };
     enum class Response { ok, decode_error, slave_error };
     static uint32_t error_bit(Response r);

@@ -15,6 +15,7 @@ public:
         : DmaComponent(cfg.at("name").get<std::string>(), model::axi_dma::from_config(cfg), ctx) {}
     tlm::tlm_target_socket<32>* target(const std::string&) override { return &dma_.target_socket; }
     void report(nlohmann::json& out) const override { out = dma_.report(); }
+    std::vector<std::string> activity() const override { return dma_.activity(); }
 
 private:
     DmaComponent(const std::string& name, const model::axi_dma::Params& p, BuildContext& ctx)

@@ -66,8 +66,11 @@ bool AxiDma::push_completed(Channel& ch, uint64_t generation) {
         StreamPacket packet = std::move(ch.in_flight.front().second);
         ch.in_flight.pop_front();
         if (!ch.stream) continue;
-        if (!ch.stream->write(std::move(packet), &ch.abort, [&ch, generation] { return ch.generation != generation; }))
-            return false;
+        ch.on_stream = true;
+        const bool written =
+            ch.stream->write(std::move(packet), &ch.abort, [&ch, generation] { return ch.generation != generation; });
+        ch.on_stream = false;
+        if (!written) return false;
     }
 }
 
@@ -141,10 +144,15 @@ void AxiDma::run_s2mm(uint64_t generation) {
     for (bool last = false; !last && !error && running(ch);) {
         StreamPacket packet;
         if (!ch.stream) {
+            ch.on_stream = true;
             sc_core::wait(ch.abort);  // nothing will ever arrive; only a reset ends this
+            ch.on_stream = false;
             return;
         }
-        if (!ch.stream->read(packet, &ch.abort, cancelled)) return;
+        ch.on_stream = true;
+        const bool got = ch.stream->read(packet, &ch.abort, cancelled);
+        ch.on_stream = false;
+        if (!got) return;
         last = packet.last;
         if (received + packet.data.size() > capacity) {
             error = sr_bits::DMAINTERR::mask;  // the packet is longer than the buffer left

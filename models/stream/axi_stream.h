@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -17,29 +18,61 @@ struct StreamPacket {
     bool user = false;  ///< TUSER on the first beat (start of frame in AXI4-Stream video)
 };
 
-/// @brief An AXI4-Stream FIFO of `depth` beats of `width_bits` between one
-/// writer and one reader, at packet granularity.
+/// @brief When each beat of a packet crossed its link: evenly spread over
+/// (begin, arrival], the last at `arrival`.
+struct BeatTimes {
+    sc_core::sc_time begin, arrival;
+    uint64_t beats = 1;
+    unsigned width_bytes = 1;
+    /// When the beat holding byte `index` of the packet had crossed.
+    sc_core::sc_time of_byte(std::size_t index) const {
+        const uint64_t beat = std::min<uint64_t>(index / width_bytes, beats - 1);
+        return begin + (arrival - begin) * (double(beat + 1) / double(beats));
+    }
+};
+
+/// @brief An AXI4-Stream link with a FIFO of `depth` beats of `width_bits`
+/// between one writer and one reader, at packet granularity.
 ///
-/// Both sides block: write() while the packet does not fit, read() while the
-/// FIFO is empty. A packet longer than the whole FIFO is admitted into an empty
-/// FIFO, since on the wire it would stream through while the reader drains it.
-/// The time each side spends blocked is its stall time.
+/// The link moves at most one beat per cycle of `clock_hz`, the slower of its
+/// two ends' clocks: a packet of n beats takes n cycles on the wire, after the
+/// packet before it, and its beats reach the reader as they cross: read()
+/// returns the packet when its last beat has, read_beats() when its first has,
+/// with the time of every beat. The FIFO bounds what a writer may put ahead of
+/// the link: write() blocks while the packet does not fit, read() while the
+/// FIFO is empty. A packet longer than the whole FIFO is admitted into an empty FIFO,
+/// since on the wire it would stream through while the reader drains it. The
+/// time each side spends blocked is its stall time.
 class AxiStreamChannel {
 public:
     /// Checked after every wake-up: true aborts the blocking call (channel reset).
     using Cancelled = std::function<bool()>;
 
-    AxiStreamChannel(std::string name, unsigned width_bits, unsigned depth_beats);
+    AxiStreamChannel(std::string name, unsigned width_bits, unsigned depth_beats, uint64_t clock_hz);
     AxiStreamChannel(const AxiStreamChannel&) = delete;
     AxiStreamChannel& operator=(const AxiStreamChannel&) = delete;
 
-    /// From an SC_THREAD. Returns false (packet not queued) if cancelled.
+    /// From an SC_THREAD: a packet whose beats are all ready now (a DMA burst).
+    /// Returns false (packet not queued) if cancelled.
     bool write(StreamPacket&& packet, const sc_core::sc_event* wake = nullptr, const Cancelled& cancelled = {});
-    /// From an SC_THREAD. Returns false (nothing taken) if cancelled.
+    /// From an SC_THREAD: a packet the writer produced beat by beat since
+    /// `first_beat` (an image line leaving a pipeline); its beats use the link
+    /// from then on, so a link as fast as the writer adds no time.
+    void write_produced(StreamPacket&& packet, sc_core::sc_time first_beat);
+    /// From an SC_THREAD: the next packet once its last beat has crossed.
+    /// Returns false (nothing taken) if cancelled.
     bool read(StreamPacket& packet, const sc_core::sc_event* wake = nullptr, const Cancelled& cancelled = {});
+    /// From an SC_THREAD: the next packet once its first beat has crossed, and
+    /// when each of its beats does, for a reader that uses part of a packet
+    /// (an image line ending inside a DMA burst) without waiting for the rest.
+    bool read_beats(StreamPacket& packet, BeatTimes& times, const sc_core::sc_event* wake = nullptr,
+                    const Cancelled& cancelled = {});
 
     const std::string& name() const { return name_; }
     unsigned width_bytes() const { return width_bytes_; }
+    uint64_t clock_hz() const { return clock_hz_; }
+    /// Time on the wire: the busy fraction of the link is busy_time() / elapsed.
+    sc_core::sc_time busy_time() const { return busy_; }
     uint64_t capacity_bytes() const { return capacity_; }
     uint64_t bytes_held() const { return held_; }
     uint64_t bytes_transferred() const { return bytes_; }
@@ -47,14 +80,29 @@ public:
     sc_core::sc_time writer_stall() const { return writer_stall_; }
     sc_core::sc_time reader_stall() const { return reader_stall_; }
     nlohmann::json report() const;
+    /// FIFO fill in bytes as a counter of the trace (null: none).
+    void set_trace(class TraceRecorder* trace);
 
 private:
+    void trace_fill();
+    struct Entry {
+        StreamPacket packet;
+        BeatTimes times;
+    };
+    bool take(StreamPacket& packet, BeatTimes& times, bool whole, const sc_core::sc_event* wake,
+              const Cancelled& cancelled);
     bool fits(const StreamPacket& p) const { return queue_.empty() || held_ + p.data.size() <= capacity_; }
+    bool admit(StreamPacket& packet, const sc_core::sc_event* wake, const Cancelled& cancelled);
+    void enqueue(StreamPacket&& packet, sc_core::sc_time first_beat);
 
     std::string name_;
     unsigned width_bytes_;
     uint64_t capacity_;
-    std::deque<StreamPacket> queue_;
+    uint64_t clock_hz_;
+    sc_core::sc_time period_;
+    sc_core::sc_time wire_free_;  ///< the link is busy with earlier packets until then
+    sc_core::sc_time busy_;
+    std::deque<Entry> queue_;
     uint64_t held_ = 0;
     uint64_t bytes_ = 0;
     uint64_t packets_ = 0;
@@ -64,6 +112,8 @@ private:
     sc_core::sc_time reader_stall_;
     sc_core::sc_event written_;
     sc_core::sc_event read_;
+    class TraceRecorder* trace_ = nullptr;
+    unsigned trace_pid_ = 0;
 };
 
 }  // namespace stereovp

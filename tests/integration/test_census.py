@@ -72,14 +72,20 @@ def test_report_has_block_statistics_and_the_timing_physics(stereovp, tmp_path, 
     assert census["line_buffers"][0]["rows"] == 6 and census["bram18k"] == 3
     assert mean["bram18k"] == 1
     p = r.report["pipeline"]
-    assert p["accelerator_frame_s"] == pytest.approx(W * H / 100e6)
+    a, m = p["analytic"], p["measured"]
+    # Every stage at 100 MHz moves one pixel (or code) per cycle: W x H cycles a frame.
+    assert a["stage_frame_s"] == pytest.approx(W * H / 100e6)
     fill = sum(blocks[b]["first_pixel_latency_cycles"]
                for b in ("mean_left", "census_left", "hamming", "lr_check", "median")) / 100e6
-    assert p["fill_s"] == pytest.approx(fill)
-    # The modelled hardware alone takes the analytic time to within a line.
-    assert p["measured_frame_s"] == pytest.approx(p["accelerator_latency_s"], abs=W * 2 / 100e6)
-    assert p["end_to_end_frame_s"] > p["measured_frame_s"]
-    assert "pipeline 96x64: accelerator" in r.err
+    assert a["fill_s"] == pytest.approx(fill)
+    assert a["includes_fill"] and not m["overlapped"], "the firmware runs one frame at a time"
+    # Never faster than the hardware allows; slower only by the DMA start and the firmware's IRQ work.
+    assert a["frame_s"] <= m["frame_s"] < a["frame_s"] + 20e-6
+    assert m["steady_state"] and m["frames_counted"] == 1
+    kinds = {s["kind"] for s in p["stages"]}
+    assert kinds == {"block", "stream", "dma", "port", "memory"}
+    assert all(0 < s["utilisation"] <= 1 for s in p["stages"]), p["stages"]
+    assert "pipeline 96x64: " in r.err and "fps measured" in r.err
 
 
 def test_640x480_accelerator_is_about_325_fps(stereovp, tmp_path):
@@ -91,9 +97,11 @@ def test_640x480_accelerator_is_about_325_fps(stereovp, tmp_path):
                  "--dump", f"{OUT:#x}:640x480:jet64@{tmp_path / 'disparity.png'}", firmware="census_stereo")
     assert r.rc == 0, r.err
     p = r.report["pipeline"]
-    assert p["fps"] == pytest.approx(100e6 / (640 * 480))  # 325.5
-    assert 300 < p["single_frame_fps"] < 325
-    assert p["measured_frame_s"] == pytest.approx(p["accelerator_latency_s"], rel=0.01)
+    assert p["analytic"]["throughput_fps"] == pytest.approx(100e6 / (640 * 480))  # 325.5, back to back
+    # One frame at a time: 3.072 ms + the fill; the system delivers that within 1%.
+    assert p["measured"]["fps"] <= p["analytic"]["fps"]
+    assert p["measured"]["fps"] == pytest.approx(p["analytic"]["fps"], rel=0.01)
+    assert "bottleneck" not in p
     assert (tmp_path / "disparity.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
@@ -143,13 +151,54 @@ def test_a_slower_block_sets_the_frame_time_and_back_pressures_upstream(stereovp
                   "--set", "components.hamming.ii=5")
     assert r.rc == 0, r.err
     p, blocks = r.report["pipeline"], r.report["components"]
-    assert p["accelerator_frame_s"] == pytest.approx(W * H * 5 / 100e6)
-    assert p["measured_frame_s"] == pytest.approx(p["accelerator_latency_s"], rel=0.02)
+    assert p["analytic"]["stage_frame_s"] == pytest.approx(W * H * 5 / 100e6)
+    assert p["analytic"]["bound_by"] == "hamming" and p["critical_stage"] == "hamming"
+    assert p["measured"]["frame_s"] == pytest.approx(p["analytic"]["frame_s"], rel=0.02)
     frame_ps = 2 * W * H * 10000  # two frames at II 1
     assert blocks["census_left"]["stall_out_ps"] > frame_ps, "upstream waits for the slow block"
     # Its input stall is only the wait for the DMAs to start, not the back-pressure.
     assert blocks["census_left"]["stall_in_ps"] < blocks["census_left"]["stall_out_ps"] / 4
     assert blocks["lr_check"]["stall_in_ps"] > frame_ps, "downstream starves"
+
+
+@pytest.mark.parametrize("clock_mhz", [25, 5])
+def test_a_slow_dma_stream_sets_the_rate_and_is_named(stereovp, tmp_path, clock_mhz):
+    # The DMAs' 8-bit streams at f carry f bytes/s: 640 x 480 bytes a frame take 307200 / f.
+    clock = f"{clock_mhz}MHz"
+    r = stereovp("run", CONFIG, "--set", f"components.dma_left.clock={clock}",
+                 "--set", f"components.dma_right.clock={clock}", firmware="census_stereo")
+    assert r.rc == 0, r.err
+    p = r.report["pipeline"]
+    stream_s = 640 * 480 / (clock_mhz * 1e6)
+    assert p["analytic"]["stage_frame_s"] == pytest.approx(stream_s)
+    assert "dma_" in p["analytic"]["bound_by"] and "m_axis_mm2s" in p["analytic"]["bound_by"]
+    # One frame at a time: the stream's time plus the fill, whose look-ahead pixels also
+    # cross the slow links; the system delivers that within 1%.
+    assert p["measured"]["fps"] <= p["analytic"]["fps"]
+    assert p["measured"]["frame_s"] == pytest.approx(p["analytic"]["frame_s"], rel=0.01)
+    assert p["critical_stage"] == p["analytic"]["bound_by"]
+    for name, s in r.report["streams"].items():  # no link ever beats its width x clock
+        assert s["bytes"] / (s["width_bits"] / 8) / s["clock_hz"] <= r.report["sim_time_s"] + 1e-12, name
+
+
+def test_a_frame_larger_than_a_block_is_refused_with_a_warning_and_a_deadlock_report(stereovp, tmp_path, pair):
+    # mean_left's line buffers hold 64 pixels; the firmware asks for 96.
+    r = run_small(stereovp, tmp_path, *pair, "--set", "components.mean_left.max_width=64", "--max-time", "5ms")
+    assert r.rc in (124, 125), r.err
+    assert ("mean_left refused ap_start at" in r.err and "WIDTH 96 x HEIGHT 64 is outside 1..64 x 1..480"
+            in r.err), r.err
+    assert "blocked when the run stopped:" in r.err
+    assert "dma_left: mm2s: blocked writing stream dma_left.m_axis_mm2s->mean_left.s_axis" in r.err
+    assert "fps measured" not in r.err
+    assert r.report["pipeline"]["frames"] == 0 and "measured" not in r.report["pipeline"]
+    assert any("mean_left refused" in w for w in r.report["warnings"])
+    assert any(b.startswith("dma_left: mm2s: blocked writing") for b in r.report["blocked"])
+
+
+def test_no_pipeline_line_when_the_firmware_runs_none(stereovp):
+    r = stereovp("run", CONFIG, firmware="hello")
+    assert r.rc == 0, r.err
+    assert "pipeline" not in r.err and r.report["pipeline"]["frames"] == 0
 
 
 def test_runs_are_deterministic(stereovp, tmp_path, pair):

@@ -1,7 +1,11 @@
 #include "tools/eval.h"
+#include "tools/pfm.h"
 
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <limits>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -124,6 +128,75 @@ TEST(EvalCli, PrintsFiguresAndRejectsBadInput) {
   EXPECT_NE(err.find("cannot read image"), std::string::npos) << err;
   EXPECT_NE(err.find("--scale: 'x' is not a number"), std::string::npos) << err;
   EXPECT_NE(err.find("unknown option '--bogus'"), std::string::npos) << err;
+}
+
+// Middlebury 2014 ground truth: PFM, bottom row first, inf where unknown.
+void write_pfm(const std::string& path, int w, int h, const std::vector<float>& top_first, bool little_endian) {
+  std::ofstream out(path, std::ios::binary);
+  out << "Pf\n" << w << " " << h << "\n" << (little_endian ? "-1.0" : "1.0") << "\n";
+  for (int y = h - 1; y >= 0; --y)
+    for (int x = 0; x < w; ++x) {
+      unsigned char b[4];
+      std::memcpy(b, &top_first[std::size_t(y * w + x)], 4);  // this host is little-endian (x86-64)
+      if (!little_endian) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
+      out.write(reinterpret_cast<const char*>(b), 4);
+    }
+}
+
+TEST(Eval, NonFiniteGroundTruthIsUnknown) {
+  const float inf = std::numeric_limits<float>::infinity();
+  cv::Mat gt(1, 4, CV_32F), est(1, 4, CV_32F);
+  const float g[] = {10.0f, inf, std::numeric_limits<float>::quiet_NaN(), -inf};
+  const float e[] = {10.5f, 3.0f, 3.0f, 3.0f};
+  for (int x = 0; x < 4; ++x) gt.at<float>(0, x) = g[x], est.at<float>(0, x) = e[x];
+  const EvalResult r = evaluate(est, gt, EvalOptions{});
+  EXPECT_EQ(r.valid_gt, 1) << "inf, NaN and -inf ground truth count as unknown";
+  EXPECT_EQ(r.bad1_count, 0);
+  est.at<float>(0, 0) = inf;
+  EXPECT_EQ(evaluate(est, gt, EvalOptions{}).bad1_count, 1) << "a non-finite estimate is invalid";
+}
+
+TEST(EvalPfm, ReadsBothByteOrdersTopRowFirst) {
+  const std::string dir = ::testing::TempDir();
+  const std::vector<float> v = {1.5f, 2.0f, 3.25f, std::numeric_limits<float>::infinity(), 5.0f, 6.0f};
+  for (bool le : {true, false}) {
+    const std::string path = dir + (le ? "le.pfm" : "be.pfm");
+    write_pfm(path, 3, 2, v, le);
+    ASSERT_TRUE(is_pfm(path));
+    const cv::Mat m = read_pfm(path);
+    ASSERT_EQ(m.type(), CV_32F);
+    ASSERT_EQ(m.size(), cv::Size(3, 2));
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(m.at<float>(i / 3, i % 3), v[std::size_t(i)]) << i << (le ? " le" : " be");
+  }
+}
+
+TEST(EvalPfm, BadFilesSayWhatIsWrong) {
+  const std::string dir = ::testing::TempDir();
+  const std::string path = dir + "short.pfm";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "Pf\n4 4\n-1.0\n" << std::string(8, '\0');
+  }
+  try {
+    read_pfm(path);
+    FAIL() << "a truncated file was read";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the data ends before 4 rows of 4"), std::string::npos) << e.what();
+  }
+}
+
+TEST(EvalCli, ReadsPfmGroundTruth) {
+  const std::string dir = ::testing::TempDir();
+  const std::string gt = dir + "gt.pfm", est = dir + "est_for_pfm.png";
+  const float inf = std::numeric_limits<float>::infinity();
+  write_pfm(gt, 4, 1, {10.0f, 20.0f, inf, 30.0f}, true);
+  ASSERT_TRUE(cv::imwrite(est, u8(1, 4, {10, 25, 7, 30})));
+  ::testing::internal::CaptureStdout();
+  EXPECT_EQ(run_eval_cli({"--disparity", est, "--gt", gt}), 0);
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  // 3 known pixels (inf is unknown); 25 vs 20 is bad: 1/3.
+  EXPECT_NE(out.find("bad-1  33.33%"), std::string::npos) << out;
+  EXPECT_NE(out.find("(3 valid-GT pixels)"), std::string::npos) << out;
 }
 
 }  // namespace

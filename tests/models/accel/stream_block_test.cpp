@@ -33,7 +33,7 @@ int mean3_depth() {
 
 TEST(StreamBlock, MeanFilterIsBitExactAndFollowsTheTimingPhysics) {
     auto mean = make_hls_block(block_config("mean", "mean_filter", {{"window", 3}, {"irq", 125}}));
-    AxiStreamChannel in("in", 8, 16), out("out", 8, 16);
+    AxiStreamChannel in("in", 8, 16, 100000000), out("out", 8, 16, 100000000);
     mean->connect("s_axis", &in);
     mean->connect("m_axis", &out);
     Bench bench("bench", {mean.get()});
@@ -72,7 +72,7 @@ TEST(StreamBlock, MeanFilterIsBitExactAndFollowsTheTimingPhysics) {
 
 struct MeanRig {
     std::unique_ptr<StreamBlock> mean = make_hls_block(block_config("mean", "mean_filter", {{"window", 3}}));
-    AxiStreamChannel in{"in", 8, 16}, out{"out", 8, 16};
+    AxiStreamChannel in{"in", 8, 16, 100000000}, out{"out", 8, 16, 100000000};
     MeanRig() {
         mean->connect("s_axis", &in);
         mean->connect("m_axis", &out);
@@ -125,7 +125,7 @@ TEST(StreamBlock, OutOfRangeSizeCompletesAtOnceAndShortImageIsZeroFilled) {
 TEST(StreamBlock, LatencyKeyOverridesTheCatalogFormula) {
     // A depth taken from an HLS synthesis report instead of the catalog's formula.
     auto mean = make_hls_block(block_config("mean", "mean_filter", {{"window", 3}, {"latency", 40}}));
-    AxiStreamChannel in("in", 8, 16), out("out", 8, 16);
+    AxiStreamChannel in("in", 8, 16, 100000000), out("out", 8, 16, 100000000);
     mean->connect("s_axis", &in);
     mean->connect("m_axis", &out);
     Bench bench("bench", {mean.get()});
@@ -156,7 +156,7 @@ TEST(StreamBlock, CensusChainEqualsFramePipelineBitForBit) {
     blocks.push_back(make_hls_block(block_config("median", "median_filter", {{"window", 3}})));
     std::deque<AxiStreamChannel> ch;
     auto link = [&](StreamBlock* from, const char* out, StreamBlock* to, const char* in, unsigned bits) {
-        ch.emplace_back(std::string(out) + "->" + in, bits, 16);
+        ch.emplace_back(std::string(out) + "->" + in, bits, 16, 100000000);
         if (from) from->connect(out, &ch.back());
         if (to) to->connect(in, &ch.back());
         return &ch.back();

@@ -22,7 +22,7 @@ kernels::XSobelParams cap(int c) {
 
 TEST(XSobelPrefilterBlock, StreamsTheKernelsOutputWithTheLatchedCap) {
     auto block = make_hls_block(test::block_config("xsobel", "xsobel_prefilter"));
-    AxiStreamChannel in("in", 8, 16), out("out", 8, 16);
+    AxiStreamChannel in("in", 8, 16, 100000000), out("out", 8, 16, 100000000);
     block->connect("s_axis", &in);
     block->connect("m_axis", &out);
     test::Bench bench("bench", {block.get()});

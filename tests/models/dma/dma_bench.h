@@ -36,6 +36,7 @@ inline model::axi_dma::Params bench_dma_params() {
     p.data_width = 64;
     p.max_burst = 256;
     p.length_width = 26;
+    p.clock = 250'000'000;  // as the bench's AXI master: the stream side is never the bottleneck here
     return p;
 }
 
@@ -55,7 +56,7 @@ struct DmaBench : sc_core::sc_module {
           ddr("ddr", ddr_size, sc_core::SC_ZERO_TIME),
           error_slave("error_slave"),
           bus(router, sc_core::sc_time(10, sc_core::SC_US)),
-          stream("loop", p.dma.data_width, p.stream_depth),
+          stream("loop", p.dma.data_width, p.stream_depth, p.dma.clock),
           params(p),
           body_(std::move(body)) {
         router.add_target("ddr.mem", 0, ddr_size).bind(ddr.target_socket);

@@ -27,7 +27,7 @@ StreamPacket packet(std::size_t bytes, bool last = false, bool user = false) {
 }
 
 TEST(AxiStream, FullFifoStallsTheWriterUntilTheReaderDrains) {
-    AxiStreamChannel ch("s", 64, 16);  // 16 beats of 8 bytes
+    AxiStreamChannel ch("s", 64, 16, 1000000000);  // 16 beats of 8 bytes; a beat per ns
     EXPECT_EQ(ch.capacity_bytes(), 128u);
     sc_time fourth_written;
     Side writer("w", [&] {
@@ -52,7 +52,8 @@ TEST(AxiStream, FullFifoStallsTheWriterUntilTheReaderDrains) {
     EXPECT_TRUE(got[0].user);
     EXPECT_TRUE(got[3].last);
     EXPECT_EQ(got[3].data.size(), 512u);
-    EXPECT_EQ(ch.writer_stall(), sc_time(12, SC_US)) << "10 us for the first read, 1 + 1 us until the FIFO is empty";
+    // The third packet waits for the first read at 10 us, the fourth until the FIFO is empty at 12 us.
+    EXPECT_EQ(ch.writer_stall(), sc_time(12, SC_US));
     EXPECT_EQ(fourth_written, sc_time(12, SC_US));
     EXPECT_EQ(ch.reader_stall(), sc_core::SC_ZERO_TIME);
     EXPECT_EQ(ch.bytes_transferred(), 704u);
@@ -60,7 +61,7 @@ TEST(AxiStream, FullFifoStallsTheWriterUntilTheReaderDrains) {
 }
 
 TEST(AxiStream, EmptyFifoStallsTheReaderAndCancelWakesIt) {
-    AxiStreamChannel ch("s", 32, 4);
+    AxiStreamChannel ch("s", 32, 4, 1000000000);
     sc_core::sc_event abort;
     bool cancelled = false, second_read = true;
     Side writer("w", [&] {
@@ -77,8 +78,52 @@ TEST(AxiStream, EmptyFifoStallsTheReaderAndCancelWakesIt) {
     });
     sc_core::sc_start();
     EXPECT_FALSE(second_read) << "a cancelled read returns without data";
+    // The first read waits for the packet (written at 5 us, 4 ns on the wire), the second for the cancel at 10 us.
     EXPECT_EQ(ch.reader_stall(), sc_time(10, SC_US));
     EXPECT_EQ(ch.writer_stall(), sc_core::SC_ZERO_TIME);
+}
+
+TEST(AxiStream, LinkCarriesOneBeatPerCycleOfItsClock) {
+    // 8 bits at 25 MHz: 25 MB/s, whatever the writer offers.
+    AxiStreamChannel ch("s", 8, 16, 25000000);
+    const int packets = 10, bytes = 1000;
+    sc_time done;
+    Side writer("w", [&] {
+        for (int i = 0; i < packets; ++i) ch.write(packet(bytes, i == packets - 1));
+    });
+    Side reader("r", [&] {
+        for (int i = 0; i < packets; ++i) {
+            StreamPacket p;
+            ch.read(p);
+        }
+        done = sc_core::sc_time_stamp();
+    });
+    sc_core::sc_start();
+    const double expected = double(packets) * bytes / 25e6;  // bytes / (width x clock)
+    EXPECT_DOUBLE_EQ(done.to_seconds(), expected);
+    EXPECT_EQ(ch.busy_time(), done) << "the link was busy all the time";
+    EXPECT_GT(ch.writer_stall(), sc_time(350, SC_US)) << "the 16-byte FIFO holds the writer back";
+}
+
+TEST(AxiStream, BeatsProducedAtTheLinkRateArriveWhenTheLastIsProduced) {
+    AxiStreamChannel fast("fast", 8, 16, 100000000), slow("slow", 8, 16, 50000000);
+    sc_time fast_arrival, slow_arrival;
+    Side writer("w", [&] {
+        // A 100-pixel line produced at 100 MHz over the last microsecond.
+        sc_core::wait(sc_time(5, SC_US));
+        fast.write_produced(packet(100), sc_time(4, SC_US));
+        slow.write_produced(packet(100), sc_time(4, SC_US));
+    });
+    Side reader("r", [&] {
+        StreamPacket p;
+        fast.read(p);
+        fast_arrival = sc_core::sc_time_stamp();
+        slow.read(p);
+        slow_arrival = sc_core::sc_time_stamp();
+    });
+    sc_core::sc_start();
+    EXPECT_EQ(fast_arrival, sc_time(5, SC_US)) << "a link as fast as the writer adds nothing";
+    EXPECT_EQ(slow_arrival, sc_time(6, SC_US)) << "at 50 MHz the 100 beats need 2 us from the first";
 }
 
 }  // namespace
