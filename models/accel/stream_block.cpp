@@ -90,19 +90,18 @@ void StreamBlock::thread() {
 void StreamBlock::run_frame() {
     running_ = true;
     frame_start_ = sc_time_stamp();
-    width_ = static_cast<int>(regs_.get(hc::WIDTH::offset));
-    height_ = static_cast<int>(regs_.get(hc::HEIGHT::offset));
+    // A refused size is not this block's frame: the report keeps the last one it ran.
+    const uint32_t width = regs_.get(hc::WIDTH::offset), height = regs_.get(hc::HEIGHT::offset);
     latch_parameters();
     regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_IDLE::mask | hc::CTRL::AP_READY::mask);
-    const bool bad_size = width_ == 0 || height_ == 0 || unsigned(width_) > params_.max_width ||
-                          unsigned(height_) > params_.max_height;
+    const bool bad_size = width == 0 || height == 0 || width > params_.max_width || height > params_.max_height;
     if (bad_size) {
         // Nothing to stream; clearing ap_start even with auto_restart keeps it from spinning.
         ++stats_.rejected_starts;
         if (warn_ && !warned_size_) {
             warned_size_ = true;
             warn_(std::string(name()) + " refused ap_start at " + sc_time_stamp().to_string() + ": WIDTH " +
-                  std::to_string(width_) + " x HEIGHT " + std::to_string(height_) + " is outside 1.." +
+                  std::to_string(width) + " x HEIGHT " + std::to_string(height) + " is outside 1.." +
                   std::to_string(params_.max_width) + " x 1.." + std::to_string(params_.max_height) +
                   " (its max_width x max_height); the frame is skipped and ap_done set at once"
                   " (later refusals are counted in rejected_starts)");
@@ -113,6 +112,8 @@ void StreamBlock::run_frame() {
         running_ = false;
         return;
     }
+    width_ = int(width);
+    height_ = int(height);
     begin_frame(width_, height_);
     // Lines whose pixels are still in the pipeline: its depth plus the window's
     // look-ahead into the next row, in lines, and the line being written.
