@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <systemc>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -30,6 +31,7 @@ struct RunArgs {
     std::string trace;
     std::vector<std::string> loads;
     std::vector<std::string> dumps;
+    std::vector<std::string> firmware_args;  ///< after `--`
 };
 
 // The streaming blocks take their size from registers, so a loaded image of
@@ -65,6 +67,8 @@ int run_command(const RunArgs& a) {
     PlatformOptions options;
     options.uart_out = a.uart_out;
     options.trace = !a.trace.empty();
+    options.firmware_argv = {a.firmware};
+    options.firmware_argv.insert(options.firmware_argv.end(), a.firmware_args.begin(), a.firmware_args.end());
     // Image options are parsed before elaboration so a typo costs no simulation.
     std::vector<LoadSpec> loads;
     std::vector<DumpSpec> dumps;
@@ -107,8 +111,17 @@ int sc_main(int argc, char** argv) {
                     "after the run, write memory as an image: ADDR:WxH:FORMAT@FILE, FORMAT png8|pgm8|raw8|jet|jetN (repeatable)");
     CLI::App* eval = app.add_subcommand("eval", "accuracy of a disparity map: bad-1, bad-2, density")->allow_extras();
     eval->footer("  --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...");
+    // Everything after the first `--` is the firmware's, untouched by CLI11.
+    int own = argc;
+    for (int i = 1; i < argc; ++i)
+        if (std::string(argv[i]) == "--") {
+            own = i;
+            break;
+        }
+    run.firmware_args.assign(argv + std::min(own + 1, argc), argv + argc);
     try {
-        app.parse(argc, argv);
+        app.parse(own, argv);
+        if (own != argc && !cmd->parsed()) throw CLI::ValidationError("--", "only `stereovp run` takes firmware arguments after --");
     } catch (const CLI::ParseError& e) {
         const int rc = app.exit(e);
         return rc == 0 ? 0 : stereovp::kExitBadInput;
@@ -123,4 +136,11 @@ int sc_main(int argc, char** argv) {
         std::fprintf(stderr, "stereovp: internal error: %s\n", e.what());
         return 1;
     }
+}
+
+// Our own main instead of libsystemc's: SystemC prints its banner in
+// sc_elab_and_sim before sc_main unless this variable is set.
+int main(int argc, char** argv) {
+    setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+    return sc_core::sc_elab_and_sim(argc, argv);
 }

@@ -33,6 +33,7 @@ Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, 
     const auto& cpu_cfg = config_.at("cpu");
     cpu_ = std::make_unique<ArmCpu>("cpu", cpu_params(cpu_cfg), address_map(), std::move(firmware));
     cpu_->initiator_socket.bind(router_->add_master("cpu"));
+    cpu_->set_command_line(options.firmware_argv);
     context_->cpu_irq.connect([this](bool level) { cpu_->set_irq(level); });
     InterruptLine& timer_line = context_->interrupt(cpu_cfg.at("timer_irq").get<unsigned>());
     cpu_->timer.physical_irq.connect([&timer_line](bool level) { timer_line.set(level); });

@@ -23,6 +23,8 @@ namespace stereovp {
 struct PlatformOptions {
     std::string uart_out;  ///< file for UART output; empty = stdout
     bool trace = false;    ///< record a bus/DMA timeline for write_trace()
+    /// The firmware's argv (SYS_GET_CMDLINE): its path, then the arguments after `--`.
+    std::vector<std::string> firmware_argv;
 };
 
 /// @brief The elaborated SoC: every component the config names, the

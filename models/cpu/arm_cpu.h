@@ -61,6 +61,8 @@ public:
 
     /// Level of the IRQ input (the GIC's nIRQ output, active high here).
     void set_irq(bool level);
+    /// The firmware's argv for semihosting SYS_GET_CMDLINE (argv[0] = its path).
+    void set_command_line(const std::vector<std::string>& argv) { semihosting_.set_command_line(argv); }
     /// Simulated time after which the core stops on its own (--max-time).
     void set_time_limit(const sc_core::sc_time& limit) { time_limit_ = limit; }
 

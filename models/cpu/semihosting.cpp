@@ -41,6 +41,8 @@ Semihosting::Result Semihosting::call(uint32_t op, uint64_t param, Host& host) {
         return r;
     case SYS_ERRNO:
         return r;
+    case SYS_GET_CMDLINE:
+        return get_command_line(param, host);
     case SYS_ELAPSED: {
         const uint64_t ticks = host.now_ps() / 1000;
         if (!host.write_memory(param, &ticks, sizeof ticks)) return Result{kError, false, 0, true};
@@ -69,6 +71,37 @@ Semihosting::Result Semihosting::write(uint64_t param, Host& host) {
     const int fd = block[0] == 2 ? 2 : 1;
     host.output(fd, std::string_view(buf.data(), buf.size()));
     return Result{};  // 0 bytes left unwritten
+}
+
+Semihosting::Result Semihosting::get_command_line(uint64_t param, Host& host) {
+    uint64_t block[2];  // buffer, its size in bytes
+    if (!host.read_memory(param, block, sizeof block)) return Result{kError, false, 0, true};
+    // The ARM semihosting spec: -1 when the buffer cannot hold the line and its NUL.
+    if (command_line_.size() + 1 > block[1]) return Result{kError, false, 0, false};
+    if (!host.write_memory(block[0], command_line_.c_str(), command_line_.size() + 1))
+        return Result{kError, false, 0, true};
+    const uint64_t length = command_line_.size();  // without the NUL
+    if (!host.write_memory(param + 8, &length, sizeof length)) return Result{kError, false, 0, true};
+    return Result{};
+}
+
+std::string Semihosting::join_command_line(const std::vector<std::string>& argv) {
+    std::string line;
+    for (const std::string& arg : argv) {
+        if (!line.empty()) line += ' ';
+        const bool quote = arg.empty() || arg.find_first_of(" \t\n\r\v\f\"'\\") != std::string::npos;
+        if (!quote) {
+            line += arg;
+            continue;
+        }
+        line += '"';
+        for (char c : arg) {
+            if (c == '"' || c == '\\') line += '\\';
+            line += c;
+        }
+        line += '"';
+    }
+    return line;
 }
 
 Semihosting::Result Semihosting::exit_call(uint32_t, uint64_t param, Host& host) {

@@ -1,7 +1,9 @@
 #pragma once
 #include <cstdint>
 #include <set>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace stereovp {
 
@@ -21,6 +23,7 @@ public:
         SYS_CLOCK = 0x10,
         SYS_TIME = 0x11,
         SYS_ERRNO = 0x13,
+        SYS_GET_CMDLINE = 0x15,
         SYS_EXIT = 0x18,
         SYS_EXIT_EXTENDED = 0x20,
         SYS_ELAPSED = 0x30,
@@ -48,10 +51,19 @@ public:
     /// Performs operation `op` (W0) with parameter `param` (X1).
     Result call(uint32_t op, uint64_t param, Host& host);
 
+    /// What SYS_GET_CMDLINE returns (argv[0] first, as QEMU's `-semihosting-config arg=`).
+    void set_command_line(const std::vector<std::string>& argv) { command_line_ = join_command_line(argv); }
+    /// The arguments joined by single spaces; an argument that is empty or holds
+    /// a blank, a quote or a backslash is put in double quotes with `"` and `\`
+    /// escaped by a backslash, so the firmware can split it back (sw/bsp/args.c).
+    static std::string join_command_line(const std::vector<std::string>& argv);
+
 private:
     Result exit_call(uint32_t op, uint64_t param, Host& host);
     Result write(uint64_t param, Host& host);
+    Result get_command_line(uint64_t param, Host& host);
     std::set<uint32_t> warned_;
+    std::string command_line_;
 };
 
 }  // namespace stereovp

@@ -18,6 +18,7 @@ stereovp_firmware(compute_loop CONFIG zu9eg SOURCES compute_loop/main.c
   DEFINES COMPUTE_LOOP_ITERATIONS=${STEREOVP_COMPUTE_LOOP_ITERATIONS}ull)
 stereovp_firmware(undefined_instruction CONFIG zu9eg SOURCES undefined_instruction/main.c)
 stereovp_firmware(semihost_calls CONFIG zu9eg SOURCES semihost_calls/main.c)
+stereovp_firmware(print_args CONFIG zu9eg SOURCES print_args/main.c)
 stereovp_firmware(timer_irq CONFIG zu9eg SOURCES timer_irq/main.c)
 
 stereovp_firmware(dma_loopback_poll CONFIG zu9eg SOURCES dma_loopback/main.c

@@ -6,6 +6,18 @@
 
 /* Exit status the BSP uses when the firmware takes an unexpected exception. */
 #define BSP_EXIT_EXCEPTION 134
+/* Exit status for a command line the firmware cannot take (too long, too many
+ * arguments); apps use it for bad arguments too. */
+#define BSP_EXIT_USAGE 2
+
+/* Command line (semihosting SYS_GET_CMDLINE): buffer size including the NUL,
+ * and the most arguments main() can get, argv[0] included. */
+#define BSP_CMDLINE_MAX 4096u
+#define BSP_ARGV_MAX 64
+
+/* Called by start.S after constructors: fetches the command line, splits it
+ * and returns main(argc, argv), or BSP_EXIT_USAGE if it cannot. */
+int bsp_start_main(void);
 
 /* Called by start.S before constructors and main: brings up the console. */
 void bsp_init(void);

@@ -4,6 +4,7 @@
 
 #include <stdint.h>
 
+#define SEMIHOST_SYS_GET_CMDLINE 0x15u
 #define SEMIHOST_SYS_EXIT 0x18u
 #define SEMIHOST_ADP_STOPPED_APPLICATION_EXIT 0x20026u
 

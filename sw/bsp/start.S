@@ -4,7 +4,8 @@
  * Core 0 continues, every other core parks in WFE. If entered at EL3 or
  * EL2 the code drops to EL1h (AArch64); at EL1 it goes straight on. Then:
  * FP/SIMD on, SP from the linker script, BSS cleared, TLS pointer set
- * (picolibc keeps errno in TLS), VBAR_EL1 installed, constructors, main,
+ * (picolibc keeps errno in TLS), VBAR_EL1 installed, constructors, then
+ * main(argc, argv) from the semihosting command line (bsp/args.c) and
  * exit(main's return value).
  */
 
@@ -94,9 +95,7 @@ _start:
 
     bl      bsp_init
     bl      __libc_init_array
-    mov     x0, #0                          /* argc */
-    mov     x1, #0                          /* argv */
-    bl      main
+    bl      bsp_start_main                  /* main(argc, argv) */
     bl      exit                            /* atexit, destructors, then _exit */
 
 .Lpark:

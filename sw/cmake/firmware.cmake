@@ -14,6 +14,8 @@ get_filename_component(STEREOVP_FW_SW_DIR "${CMAKE_CURRENT_LIST_DIR}" DIRECTORY)
 set(STEREOVP_FW_BSP_SOURCES
     bsp/start.S
     bsp/vectors.S
+    bsp/args.c
+    bsp/command_line.c
     bsp/console.c
     bsp/exception.c
     bsp/exit.c

@@ -27,15 +27,19 @@ class Run:
 
 @pytest.fixture
 def stereovp(tmp_path):
-    """stereovp('run', config, firmware=name, ...) -> Run with stdout, stderr, rc, report."""
+    """stereovp('run', config, firmware=name, argv=[...], ...) -> Run with stdout, stderr, rc, report.
 
-    def run(*args, firmware=None, report=True, timeout=300):
+    argv: the firmware's arguments, passed after `--`."""
+
+    def run(*args, firmware=None, report=True, timeout=300, argv=None):
         cmd = [str(BIN), *[str(a) for a in args]]
         if firmware:
             cmd += ["--firmware", str(FIRMWARE / f"{firmware}.elf")]
         report_path = tmp_path / "report.json"
         if report and args and args[0] == "run":
             cmd += ["--report", str(report_path)]
+        if argv is not None:
+            cmd += ["--", *[str(a) for a in argv]]
         proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=timeout)
         data = json.loads(report_path.read_text()) if report_path.exists() else None
         return Run(proc, data)

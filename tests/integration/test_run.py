@@ -2,6 +2,8 @@
 import re
 import resource
 
+from conftest import FIRMWARE
+
 DEFAULT = "configs/zu9eg.yaml"
 
 
@@ -67,6 +69,23 @@ def test_semihosting_calls(stereovp):
     # The app busy-waits 5 ms of simulated time and measures it with SYS_ELAPSED.
     assert "busy loop took 5000 us" in r.out
     assert r.rc == 23, "SYS_EXIT_EXTENDED carries the app's code"
+
+
+def test_firmware_arguments_reach_main(stereovp):
+    args = ["--width", "385", "two words", "", 'say "hi"', "c:\\dir\\", "tab\tin"]
+    r = stereovp("run", DEFAULT, firmware="print_args", argv=args)
+    assert r.rc == 0, r.err
+    elf = FIRMWARE / "print_args.elf"
+    expected = [f"argc = {len(args) + 1}", f"argv[0] = [{elf}]"] + [f"argv[{i + 1}] = [{a}]" for i, a in enumerate(args)]
+    assert r.out.splitlines() == expected
+
+
+def test_command_line_longer_than_the_firmware_buffer_stops_it(stereovp):
+    r = stereovp("run", DEFAULT, firmware="print_args", argv=["x" * 5000])
+    assert r.rc == 2, r.out + r.err
+    assert "bsp: cannot get the command line: semihosting SYS_GET_CMDLINE failed " \
+           "(longer than the firmware's 4096-byte buffer, BSP_CMDLINE_MAX?)" in r.out
+    assert "argc" not in r.out, "main must not run"
 
 
 def test_wfi_idles_the_host(stereovp):

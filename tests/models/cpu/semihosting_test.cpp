@@ -4,7 +4,11 @@
 
 #include <cstring>
 #include <map>
+#include <random>
 #include <string>
+#include <vector>
+
+#include "bsp/command_line.h"  // the firmware's splitter (sw/bsp), compiled for the host
 
 namespace stereovp {
 namespace {
@@ -81,6 +85,97 @@ TEST(Semihosting, BadPointerAndUnknownCall) {
     Semihosting s;
     EXPECT_TRUE(s.call(Semihosting::SYS_WRITE0, 0xDEAD0000, h).bad_pointer);
     EXPECT_EQ(s.call(0x99, 0, h).x0, ~uint64_t{0});
+}
+
+// SYS_GET_CMDLINE's block: {buffer, its size}; on return {buffer, length without the NUL}.
+struct CmdlineCall {
+    uint64_t x0;
+    bool bad_pointer;
+    std::string text;
+    uint64_t length;
+};
+CmdlineCall get_cmdline(Semihosting& s, FakeHost& h, uint64_t buffer_size) {
+    h.put(0x1000, std::string(buffer_size, '#').data(), buffer_size);
+    const uint64_t block[2] = {0x1000, buffer_size};
+    h.put(0x800, block, sizeof block);
+    const auto r = s.call(Semihosting::SYS_GET_CMDLINE, 0x800, h);
+    uint64_t after[2];
+    EXPECT_TRUE(h.read_memory(0x800, after, sizeof after));
+    EXPECT_EQ(after[0], 0x1000u) << "the buffer pointer stays";
+    std::string text(buffer_size, '\0');
+    EXPECT_TRUE(h.read_memory(0x1000, text.data(), buffer_size));
+    return {r.x0, r.bad_pointer, text, after[1]};
+}
+
+TEST(Semihosting, GetCmdlineWritesTheLineItsNulAndLength) {
+    FakeHost h;
+    Semihosting s;
+    s.set_command_line({"build/sw/apps/census_stereo.elf", "--width", "385"});
+    const std::string line = "build/sw/apps/census_stereo.elf --width 385";
+    const auto r = get_cmdline(s, h, 256);
+    EXPECT_EQ(r.x0, 0u);
+    EXPECT_EQ(r.text.substr(0, line.size() + 1), line + std::string(1, '\0'));
+    EXPECT_EQ(r.length, line.size()) << "the length excludes the NUL";
+}
+
+TEST(Semihosting, GetCmdlineFailsWhenTheBufferCannotHoldTheNul) {
+    FakeHost h;
+    Semihosting s;
+    s.set_command_line({"a.elf", "12345"});  // 11 characters + NUL
+    const auto small = get_cmdline(s, h, 11);
+    EXPECT_EQ(small.x0, ~uint64_t{0}) << "ARM semihosting: -1 on failure";
+    EXPECT_FALSE(small.bad_pointer) << "a short buffer is the firmware's to handle, not a fault";
+    EXPECT_EQ(small.text, std::string(11, '#')) << "nothing written";
+    EXPECT_EQ(small.length, 11u);
+    const auto exact = get_cmdline(s, h, 12);
+    EXPECT_EQ(exact.x0, 0u);
+    EXPECT_EQ(exact.text, std::string("a.elf 12345") + std::string(1, '\0'));
+}
+
+TEST(Semihosting, GetCmdlineQuotesOnlyWhatNeedsIt) {
+    EXPECT_EQ(Semihosting::join_command_line({"fw.elf", "--frames", "3"}), "fw.elf --frames 3")
+        << "plain arguments as QEMU joins them";
+    EXPECT_EQ(Semihosting::join_command_line({"a b", "", "say \"hi\"", "c:\\x", "it's"}),
+              R"("a b" "" "say \"hi\"" "c:\\x" "it's")");
+}
+
+std::vector<std::string> split_like_the_firmware(const std::string& line) {
+    std::vector<char> buffer(line.begin(), line.end());
+    buffer.push_back('\0');
+    std::vector<char*> argv(64);
+    const int argc = bsp_split_command_line(buffer.data(), argv.data(), static_cast<int>(argv.size()));
+    EXPECT_GE(argc, 0);
+    return {argv.begin(), argv.begin() + std::max(argc, 0)};
+}
+
+TEST(Semihosting, QuotedCommandLineSplitsBackIntoTheSameArguments) {
+    const std::vector<std::vector<std::string>> cases = {
+        {"fw.elf"},
+        {"fw.elf", "", ""},
+        {"fw.elf", "two words", "tab\there", "new\nline"},
+        {"fw.elf", "\"", "\\", "\\\"", "x\\", "\"quoted\"", "a\"b c\\d"},
+        {"fw.elf", "--width", "385", "--height", "333"},
+    };
+    for (const auto& argv : cases) EXPECT_EQ(split_like_the_firmware(Semihosting::join_command_line(argv)), argv);
+    // Random arguments over an alphabet heavy in the characters quoting must survive.
+    std::mt19937 rng(8);
+    const std::string alphabet = "ab \t\"\\'x-=";
+    for (int trial = 0; trial < 500; ++trial) {
+        std::vector<std::string> argv = {"fw.elf"};
+        for (int n = rng() % 6; n > 0; --n) {
+            std::string a;
+            for (int k = rng() % 7; k > 0; --k) a += alphabet[rng() % alphabet.size()];
+            argv.push_back(a);
+        }
+        ASSERT_EQ(split_like_the_firmware(Semihosting::join_command_line(argv)), argv) << "trial " << trial;
+    }
+}
+
+TEST(Semihosting, FirmwareSplitterTakesAPlainLineAndLimitsArgc) {
+    EXPECT_EQ(split_like_the_firmware("  kernel.elf  a\tb  "), (std::vector<std::string>{"kernel.elf", "a", "b"}));
+    char line[] = "a b c";
+    char* argv[2];
+    EXPECT_EQ(bsp_split_command_line(line, argv, 2), -1) << "three arguments do not fit two slots";
 }
 
 }  // namespace
