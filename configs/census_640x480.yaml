@@ -63,3 +63,10 @@ streams:
   - {from: hamming.m_axis_disp_rl, to: lr_check.s_axis_disp_rl, depth: 16}
   - {from: lr_check.m_axis, to: median.s_axis, depth: 16}
   - {from: median.m_axis, to: dma_left.s_axis_s2mm, depth: 16}
+
+# Frames in DDR, one 8-bit pixel per byte, sized for max_width x max_height
+# (640 x 480 = 300 KiB); `stereovp run --load FILE@left`, `--dump disparity:...`.
+buffers:
+  left: {memory: ddr, size: 300KiB}
+  right: {memory: ddr, size: 300KiB}
+  disparity: {memory: ddr, size: 300KiB}

@@ -63,3 +63,8 @@ components:
 streams:
   # MM2S of dma0 looped back into its S2MM (the dma_loopback firmware).
   - {from: dma0.m_axis_mm2s, to: dma0.s_axis_s2mm, depth: 16}
+
+# The dma_loopback firmware's source and destination: up to 16 MiB per transfer.
+buffers:
+  src: {memory: ddr, size: 16MiB}
+  dst: {memory: ddr, size: 16MiB}

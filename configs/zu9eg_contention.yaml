@@ -71,3 +71,10 @@ components:
 streams:
   - {from: dma0.m_axis_mm2s, to: dma0.s_axis_s2mm, depth: 16}
   - {from: dma1.m_axis_mm2s, to: dma1.s_axis_s2mm, depth: 16}
+
+# Each engine's source and destination (sw/apps/dma_contention): up to 16 MiB per transfer.
+buffers:
+  dma0_src: {memory: ddr, size: 16MiB}
+  dma0_dst: {memory: ddr, size: 16MiB}
+  dma1_src: {memory: ddr, size: 16MiB}
+  dma1_dst: {memory: ddr, size: 16MiB}

@@ -28,6 +28,7 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/__init__.py
   ${_gen_src}/__main__.py
   ${_gen_src}/catalog.py
+  ${_gen_src}/catalog_hash.py
   ${_gen_src}/errors.py
   ${_gen_src}/expr.py
   ${_gen_src}/units.py
@@ -36,11 +37,13 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/resources.py
   ${_gen_src}/config/__init__.py
   ${_gen_src}/config/__main__.py
+  ${_gen_src}/config/buffers.py
   ${_gen_src}/config/checks.py
   ${_gen_src}/config/overrides.py
   ${_gen_src}/config/schema.py
   ${_gen_src}/generators/__init__.py
   ${_gen_src}/generators/base.py
+  ${_gen_src}/generators/catalog_hash.py
   ${_gen_src}/generators/cxx_regs.py
   ${_gen_src}/generators/soc_header.py
   ${_gen_src}/generators/rtl.py
@@ -79,6 +82,7 @@ foreach(_ns axi_dma cadence_uart census_transform gic400_cpu_interface gic400_di
             hamming_correlation lr_check mean_filter median_filter)
   list(APPEND _cxx_headers ${_cxx_dir}/stereovp/regs/${_ns}.h)
 endforeach()
+list(APPEND _cxx_headers ${_cxx_dir}/stereovp/catalog_hash.h)
 
 add_custom_command(
   OUTPUT ${_cxx_headers}

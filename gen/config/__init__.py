@@ -25,7 +25,7 @@ def load_config(path: str, sets: Iterable[str] = (),
     root = load_file(path)
     errors = Errors()
     if root.kind != "map":
-        errors.add(root.loc, "", "a config file is a map (platform, cpu, interconnect, components, streams)")
+        errors.add(root.loc, "", "a config file is a map (platform, cpu, interconnect, components, streams, buffers)")
         errors.raise_if_any()
     overrides.apply(root, list(sets), schema, errors)
     errors.raise_if_any()

@@ -9,6 +9,7 @@ from __future__ import annotations
 from typing import Any, Dict, List, Optional, Tuple
 
 from ..errors import Errors, Loc, did_you_mean, join_path
+from . import buffers
 
 MIN_ALIGN = 4096
 
@@ -39,6 +40,7 @@ class CrossChecker:
         self.interrupts()
         self.references()
         self.streams()
+        buffers.place(self.cfg, self.loc, self.errors)
 
     def regions(self) -> None:
         seen: List[Tuple[int, int, str]] = []

@@ -5,6 +5,7 @@ import json
 from typing import Any, Dict, List, Optional
 
 from ..catalog import Register
+from ..config.buffers import buffers_of
 from ..resources import estimate
 from ..units import format_quantity
 from .base import Generator, OutputDir
@@ -63,7 +64,7 @@ class Docs(Generator):
             instances.append({"comp": comp, "block": block, "params": param_rows(block, comp),
                               "windows": block.register_windows()})
         ctx = dict(config=config, regions=regions, instances=instances, report=report,
-                   bits_text=bits_text, access_text=access_text)
+                   buffers=buffers_of(config), bits_text=bits_text, access_text=access_text)
         out.write("docs/memory_map.md", self.render("memory_map.md.j2", **ctx))
         out.write("docs/resources.md", self.render("resources.md.j2", **ctx))
         out.write("resources.json", json.dumps(report, indent=2) + "\n")

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from typing import Any, Dict, List, Optional, Tuple
 
+from ..config.buffers import buffers_of, linker_region
 from ..values import INT_TYPES, QUANTITY_TYPES
 from .base import Generator, OutputDir
 
@@ -41,12 +42,18 @@ class SocHeader(Generator):
         types = [(b, w) for b in self.catalog for w in b.register_windows()]
         top = next(c for c in config["components"] if c["name"] == config["cpu"]["stack_top"])
         out.write("include/soc.h", self.render("soc.h.j2", config=config, instances=instances,
-                                               types=types, stack_top=top["base"] + top["size"]))
+                                               types=types, stack_top=linker_region(config, top)[1],
+                                               buffers=buffers_of(config)))
 
 
 class LinkerMemory(Generator):
     def generate(self, config: Optional[Dict[str, Any]], out: OutputDir) -> None:
         assert config is not None
-        memories = [c for c in config["components"] if c["kind"] == "memory"]
+        memories = []
+        for c in config["components"]:
+            if c["kind"] == "memory":
+                start, end = linker_region(config, c)
+                memories.append({"name": c["name"], "base": start, "size": end - start,
+                                 "whole": (start, end - start) == (c["base"], c["size"])})
         out.write("include/soc_memory.ld", self.render("soc_memory.ld.j2", config=config,
-                                                       memories=memories))
+                                                       memories=memories, buffers=buffers_of(config)))

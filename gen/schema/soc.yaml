@@ -55,3 +55,14 @@ keys:
         from: {type: string, required: true, description: "INSTANCE.PORT of an out (m_axis*) port"}
         to: {type: string, required: true, description: "INSTANCE.PORT of an in (s_axis*) port"}
         depth: {type: int, default: 16, min: 1, max: 1048576, description: FIFO depth in beats}
+  buffers:
+    type: map
+    default: {}
+    name_pattern: "^[a-z][a-z0-9_]*$"
+    value:
+      type: struct
+      keys:
+        memory: {type: component, kind: memory, required: true, description: memory component holding the buffer}
+        size: {type: size, required: true, min: 1, description: bytes}
+        base: {type: address, description: "fixed address; without it the buffer is placed at the top of its memory (docs/generator.md)"}
+        align: {type: size, default: 4KiB, min: 1, max: 1GiB, pow2: true, description: alignment of the base}

@@ -85,8 +85,46 @@ def test_soc_h_contract_names(zu9eg):
 
 def test_linker_memory(zu9eg):
     text = (zu9eg / "include" / "soc_memory.ld").read_text()
-    assert "DDR (rwx) : ORIGIN = 0x00000000, LENGTH = 0x80000000" in text
+    # zu9eg's two 16 MiB buffers sit at the top of its 2 GiB DDR, outside the firmware's region.
+    assert f"DDR (rwx) : ORIGIN = 0x00000000, LENGTH = 0x{(2 << 30) - (32 << 20):X}" in text
     assert "OCM (rwx) : ORIGIN = 0xFFFC0000, LENGTH = 0x40000" in text
+    assert f"__soc_buffer_src_base = 0x{(2 << 30) - (32 << 20):08X};" in text
+    assert f"__soc_buffer_dst_base = 0x{(2 << 30) - (16 << 20):08X};" in text
+    header = (zu9eg / "include" / "soc.h").read_text()
+    assert f"#define SOC_BUFFER_DST_SIZE 0x{16 << 20:X}u" in header
+    assert f"#define SOC_STACK_TOP 0x{(2 << 30) - (32 << 20):X}u" in header, "the stack ends below the buffers"
+
+
+BUFFERS = """
+platform: {name: buffers}
+cpu: {frequency: 1GHz}
+components:
+  ddr: {type: ddr4, base: 0x0, size: 1GiB}
+buffers:
+  a: {memory: ddr, size: 1MiB, align: 64KiB}
+  pinned: {memory: ddr, size: 1MiB, base: PINNED}
+  b: {memory: ddr, size: 3000}
+"""
+
+
+@pytest.mark.parametrize("pinned, a, b, region", [
+    # Pinned at the very top: the others pack below it, last first: b (3000 B -> one 4 KiB-aligned
+    # slot) at 0x3FF00000 - 0x1000; a (1 MiB) below b, rounded down to 64 KiB: 0x3FDFF000 -> 0x3FDF0000.
+    (0x3FF00000, 0x3FDF0000, 0x3FEFF000, (0, 0x3FDF0000)),
+    # Pinned low: b at the top (0x40000000 - 0x1000), a below it (0x3FEFF000 -> 0x3FEF0000); the
+    # largest span free of buffers is above the pinned one, so the firmware's region starts there.
+    (0x100000, 0x3FEF0000, 0x3FFFF000, (0x200000, 0x3FEF0000)),
+])
+def test_buffer_placement_and_the_firmware_region(tmp_path, pinned, a, b, region):
+    cfg = tmp_path / "buffers.yaml"
+    cfg.write_text(BUFFERS.replace("PINNED", hex(pinned)))
+    r = run("-m", "gen", str(cfg), "-o", str(tmp_path / "out"))
+    assert r.returncode == 0, r.stderr
+    header = (tmp_path / "out" / "include" / "soc.h").read_text()
+    for name, base in (("A", a), ("PINNED", pinned), ("B", b)):
+        assert f"#define SOC_BUFFER_{name}_BASE 0x{base:X}u" in header
+    ld = (tmp_path / "out" / "include" / "soc_memory.ld").read_text()
+    assert f"DDR (rwx) : ORIGIN = 0x{region[0]:08X}, LENGTH = 0x{region[1] - region[0]:X}" in ld
 
 
 def test_bad_config_leaves_no_output(tmp_path):
