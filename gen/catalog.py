@@ -59,6 +59,7 @@ class Register:
     count: int = 1
     stride: int = 4
     description: str = ""
+    reset_param: str = ""   # the reset is this instance parameter's value; `reset` holds its default
 
     @property
     def implicit(self) -> bool:
@@ -178,6 +179,7 @@ class _Loader:
 
     def __init__(self, node: Node, hls: Node, errors: Errors):
         self.node, self.hls, self.errors = node, hls, errors
+        self.params: Dict[str, Dict[str, Any]] = {}
 
     def err(self, loc: Loc, path: str, message: str) -> None:
         self.errors.add(loc, path, message)
@@ -200,6 +202,7 @@ class _Loader:
             return None
         is_hls = kind == "hls"
         params, param_locs = self._params(is_hls)
+        self.params = params
         block = Block(type=type_name, kind=kind, description=self._str(node, "description") or "",
                       file=path, params=params, param_locs=param_locs,
                       windows=self._windows(is_hls, params), streams=self._streams(params),
@@ -358,6 +361,15 @@ class _Loader:
             self.err(node.key_loc(key), f"{path}.{key}", f"unknown key '{key}'")
         offset, count, stride = r.get("offset"), r.get("count", 1), r.get("stride", 4)
         reset, access = r.get("reset", 0), r.get("access", "rw")
+        reset_param = ""
+        if isinstance(reset, str):   # a register that resets to an instance parameter
+            spec = self.params.get(reset)
+            if spec is None or spec["type"] != "int" or not isinstance(spec.get("default"), int):
+                hint = "" if spec is not None else did_you_mean(reset, self.params)
+                self.err(node.loc, f"{path}.reset", f"reset '{reset}' is not an integer parameter with a literal "
+                         f"default{hint}")
+                return None
+            reset_param, reset = reset, spec["default"]
         if not all(isinstance(v, int) and not isinstance(v, bool) for v in (offset, count, stride, reset)):
             self.err(node.loc, path, "offset, count, stride and reset must be integers")
             return None
@@ -377,7 +389,7 @@ class _Loader:
             self.err(node.loc, f"{path}.reset", f"reset value {reset:#x} sets bits outside every field "
                      f"(mask {owned:#x})")
         return Register(name=name, offset=offset, reset=reset, fields=fields, count=count,
-                        stride=stride, description=str(r.get("description", "")))
+                        stride=stride, description=str(r.get("description", "")), reset_param=reset_param)
 
     def _fields(self, node: Optional[Node], path: str, access: str, reg_name: str) -> Tuple[Field, ...]:
         if node is None:   # no fields: the whole register is one field named like it

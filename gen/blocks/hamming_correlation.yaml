@@ -14,6 +14,9 @@ params:
 checks:
   - {key: parallel_units, expr: "(max_disparity + 1) % parallel_units == 0", message: "parallel_units {parallel_units} does not divide the {max_disparity + 1} disparity candidates (max_disparity + 1)"}
   - {key: ii, expr: "ii >= (max_disparity + 1) // parallel_units", message: "ii {ii} is below the {(max_disparity + 1) // parallel_units} cycles per pixel that {parallel_units} parallel units need"}
+registers:
+  - {name: MAX_DISPARITY, reset: max_disparity, fields: [{name: VALUE, bits: "7:0"}],
+     description: "largest disparity d searched at run time (candidates 0..d), at most max_disparity; a larger value searches max_disparity. Timing stays that of max_disparity"}
 streams:
   - {name: s_axis_left, dir: in, width: 64}
   - {name: s_axis_right, dir: in, width: 64}

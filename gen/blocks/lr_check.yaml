@@ -4,7 +4,7 @@ kind: hls
 c_prefix: LRCHECK
 description: >-
   Left-right validation; a pixel whose two disparities differ by DELTA or more
-  becomes invalid = max_disparity + 1.
+  becomes invalid = d + 1, d the run-time MAX_DISPARITY (max_disparity at reset).
 params:
   max_disparity: {type: int, default: 64, min: 1, max: 255, description: "largest disparity D; invalid pixels read D+1"}
   disparity_bits: {type: int, default: 8, min: 8, max: 8, description: bits per disparity on the streams}
@@ -12,6 +12,8 @@ checks:
   - {key: max_disparity, expr: "max_disparity + 1 < (1 << disparity_bits)", message: "invalid value {max_disparity + 1} does not fit {disparity_bits} output bits"}
 registers:
   - {name: DELTA, reset: 1, description: "threshold: |D_LR - D_RL| < DELTA is consistent", fields: [{name: VALUE, bits: "7:0"}]}
+  - {name: MAX_DISPARITY, reset: max_disparity, fields: [{name: VALUE, bits: "7:0"}],
+     description: "largest disparity d at run time: inputs above d and failed checks read d+1; at most max_disparity (a larger value acts as max_disparity)"}
 streams:
   - {name: s_axis_disp_lr, dir: in, width: 8}
   - {name: s_axis_disp_rl, dir: in, width: 8}

@@ -1,5 +1,6 @@
 #include "models/accel/census_blocks.h"
 
+#include <algorithm>
 #include <cstring>
 #include <optional>
 
@@ -77,15 +78,23 @@ using MeanBlock = WindowBlock<k::MeanFilterStream, k::MeanParams, uint8_t>;
 using CensusBlock = WindowBlock<k::CensusStream, k::CensusParams, uint64_t>;
 using MedianBlock = WindowBlock<k::MedianFilterStream, k::MedianParams, uint8_t>;
 
-/// @brief Two census streams in, both winner-take-all disparity streams out.
+// A run-time MAX_DISPARITY above the synthesised one searches the synthesised range.
+int runtime_max_disparity(RegisterBank& regs, uint32_t offset, uint32_t mask, int synthesised) {
+    return std::min(int(regs.get(offset) & mask), synthesised);
+}
+
+/// @brief Two census streams in, both winner-take-all disparity streams out;
+/// MAX_DISPARITY (reset: the synthesised max_disparity) latched at ap_start.
 class HammingBlock : public StreamBlock {
 public:
     explicit HammingBlock(const nlohmann::json& c)
         : StreamBlock(c.at("name").get<std::string>().c_str(), regs::hamming_correlation::registers,
                       std::size(regs::hamming_correlation::registers),
                       STEREOVP_HLS_LAYOUT(regs::hamming_correlation), common_params(c, 1, depth(c))) {
-        params_.max_disparity = c.at("max_disparity").get<int>();
+        params_.max_disparity = synthesised_ = c.at("max_disparity").get<int>();
         params_.validate();
+        regs().set(regs::hamming_correlation::MAX_DISPARITY::offset, unsigned(synthesised_));
+        watch_parameter(regs::hamming_correlation::MAX_DISPARITY::offset);
         add_input("s_axis_left", 8);
         add_input("s_axis_right", 8);
         add_output("m_axis_disp_lr", 1);
@@ -97,6 +106,12 @@ public:
     }
 
 private:
+    void latch_parameters() override {
+        namespace r = regs::hamming_correlation;
+        const int d = runtime_max_disparity(regs(), r::MAX_DISPARITY::offset, r::MAX_DISPARITY::VALUE::mask, synthesised_);
+        if (d != params_.max_disparity) stream_.reset();
+        params_.max_disparity = d;
+    }
     void begin_frame(int width, int) override {
         if (!stream_ || width_ != width) stream_.emplace(params_, width);
         width_ = width;
@@ -114,12 +129,13 @@ private:
     void end_frame() override {}
 
     k::CorrelationParams params_;
+    int synthesised_ = 0;
     std::optional<k::CorrelationStream> stream_;
     std::vector<uint64_t> left_, right_;
     int width_ = 0;
 };
 
-/// @brief Left-right check; DELTA latched at ap_start like WIDTH/HEIGHT.
+/// @brief Left-right check; DELTA and MAX_DISPARITY latched at ap_start like WIDTH/HEIGHT.
 class LrCheckBlock : public StreamBlock {
 public:
     explicit LrCheckBlock(const nlohmann::json& c)
@@ -127,11 +143,13 @@ public:
                       std::size(regs::lr_check::registers), STEREOVP_HLS_LAYOUT(regs::lr_check),
                       // Catalog latency: max_disparity + 3 (the D_RL delay line).
                       common_params(c, 1, c.at("max_disparity").get<unsigned>() + 3)) {
-        params_.max_disparity = c.at("max_disparity").get<int>();
+        params_.max_disparity = synthesised_ = c.at("max_disparity").get<int>();
+        regs().set(regs::lr_check::MAX_DISPARITY::offset, unsigned(synthesised_));
         add_input("s_axis_disp_lr", 1);
         add_input("s_axis_disp_rl", 1);
         add_output("m_axis", 1);
         watch_parameter(regs::lr_check::DELTA::offset);
+        watch_parameter(regs::lr_check::MAX_DISPARITY::offset);
     }
 
 private:
@@ -139,12 +157,16 @@ private:
         // DELTA = 0 would reject every pixel; the kernel needs 1..255, so 0 reads as 1.
         const auto delta = regs().get(regs::lr_check::DELTA::offset) & regs::lr_check::DELTA::VALUE::mask;
         params_.delta = delta ? int(delta) : 1;
+        namespace r = regs::lr_check;
+        params_.max_disparity =
+            runtime_max_disparity(regs(), r::MAX_DISPARITY::offset, r::MAX_DISPARITY::VALUE::mask, synthesised_);
     }
     void begin_frame(int width, int) override { stream_.emplace(params_, width); }
     void process_line(const std::vector<const uint8_t*>& in) override { produce(0, stream_->push(in[0], in[1])); }
     void end_frame() override {}
 
     k::ValidationParams params_;
+    int synthesised_ = 0;
     std::optional<k::ValidationStream> stream_;
 };
 

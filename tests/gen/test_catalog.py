@@ -50,7 +50,11 @@ def test_hls_layout(catalog):
     assert (m["rw"], m["rc"]) == (0x81, 0x2)
     assert reg(lr, "ISR").spec_masks()["tow"] == 0x3
     assert [(r.name, r.offset) for r in lr.register_windows()[0].registers][4:] == [
-        ("WIDTH", 0x10), ("HEIGHT", 0x18), ("DELTA", 0x20)]
+        ("WIDTH", 0x10), ("HEIGHT", 0x18), ("DELTA", 0x20), ("MAX_DISPARITY", 0x28)]
+    # The run-time range resets to the instance's synthesised max_disparity (catalog default 64).
+    maxd = reg(lr, "MAX_DISPARITY")
+    assert (maxd.reset_param, maxd.reset) == ("max_disparity", 64)
+    assert (reg(catalog.get("hamming_correlation"), "MAX_DISPARITY").offset, reg(lr, "DELTA").reset_param) == (0x20, "")
 
 
 def test_dma_registers(catalog):

@@ -127,6 +127,25 @@ TEST(Correlation, StreamEqualsFrame) {
   }
 }
 
+// The block's run-time MAX_DISPARITY: a stream over 0..d, d below the synthesised 64,
+// against the naive reference over the same 0..d, on codes whose best match is often beyond d.
+TEST(Correlation, StreamAtARuntimeRangeBelowTheSynthesisedOneMatchesTheReference) {
+  const CensusImage l = random_codes(61, 9, 71, (std::uint64_t{1} << 48) - 1);
+  const CensusImage r = random_codes(61, 9, 72, (std::uint64_t{1} << 48) - 1);
+  for (int d : {0, 3, 20}) {
+    const DisparityPair want = reference_correlate(l, r, d);
+    CorrelationStream stream(CorrelationParams{d}, 61);
+    for (int y = 0; y < 9; ++y) {
+      const auto lines = stream.push(l.row(y), r.row(y));
+      for (int x = 0; x < 61; ++x) {
+        ASSERT_LE(lines.left_to_right[x], d) << "d=" << d;
+        ASSERT_EQ(lines.left_to_right[x], want.left_to_right.at(x, y)) << "d=" << d << " x=" << x << " y=" << y;
+        ASSERT_EQ(lines.right_to_left[x], want.right_to_left.at(x, y)) << "d=" << d << " x=" << x << " y=" << y;
+      }
+    }
+  }
+}
+
 TEST(Correlation, RejectsBadParameters) {
   EXPECT_THROW(CorrelationParams{255}.validate(), std::invalid_argument);
   EXPECT_THROW(CorrelationParams{-1}.validate(), std::invalid_argument);

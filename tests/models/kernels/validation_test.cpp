@@ -1,5 +1,6 @@
 #include "models/kernels/validation.h"
 
+#include <algorithm>
 #include <cstdlib>
 
 #include <gtest/gtest.h>
@@ -68,6 +69,21 @@ TEST(Validation, StreamEqualsFrame) {
     const std::uint8_t* line = stream.push(lr.row(y), rl.row(y));
     EXPECT_TRUE(std::equal(line, line + 37, frame.row(y))) << "row " << y;
   }
+}
+
+// Run-time range d = 9 below the synthesised 64: inputs above 9 and failed checks read 10.
+TEST(Validation, StreamAtARuntimeRangeBelowTheSynthesisedOneMatchesTheReference) {
+  const Image8 lr = test::random_image(41, 13, 61, 0, 12);
+  const Image8 rl = test::random_image(41, 13, 62, 0, 12);
+  const Image8 want = reference_validate(lr, rl, 9, 2);
+  ValidationStream stream(ValidationParams{9, 2}, 41);
+  int invalid = 0;
+  for (int y = 0; y < 13; ++y) {
+    const std::uint8_t* line = stream.push(lr.row(y), rl.row(y));
+    EXPECT_TRUE(std::equal(line, line + 41, want.row(y))) << "row " << y;
+    invalid += static_cast<int>(std::count(line, line + 41, 10));
+  }
+  EXPECT_GT(invalid, 0) << "the invalid value is d + 1 = 10";
 }
 
 TEST(Validation, RejectsBadParameters) {
