@@ -12,14 +12,15 @@ from typing import List, Optional
 from . import catalog as catalog_mod
 from .config import load_config
 from .errors import GenError
-from .generators import CONFIG_GENERATORS, CxxRegs, OutputDir, make_env
+from .generators import CONFIG_GENERATORS, CatalogHashHeader, CxxRegs, OutputDir, make_env
 
 
 def generate_cxx(outdir: str) -> List[str]:
     cat = catalog_mod.load()
-    gen = CxxRegs(cat, make_env())
+    env = make_env()
     with OutputDir(outdir) as out:
-        gen.generate(None, out)
+        for gen in (CxxRegs(cat, env), CatalogHashHeader(cat, env)):
+            gen.generate(None, out)
     return out.files
 
 

@@ -6,6 +6,7 @@ import json
 import sys
 
 from ..errors import GenError
+from ..catalog_hash import catalog_hash
 from . import load_config
 
 
@@ -22,6 +23,7 @@ def main(argv=None) -> int:
         for diag in exc.diagnostics:
             print(diag, file=sys.stderr)
         return 2
+    resolved["_catalog_hash"] = catalog_hash()
     json.dump(resolved, sys.stdout, indent=2)
     sys.stdout.write("\n")
     return 0

@@ -1,5 +1,6 @@
 """Output generators. Each is a Generator subclass; ALL lists them in run order."""
 from .base import Generator, OutputDir, make_env
+from .catalog_hash import CatalogHashHeader
 from .cxx_regs import CxxRegs
 from .docs import Docs
 from .rtl import Rtl
@@ -7,5 +8,5 @@ from .soc_header import LinkerMemory, SocHeader
 
 CONFIG_GENERATORS = (SocHeader, LinkerMemory, Rtl, Docs)
 
-__all__ = ["Generator", "OutputDir", "make_env", "CxxRegs", "SocHeader", "LinkerMemory", "Rtl", "Docs",
+__all__ = ["Generator", "OutputDir", "make_env", "CxxRegs", "CatalogHashHeader", "SocHeader", "LinkerMemory", "Rtl", "Docs",
            "CONFIG_GENERATORS"]
