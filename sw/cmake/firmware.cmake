@@ -23,7 +23,8 @@ set(STEREOVP_FW_BSP_SOURCES
     drivers/gic/gic.c
     drivers/timer/timer.c
     drivers/axidma/axidma.c
-    drivers/hls/hls.c)
+    drivers/hls/hls.c
+    lib/options.c)
 
 # True if the generated headers for `config` are available.
 function(stereovp_firmware_config_available config out_var)

@@ -26,20 +26,6 @@ endforeach()
 set(STEREOVP_FIRMWARE_CONFIGS "${_fw_configs}" CACHE INTERNAL "configs the firmware is built for")
 set(STEREOVP_FIRMWARE_DIR "${CMAKE_BINARY_DIR}/sw/apps" CACHE INTERNAL "firmware ELF directory")
 
-# Firmware build knobs (sw/apps/CMakeLists.txt) set in the host cache are passed on.
-set(_fw_knobs
-  STEREOVP_COMPUTE_LOOP_ITERATIONS
-  STEREOVP_DMA_LOOPBACK_BYTES STEREOVP_DMA_LOOPBACK_REPEAT
-  STEREOVP_DMA_BENCH_BYTES STEREOVP_DMA_BENCH_REPEAT
-  STEREOVP_DMA_CONTENTION_BYTES STEREOVP_DMA_CONTENTION_REPEAT
-  STEREOVP_CENSUS_FRAMES)
-set(_fw_args)
-foreach(_knob IN LISTS _fw_knobs)
-  if(DEFINED ${_knob})
-    list(APPEND _fw_args "-D${_knob}=${${_knob}}")
-  endif()
-endforeach()
-
 string(REPLACE ";" "|" _fw_configs_arg "${_fw_configs}")
 ExternalProject_Add(stereovp_firmware
   SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}"
@@ -50,7 +36,6 @@ ExternalProject_Add(stereovp_firmware
     "-DCMAKE_BUILD_TYPE=Release"
     "-DSTEREOVP_GEN_DIR=${CMAKE_BINARY_DIR}/gen"
     "-DSTEREOVP_FIRMWARE_CONFIGS=${_fw_configs_arg}"
-    ${_fw_args}
   BUILD_ALWAYS ON
   INSTALL_COMMAND ""
   DEPENDS ${_fw_deps})

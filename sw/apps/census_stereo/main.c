@@ -1,14 +1,18 @@
 /*
  * Census stereo pipeline driver (configs/census_640x480.yaml): for each of
- * CENSUS_FRAMES frames, arms the output S2MM, starts every HLS block
- * (downstream first), streams the left and right images in with two MM2S
- * transfers, sleeps in WFI until the DMA completion interrupts, checks that
- * every block finished, and prints the frame time measured with the
- * generic timer. Exit 0 if every frame completed without error.
+ * --frames frames, arms the output S2MM, starts every HLS block (downstream
+ * first), streams the left and right images in with two MM2S transfers,
+ * sleeps in WFI until the DMA completion interrupts, checks that every block
+ * finished, and prints the frame time measured with the generic timer. Exit
+ * 0 if every frame completed without error, 1 on a DMA or block failure,
+ * BSP_EXIT_USAGE (2) for bad arguments.
  *
- * Images: 8-bit grey, CENSUS_WIDTH x CENSUS_HEIGHT, at CENSUS_LEFT_ADDR and
- * CENSUS_RIGHT_ADDR (e.g. `stereovp run ... --load aloeL.png@0x10000000:640x480`);
- * the 8-bit disparity map is written to CENSUS_OUT_ADDR.
+ * Arguments (sw/README.md): --width W --height H (at most the blocks'
+ * max_width x max_height), --frames N, --delta N (the left-right threshold),
+ * --max-disparity D (the run-time range, at most the synthesised one).
+ * Images: 8-bit grey, W x H, in the config's buffers `left` and `right`
+ * (`stereovp run ... --load aloeL.png@left:640x480`); the 8-bit disparity map
+ * (invalid = D+1) goes to buffer `disparity`.
  */
 #include <inttypes.h>
 #include <stdbool.h>
@@ -23,33 +27,29 @@
 #include "drivers/hls/hls.h"
 #include "drivers/mmio.h"
 #include "drivers/timer/timer.h"
+#include "lib/options.h"
 
-#ifndef CENSUS_FRAMES
-#define CENSUS_FRAMES 3u
-#endif
-#ifndef CENSUS_WIDTH
-#define CENSUS_WIDTH PIPE_MAX_WIDTH
-#endif
-#ifndef CENSUS_HEIGHT
-#define CENSUS_HEIGHT PIPE_MAX_HEIGHT
-#endif
-#ifndef CENSUS_LEFT_ADDR
-#define CENSUS_LEFT_ADDR 0x10000000u
-#endif
-#ifndef CENSUS_RIGHT_ADDR
-#define CENSUS_RIGHT_ADDR 0x11000000u
-#endif
-#ifndef CENSUS_OUT_ADDR
-#define CENSUS_OUT_ADDR 0x12000000u
-#endif
-#ifndef CENSUS_LR_DELTA
-#define CENSUS_LR_DELTA 1u  /* the LRCHECK DELTA reset value */
-#endif
+#define DEFAULT_FRAMES 3u
+#define DEFAULT_LR_DELTA 2u
+#define MAX_FRAMES 100000u
+#define MAX_LR_DELTA 255u  /* the 8-bit DELTA field */
 
-#define FRAME_BYTES ((uint32_t)CENSUS_WIDTH * (uint32_t)CENSUS_HEIGHT)
+static struct {
+    uint64_t width, height, frames, delta, max_disparity;
+} run = {PIPE_MAX_WIDTH, PIPE_MAX_HEIGHT, DEFAULT_FRAMES, DEFAULT_LR_DELTA, PIPE_MAX_DISPARITY};
 
-_Static_assert(CENSUS_WIDTH <= PIPE_MAX_WIDTH && CENSUS_HEIGHT <= PIPE_MAX_HEIGHT,
-               "image larger than the blocks' line buffers");
+static const option_t options[] = {
+    {"--width", &run.width, 1, PIPE_MAX_WIDTH, "frame width in pixels"},
+    {"--height", &run.height, 1, PIPE_MAX_HEIGHT, "frame height in lines"},
+    {"--frames", &run.frames, 1, MAX_FRAMES, "frames to run"},
+    {"--delta", &run.delta, 1, MAX_LR_DELTA, "left-right check: keep |D_LR - D_RL| < delta"},
+    {"--max-disparity", &run.max_disparity, 0, PIPE_MAX_DISPARITY, "largest disparity searched (invalid = D+1)"},
+};
+
+static uint32_t frame_bytes(void)
+{
+    return (uint32_t)(run.width * run.height);
+}
 
 /* ---- HLS blocks ---------------------------------------------------------- */
 
@@ -78,11 +78,15 @@ static void setup_blocks(void)
     for (unsigned i = 0; i < NUM_BLOCKS; i++) {
         struct pipe_block *b = &blocks[i];
         hls_init(&b->hls, b->base, b->layout);
-        hls_write(&b->hls, b->width_offset, MMIO_FIELD_PREP(CENSUS_WIDTH, b->width_mask, b->width_shift));
-        hls_write(&b->hls, b->height_offset, MMIO_FIELD_PREP(CENSUS_HEIGHT, b->height_mask, b->height_shift));
+        hls_write(&b->hls, b->width_offset, MMIO_FIELD_PREP(run.width, b->width_mask, b->width_shift));
+        hls_write(&b->hls, b->height_offset, MMIO_FIELD_PREP(run.height, b->height_mask, b->height_shift));
     }
     mmio_write32(PIPE_LRCHECK_BASE, PIPE_LRCHECK_DELTA_OFFSET,
-                 MMIO_FIELD_PREP(CENSUS_LR_DELTA, PIPE_LRCHECK_DELTA_MASK, PIPE_LRCHECK_DELTA_SHIFT));
+                 MMIO_FIELD_PREP(run.delta, PIPE_LRCHECK_DELTA_MASK, PIPE_LRCHECK_DELTA_SHIFT));
+    mmio_write32(PIPE_HAMMING_BASE, PIPE_HAMMING_MAX_DISPARITY_OFFSET,
+                 MMIO_FIELD_PREP(run.max_disparity, PIPE_HAMMING_MAX_DISPARITY_MASK, PIPE_HAMMING_MAX_DISPARITY_SHIFT));
+    mmio_write32(PIPE_LRCHECK_BASE, PIPE_LRCHECK_MAX_DISPARITY_OFFSET,
+                 MMIO_FIELD_PREP(run.max_disparity, PIPE_LRCHECK_MAX_DISPARITY_MASK, PIPE_LRCHECK_MAX_DISPARITY_SHIFT));
 }
 
 /* ---- DMA ----------------------------------------------------------------- */
@@ -134,7 +138,7 @@ static int setup_dma(void)
         return -1;
     for (unsigned i = 0; i < NUM_CHANNELS; i++) {
         struct channel *ch = &channels[i];
-        if (FRAME_BYTES > ch->dma->max_length)
+        if (frame_bytes() > ch->dma->max_length)
             return -1;
         gic_connect(ch->irq, dma_irq_handler, ch);
         gic_enable(ch->irq);
@@ -164,7 +168,7 @@ static uint64_t run_frame(void)
         channels[i].done = false;
         channels[i].errors = 0;
     }
-    if (axidma_simple_transfer(dma_out, CENSUS_OUT_ADDR, FRAME_BYTES, AXIDMA_S2MM) != AXIDMA_OK) {
+    if (axidma_simple_transfer(dma_out, PIPE_OUT_BASE, frame_bytes(), AXIDMA_S2MM) != AXIDMA_OK) {
         printf("census_stereo: cannot arm the output DMA\n");
         return 0;
     }
@@ -173,9 +177,9 @@ static uint64_t run_frame(void)
 
     bsp_irq_disable();
     uint64_t start = timer_ticks();
-    int rc = axidma_simple_transfer(&dma_left, CENSUS_LEFT_ADDR, FRAME_BYTES, AXIDMA_MM2S);
+    int rc = axidma_simple_transfer(&dma_left, PIPE_LEFT_BASE, frame_bytes(), AXIDMA_MM2S);
     if (rc == AXIDMA_OK)
-        rc = axidma_simple_transfer(&dma_right, CENSUS_RIGHT_ADDR, FRAME_BYTES, AXIDMA_MM2S);
+        rc = axidma_simple_transfer(&dma_right, PIPE_RIGHT_BASE, frame_bytes(), AXIDMA_MM2S);
     if (rc != AXIDMA_OK) {
         bsp_irq_enable();
         printf("census_stereo: cannot start the input DMAs (%d)\n", rc);
@@ -198,9 +202,9 @@ static uint64_t run_frame(void)
     if (!ok)
         return 0;
     uint32_t received = axidma_s2mm_received(dma_out);
-    if (received != FRAME_BYTES) {
+    if (received != frame_bytes()) {
         printf("census_stereo: output DMA received %" PRIu32 " bytes, expected %" PRIu32 "\n", received,
-               FRAME_BYTES);
+               frame_bytes());
         return 0;
     }
     for (unsigned i = 0; i < NUM_BLOCKS; i++)
@@ -208,12 +212,20 @@ static uint64_t run_frame(void)
     return channels[CH_OUT].done_ticks - start;
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
-    printf("census_stereo: %ux%u, D=%u, %u frames; left 0x%08x right 0x%08x -> disparity 0x%08x\n",
-           (unsigned)CENSUS_WIDTH, (unsigned)CENSUS_HEIGHT, (unsigned)PIPE_MAX_DISPARITY,
-           (unsigned)CENSUS_FRAMES, (unsigned)CENSUS_LEFT_ADDR, (unsigned)CENSUS_RIGHT_ADDR,
-           (unsigned)CENSUS_OUT_ADDR);
+    int parsed = options_parse(argc, argv, options, sizeof options / sizeof options[0]);
+    if (parsed != 0)
+        return parsed > 0 ? 0 : BSP_EXIT_USAGE;
+    if (frame_bytes() > PIPE_LEFT_SIZE || frame_bytes() > PIPE_RIGHT_SIZE || frame_bytes() > PIPE_OUT_SIZE) {
+        printf("census_stereo: a %" PRIu64 "x%" PRIu64 " frame does not fit the config's buffers\n", run.width,
+               run.height);
+        return BSP_EXIT_USAGE;
+    }
+    printf("census_stereo: %" PRIu64 "x%" PRIu64 ", D=%" PRIu64 " (synthesised %u), delta %" PRIu64 ", %" PRIu64
+           " frames; left 0x%08" PRIx64 " right 0x%08" PRIx64 " -> disparity 0x%08" PRIx64 "\n",
+           run.width, run.height, run.max_disparity, (unsigned)PIPE_MAX_DISPARITY, run.delta, run.frames,
+           (uint64_t)PIPE_LEFT_BASE, (uint64_t)PIPE_RIGHT_BASE, (uint64_t)PIPE_OUT_BASE);
     gic_init(BOARD_GIC_DIST_BASE, BOARD_GIC_CPU_BASE);
     if (setup_dma() != 0) {
         printf("census_stereo: DMA set-up failed (reset timeout or frame too long)\n");
@@ -223,7 +235,7 @@ int main(void)
     bsp_irq_enable();
 
     uint64_t total_ticks = 0;
-    for (unsigned frame = 0; frame < CENSUS_FRAMES; frame++) {
+    for (unsigned frame = 0; frame < run.frames; frame++) {
         uint64_t ticks = run_frame();
         if (ticks == 0)
             return 1;
@@ -233,7 +245,7 @@ int main(void)
         printf("census_stereo: frame %u: %" PRIu64 " us (%" PRIu64 ".%" PRIu64 " fps)\n", frame, us,
                fps_x10 / 10u, fps_x10 % 10u);
     }
-    uint64_t mean_us = timer_ticks_to_us(total_ticks / CENSUS_FRAMES);
+    uint64_t mean_us = timer_ticks_to_us(total_ticks / run.frames);
     printf("census_stereo: mean frame time %" PRIu64 " us\n", mean_us);
     printf("census_stereo: PASS\n");
     return 0;

@@ -16,6 +16,17 @@
     !defined(SOC_HAMMING_BASE) || !defined(SOC_LR_CHECK_BASE) || !defined(SOC_MEDIAN_BASE)
 #error "sw/apps/census_stereo/pipeline.h: the config's instance names differ from the roles mapped here"
 #endif
+#if !defined(SOC_BUFFER_LEFT_BASE) || !defined(SOC_BUFFER_RIGHT_BASE) || !defined(SOC_BUFFER_DISPARITY_BASE)
+#error "sw/apps/census_stereo/pipeline.h: the config needs buffers left, right and disparity"
+#endif
+
+/* DDR frames (config `buffers:`): 8-bit grey in, 8-bit disparity out. */
+#define PIPE_LEFT_BASE SOC_BUFFER_LEFT_BASE
+#define PIPE_LEFT_SIZE SOC_BUFFER_LEFT_SIZE
+#define PIPE_RIGHT_BASE SOC_BUFFER_RIGHT_BASE
+#define PIPE_RIGHT_SIZE SOC_BUFFER_RIGHT_SIZE
+#define PIPE_OUT_BASE SOC_BUFFER_DISPARITY_BASE
+#define PIPE_OUT_SIZE SOC_BUFFER_DISPARITY_SIZE
 
 /* DMA engines: base, buffer-length register width, interrupt of the channel used. */
 #define PIPE_DMA_LEFT_BASE SOC_DMA_LEFT_BASE
@@ -42,11 +53,23 @@
 #define PIPE_MAX_WIDTH SOC_MEAN_LEFT_MAX_WIDTH
 #define PIPE_MAX_HEIGHT SOC_MEAN_LEFT_MAX_HEIGHT
 #define PIPE_MAX_DISPARITY SOC_HAMMING_MAX_DISPARITY
+#if SOC_HAMMING_MAX_DISPARITY != SOC_LR_CHECK_MAX_DISPARITY
+#error "hamming and lr_check must be synthesised for the same max_disparity"
+#endif
 
 /* Left-right check threshold register. */
 #define PIPE_LRCHECK_BASE SOC_LR_CHECK_BASE
 #define PIPE_LRCHECK_DELTA_OFFSET LRCHECK_DELTA_OFFSET
 #define PIPE_LRCHECK_DELTA_MASK LRCHECK_DELTA_VALUE_MASK
 #define PIPE_LRCHECK_DELTA_SHIFT LRCHECK_DELTA_VALUE_SHIFT
+
+/* Run-time disparity range d (candidates 0..d, invalid d+1) of the correlation and the check. */
+#define PIPE_HAMMING_BASE SOC_HAMMING_BASE
+#define PIPE_HAMMING_MAX_DISPARITY_OFFSET HAMMING_MAX_DISPARITY_OFFSET
+#define PIPE_HAMMING_MAX_DISPARITY_MASK HAMMING_MAX_DISPARITY_VALUE_MASK
+#define PIPE_HAMMING_MAX_DISPARITY_SHIFT HAMMING_MAX_DISPARITY_VALUE_SHIFT
+#define PIPE_LRCHECK_MAX_DISPARITY_OFFSET LRCHECK_MAX_DISPARITY_OFFSET
+#define PIPE_LRCHECK_MAX_DISPARITY_MASK LRCHECK_MAX_DISPARITY_VALUE_MASK
+#define PIPE_LRCHECK_MAX_DISPARITY_SHIFT LRCHECK_MAX_DISPARITY_VALUE_SHIFT
 
 #endif

@@ -1,20 +1,26 @@
 /* Compute-bound loop for the ISS benchmark: xorshift64 with no memory-mapped
- * I/O inside the loop. COMPUTE_LOOP_ITERATIONS is set by the build. */
+ * I/O inside the loop. Argument: --iterations N (default 33333333, about
+ * 200 M instructions: the loop body is 6 instructions with GCC 12 -O2). */
 #include <inttypes.h>
 #include <stdint.h>
 #include <stdio.h>
 
-#ifndef COMPUTE_LOOP_ITERATIONS
-#define COMPUTE_LOOP_ITERATIONS 33333333ull
-#endif
+#include "bsp/bsp.h"
+#include "lib/options.h"
 
 #define COMPUTE_LOOP_SEED 0x9E3779B97F4A7C15ull
 
-static uint64_t run(uint64_t iterations)
+static uint64_t iterations = 33333333u;
+
+static const option_t options[] = {
+    {"--iterations", &iterations, 1, UINT64_MAX, "loop iterations (6 instructions each)"},
+};
+
+static uint64_t run(uint64_t n)
 {
     uint64_t x = COMPUTE_LOOP_SEED;
     uint64_t sum = 0;
-    for (uint64_t i = 0; i < iterations; i++) {
+    for (uint64_t i = 0; i < n; i++) {
         x ^= x << 13;
         x ^= x >> 7;
         x ^= x << 17;
@@ -23,10 +29,12 @@ static uint64_t run(uint64_t iterations)
     return sum;
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
-    uint64_t result = run(COMPUTE_LOOP_ITERATIONS);
-    printf("compute_loop: %" PRIu64 " iterations, result 0x%016" PRIx64 "\n",
-           (uint64_t)COMPUTE_LOOP_ITERATIONS, result);
+    int parsed = options_parse(argc, argv, options, sizeof options / sizeof options[0]);
+    if (parsed != 0)
+        return parsed > 0 ? 0 : BSP_EXIT_USAGE;
+    uint64_t result = run(iterations);
+    printf("compute_loop: %" PRIu64 " iterations, result 0x%016" PRIx64 "\n", iterations, result);
     return 0;
 }

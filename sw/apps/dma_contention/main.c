@@ -5,34 +5,40 @@
  * engine's completion time is taken in its interrupt handler. Prints each
  * engine's achieved copy bandwidth (bytes copied per second; the DDR sees
  * twice that: one read and one write) measured with the generic timer.
- * Build-time: DMA_CONTENTION_BYTES per transfer, DMA_CONTENTION_REPEAT
- * transfers per engine. Exit 0 if all transfers completed and the last
- * copy of each engine matches.
+ * Each engine copies the config's buffer <engine>_src to <engine>_dst.
+ * Arguments (sw/README.md): --bytes N per transfer (whole words, at most the
+ * buffers), --repeat N transfers per engine. Exit 0 if all transfers
+ * completed and the last copy of each engine matches, 1 if not,
+ * BSP_EXIT_USAGE (2) for bad arguments.
  */
 #include <inttypes.h>
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
-#include <stdlib.h>
 
 #include "bsp/board.h"
 #include "bsp/bsp.h"
 #include "drivers/axidma/axidma.h"
 #include "drivers/gic/gic.h"
 #include "drivers/timer/timer.h"
+#include "lib/options.h"
 #include "soc.h"
 
-#ifndef DMA_CONTENTION_BYTES
-#define DMA_CONTENTION_BYTES 4194304u
-#endif
-#ifndef DMA_CONTENTION_REPEAT
-#define DMA_CONTENTION_REPEAT 4u
-#endif
-
-#define BUFFER_ALIGN 64u
 #define NUM_ENGINES 2u
+#define MAX_REPEAT 100000u
+#define MIN2(a, b) ((a) < (b) ? (a) : (b))
+#define SMALLEST_BUFFER                                                           \
+    MIN2(MIN2(SOC_BUFFER_DMA0_SRC_SIZE, SOC_BUFFER_DMA0_DST_SIZE),              \
+         MIN2(SOC_BUFFER_DMA1_SRC_SIZE, SOC_BUFFER_DMA1_DST_SIZE))
 
-_Static_assert(DMA_CONTENTION_BYTES % sizeof(uint32_t) == 0, "transfer size must be whole words");
+static struct {
+    uint64_t bytes, repeat;
+} run = {4194304u, 4u};
+
+static const option_t options[] = {
+    {"--bytes", &run.bytes, 4, SMALLEST_BUFFER, "bytes per transfer and engine, whole 32-bit words"},
+    {"--repeat", &run.repeat, 1, MAX_REPEAT, "transfers per engine"},
+};
 
 struct engine {
     const char *name;
@@ -50,9 +56,11 @@ struct engine {
 
 static struct engine engines[NUM_ENGINES] = {
     {.name = "dma0", .base = SOC_DMA0_BASE, .length_width = SOC_DMA0_LENGTH_WIDTH,
-     .irq_mm2s = SOC_DMA0_IRQ_MM2S, .irq_s2mm = SOC_DMA0_IRQ_S2MM},
+     .irq_mm2s = SOC_DMA0_IRQ_MM2S, .irq_s2mm = SOC_DMA0_IRQ_S2MM,
+     .src = (uint32_t *)(uintptr_t)SOC_BUFFER_DMA0_SRC_BASE, .dst = (uint32_t *)(uintptr_t)SOC_BUFFER_DMA0_DST_BASE},
     {.name = "dma1", .base = SOC_DMA1_BASE, .length_width = SOC_DMA1_LENGTH_WIDTH,
-     .irq_mm2s = SOC_DMA1_IRQ_MM2S, .irq_s2mm = SOC_DMA1_IRQ_S2MM},
+     .irq_mm2s = SOC_DMA1_IRQ_MM2S, .irq_s2mm = SOC_DMA1_IRQ_S2MM,
+     .src = (uint32_t *)(uintptr_t)SOC_BUFFER_DMA1_SRC_BASE, .dst = (uint32_t *)(uintptr_t)SOC_BUFFER_DMA1_DST_BASE},
 };
 
 static uint32_t pattern(uint32_t index, uint32_t seed)
@@ -62,9 +70,9 @@ static uint32_t pattern(uint32_t index, uint32_t seed)
 
 static int start_transfer(struct engine *e)
 {
-    int rc = axidma_simple_transfer(&e->dma, (uintptr_t)e->dst, DMA_CONTENTION_BYTES, AXIDMA_S2MM);
+    int rc = axidma_simple_transfer(&e->dma, (uintptr_t)e->dst, (uint32_t)run.bytes, AXIDMA_S2MM);
     if (rc == AXIDMA_OK)
-        rc = axidma_simple_transfer(&e->dma, (uintptr_t)e->src, DMA_CONTENTION_BYTES, AXIDMA_MM2S);
+        rc = axidma_simple_transfer(&e->dma, (uintptr_t)e->src, (uint32_t)run.bytes, AXIDMA_MM2S);
     return rc;
 }
 
@@ -99,7 +107,7 @@ static void s2mm_handler(unsigned irq, void *context)
     }
     if (!(pending & AXIDMA_IRQ_IOC) || e->finished)
         return;
-    if (++e->completed == DMA_CONTENTION_REPEAT) {
+    if (++e->completed == run.repeat) {
         finish(e);
     } else if (axidma_busy(&e->dma, AXIDMA_MM2S) || start_transfer(e) != AXIDMA_OK) {
         e->errors |= AXIDMA_ERROR_INTERNAL;  /* MM2S should be done once S2MM has it all */
@@ -109,18 +117,12 @@ static void s2mm_handler(unsigned irq, void *context)
 
 static int setup(struct engine *e)
 {
-    if (axidma_init(&e->dma, e->base, e->length_width) != AXIDMA_OK || DMA_CONTENTION_BYTES > e->dma.max_length) {
+    if (axidma_init(&e->dma, e->base, e->length_width) != AXIDMA_OK || run.bytes > e->dma.max_length) {
         printf("dma_contention: %s: reset failed or transfer too long\n", e->name);
         return -1;
     }
-    e->src = aligned_alloc(BUFFER_ALIGN, DMA_CONTENTION_BYTES);
-    e->dst = aligned_alloc(BUFFER_ALIGN, DMA_CONTENTION_BYTES);
-    if (!e->src || !e->dst) {
-        printf("dma_contention: %s: out of memory\n", e->name);
-        return -1;
-    }
     uint32_t seed = (uint32_t)(e - engines) + 1u;
-    for (uint32_t i = 0; i < DMA_CONTENTION_BYTES / sizeof(uint32_t); i++) {
+    for (uint32_t i = 0; i < run.bytes / sizeof(uint32_t); i++) {
         e->src[i] = pattern(i, seed);
         e->dst[i] = 0;
     }
@@ -145,21 +147,28 @@ static int report(const struct engine *e)
 {
     uint32_t seed = (uint32_t)(e - engines) + 1u;
     uint32_t bad = 0;
-    for (uint32_t i = 0; i < DMA_CONTENTION_BYTES / sizeof(uint32_t); i++)
+    for (uint32_t i = 0; i < run.bytes / sizeof(uint32_t); i++)
         bad += e->dst[i] != pattern(i, seed);
-    uint64_t bytes = (uint64_t)DMA_CONTENTION_BYTES * e->completed;
+    uint64_t bytes = run.bytes * e->completed;
     uint64_t ns = timer_ticks_to_ns(e->end_ticks - e->start_ticks);
     uint64_t mb_x10 = ns ? bytes * 10000u / ns : 0;
-    printf("dma_contention: %s: %" PRIu32 " x %u bytes in %" PRIu64 " us: %" PRIu64 ".%" PRIu64
-           " MB/s%s%s\n", e->name, e->completed, DMA_CONTENTION_BYTES, ns / 1000u, mb_x10 / 10u,
+    printf("dma_contention: %s: %" PRIu32 " x %" PRIu64 " bytes in %" PRIu64 " us: %" PRIu64 ".%" PRIu64
+           " MB/s%s%s\n", e->name, e->completed, run.bytes, ns / 1000u, mb_x10 / 10u,
            mb_x10 % 10u, e->errors ? ", DMA ERROR" : "", bad ? ", DATA MISMATCH" : "");
-    return (e->errors || bad || e->completed != DMA_CONTENTION_REPEAT) ? 1 : 0;
+    return (e->errors || bad || e->completed != run.repeat) ? 1 : 0;
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
-    printf("dma_contention: %u engines, %u x %u bytes each\n", NUM_ENGINES, DMA_CONTENTION_REPEAT,
-           DMA_CONTENTION_BYTES);
+    int parsed = options_parse(argc, argv, options, sizeof options / sizeof options[0]);
+    if (parsed != 0)
+        return parsed > 0 ? 0 : BSP_EXIT_USAGE;
+    if (run.bytes % sizeof(uint32_t)) {
+        printf("dma_contention: --bytes %" PRIu64 " is not a whole number of 32-bit words\n", run.bytes);
+        return BSP_EXIT_USAGE;
+    }
+    printf("dma_contention: %u engines, %" PRIu64 " x %" PRIu64 " bytes each\n", NUM_ENGINES, run.repeat,
+           run.bytes);
     gic_init(BOARD_GIC_DIST_BASE, BOARD_GIC_CPU_BASE);
     for (unsigned i = 0; i < NUM_ENGINES; i++)
         if (setup(&engines[i]) != 0)
@@ -185,7 +194,7 @@ int main(void)
     int failures = 0;
     for (unsigned i = 0; i < NUM_ENGINES; i++)
         failures += report(&engines[i]);
-    uint64_t total = (uint64_t)DMA_CONTENTION_BYTES * DMA_CONTENTION_REPEAT * NUM_ENGINES;
+    uint64_t total = run.bytes * run.repeat * NUM_ENGINES;
     uint64_t ns = timer_ticks_to_ns(end - start);
     uint64_t mb_x10 = ns ? total * 10000u / ns : 0;
     printf("dma_contention: combined %" PRIu64 ".%" PRIu64 " MB/s copied (%" PRIu64 " us)\n",

@@ -1,21 +1,21 @@
 /*
- * AXI DMA loopback on dma0: MM2S reads a buffer into the stream that the
- * config loops back into S2MM, which writes it to a second buffer; the
- * firmware checks the copy. Build-time parameters:
- *   DMA_LOOPBACK_IRQ        0: poll the status registers, 1: wait in WFI for
- *                           the IOC interrupts
- *   DMA_LOOPBACK_BYTES      bytes per transfer (at most the length register)
- *   DMA_LOOPBACK_REPEAT     number of transfers
- *   DMA_LOOPBACK_VERIFY_ALL 1: new pattern and full check for every transfer,
- *                           0: fill once, check after the last (benchmarks)
+ * AXI DMA loopback on dma0: MM2S reads the config's buffer `src` into the
+ * stream that the config loops back into S2MM, which writes it to buffer
+ * `dst`; the firmware checks the copy. Build-time: DMA_LOOPBACK_IRQ 0 polls
+ * the status registers (dma_loopback_poll), 1 waits in WFI for the IOC
+ * interrupts (dma_loopback_irq). Arguments (sw/README.md):
+ *   --bytes N       bytes per transfer (whole words, at most the buffers and the length register)
+ *   --repeat N      number of transfers
+ *   --verify-all B  1: new pattern and full check for every transfer,
+ *                   0: fill once, check after the last (benchmarks)
  * Prints the DMA time of each transfer and the achieved bandwidth; exit 0
- * if every transfer completed without error and the data matched.
+ * if every transfer completed without error and the data matched, 1 if not,
+ * BSP_EXIT_USAGE (2) for bad arguments.
  */
 #include <inttypes.h>
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "bsp/board.h"
@@ -23,25 +23,26 @@
 #include "drivers/axidma/axidma.h"
 #include "drivers/gic/gic.h"
 #include "drivers/timer/timer.h"
+#include "lib/options.h"
 #include "soc.h"
 
 #ifndef DMA_LOOPBACK_IRQ
 #define DMA_LOOPBACK_IRQ 0
 #endif
-#ifndef DMA_LOOPBACK_BYTES
-#define DMA_LOOPBACK_BYTES 262144u
-#endif
-#ifndef DMA_LOOPBACK_REPEAT
-#define DMA_LOOPBACK_REPEAT 4u
-#endif
-#ifndef DMA_LOOPBACK_VERIFY_ALL
-#define DMA_LOOPBACK_VERIFY_ALL 1
-#endif
 
-#define BUFFER_ALIGN 64u
 #define MAX_PRINTED_TRANSFERS 16u
+#define MAX_REPEAT 100000u
 
-_Static_assert(DMA_LOOPBACK_BYTES % sizeof(uint32_t) == 0, "transfer size must be whole words");
+static struct {
+    uint64_t bytes, repeat, verify_all;
+} run = {262144u, 4u, 1u};
+
+static const option_t options[] = {
+    {"--bytes", &run.bytes, 4, SOC_BUFFER_SRC_SIZE < SOC_BUFFER_DST_SIZE ? SOC_BUFFER_SRC_SIZE : SOC_BUFFER_DST_SIZE,
+     "bytes per transfer, whole 32-bit words"},
+    {"--repeat", &run.repeat, 1, MAX_REPEAT, "transfers"},
+    {"--verify-all", &run.verify_all, 0, 1, "1: new pattern and full check every transfer, 0: check the last"},
+};
 
 struct channel_state {
     volatile bool done;
@@ -138,9 +139,9 @@ static uint64_t transfer(const uint32_t *src, uint32_t *dst)
     channel[AXIDMA_MM2S] = (struct channel_state){0};
     channel[AXIDMA_S2MM] = (struct channel_state){0};
     uint64_t start = timer_ticks();
-    int rc = axidma_simple_transfer(&dma, (uintptr_t)dst, DMA_LOOPBACK_BYTES, AXIDMA_S2MM);
+    int rc = axidma_simple_transfer(&dma, (uintptr_t)dst, (uint32_t)run.bytes, AXIDMA_S2MM);
     if (rc == AXIDMA_OK)
-        rc = axidma_simple_transfer(&dma, (uintptr_t)src, DMA_LOOPBACK_BYTES, AXIDMA_MM2S);
+        rc = axidma_simple_transfer(&dma, (uintptr_t)src, (uint32_t)run.bytes, AXIDMA_MM2S);
     if (rc != AXIDMA_OK) {
         printf("dma_loopback: could not start a transfer (%d)\n", rc);
         return 0;
@@ -153,34 +154,37 @@ static uint64_t transfer(const uint32_t *src, uint32_t *dst)
         return 0;
     }
     uint32_t received = axidma_s2mm_received(&dma);
-    if (received != DMA_LOOPBACK_BYTES) {
-        printf("dma_loopback: S2MM received %" PRIu32 " bytes, expected %u\n", received, DMA_LOOPBACK_BYTES);
+    if (received != run.bytes) {
+        printf("dma_loopback: S2MM received %" PRIu32 " bytes, expected %" PRIu64 "\n", received, run.bytes);
         return 0;
     }
     return ticks;
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
-    const uint32_t words = DMA_LOOPBACK_BYTES / sizeof(uint32_t);
-    printf("dma_loopback (%s): %u x %u bytes on dma0 at 0x%08" PRIx64 "\n",
-           DMA_LOOPBACK_IRQ ? "interrupt" : "polling", DMA_LOOPBACK_REPEAT, DMA_LOOPBACK_BYTES,
-           (uint64_t)SOC_DMA0_BASE);
+    int parsed = options_parse(argc, argv, options, sizeof options / sizeof options[0]);
+    if (parsed != 0)
+        return parsed > 0 ? 0 : BSP_EXIT_USAGE;
+    if (run.bytes % sizeof(uint32_t)) {
+        printf("dma_loopback: --bytes %" PRIu64 " is not a whole number of 32-bit words\n", run.bytes);
+        return BSP_EXIT_USAGE;
+    }
+    const uint32_t words = (uint32_t)(run.bytes / sizeof(uint32_t));
+    uint32_t *src = (uint32_t *)(uintptr_t)SOC_BUFFER_SRC_BASE;
+    uint32_t *dst = (uint32_t *)(uintptr_t)SOC_BUFFER_DST_BASE;
+    printf("dma_loopback (%s): %" PRIu64 " x %" PRIu64 " bytes on dma0 at 0x%08" PRIx64 ", buffers 0x%08" PRIx64
+           " -> 0x%08" PRIx64 "\n", DMA_LOOPBACK_IRQ ? "interrupt" : "polling", run.repeat, run.bytes,
+           (uint64_t)SOC_DMA0_BASE, (uint64_t)SOC_BUFFER_SRC_BASE, (uint64_t)SOC_BUFFER_DST_BASE);
 
     if (axidma_init(&dma, SOC_DMA0_BASE, SOC_DMA0_LENGTH_WIDTH) != AXIDMA_OK) {
         printf("dma_loopback: reset timed out\n");
         return 1;
     }
-    if (DMA_LOOPBACK_BYTES > dma.max_length) {
-        printf("dma_loopback: %u bytes exceed the %" PRIu32 "-byte length register\n",
-               DMA_LOOPBACK_BYTES, dma.max_length);
-        return 1;
-    }
-    uint32_t *src = aligned_alloc(BUFFER_ALIGN, DMA_LOOPBACK_BYTES);
-    uint32_t *dst = aligned_alloc(BUFFER_ALIGN, DMA_LOOPBACK_BYTES);
-    if (!src || !dst) {
-        printf("dma_loopback: out of memory\n");
-        return 1;
+    if (run.bytes > dma.max_length) {
+        printf("dma_loopback: %" PRIu64 " bytes exceed the %" PRIu32 "-byte length register\n", run.bytes,
+               dma.max_length);
+        return BSP_EXIT_USAGE;
     }
 #if DMA_LOOPBACK_IRQ
     setup_interrupts();
@@ -189,11 +193,11 @@ int main(void)
     uint64_t total_ticks = 0;
     uint32_t mismatches = 0;
     fill(src, words, 0);
-    for (uint32_t rep = 0; rep < DMA_LOOPBACK_REPEAT; rep++) {
-        bool check = DMA_LOOPBACK_VERIFY_ALL || rep + 1 == DMA_LOOPBACK_REPEAT;
-        if (DMA_LOOPBACK_VERIFY_ALL) {
+    for (uint32_t rep = 0; rep < run.repeat; rep++) {
+        bool check = run.verify_all || rep + 1 == run.repeat;
+        if (run.verify_all) {
             fill(src, words, rep);
-            memset(dst, 0, DMA_LOOPBACK_BYTES);
+            memset(dst, 0, run.bytes);
         }
         uint64_t ticks = transfer(src, dst);
         if (ticks == 0)
@@ -202,10 +206,10 @@ int main(void)
         if (rep < MAX_PRINTED_TRANSFERS)
             printf("dma_loopback: transfer %" PRIu32 ": %" PRIu64 " us\n", rep, timer_ticks_to_us(ticks));
         if (check)
-            mismatches += count_mismatches(dst, words, DMA_LOOPBACK_VERIFY_ALL ? rep : 0);
+            mismatches += count_mismatches(dst, words, run.verify_all ? rep : 0);
     }
 
-    uint64_t total_bytes = (uint64_t)DMA_LOOPBACK_BYTES * DMA_LOOPBACK_REPEAT;
+    uint64_t total_bytes = run.bytes * run.repeat;
     uint64_t ns = timer_ticks_to_ns(total_ticks);
     uint64_t mb_per_s_x10 = ns ? total_bytes * 10000u / ns : 0;
     printf("dma_loopback: %" PRIu64 " bytes in %" PRIu64 " us: %" PRIu64 ".%" PRIu64 " MB/s\n",
