@@ -11,6 +11,18 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SystemC REQUIRED IMPORTED_TARGET systemc)
 pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
+# Unicorn linked statically when its archive is there (libunicorn-dev ships one):
+# the shared library binds ~37k symbol relocations at load time (BIND_NOW), which
+# was most of stereovp's time before main (docs/PERFORMANCE.md, Start-up).
+find_library(STEREOVP_UNICORN_ARCHIVE libunicorn.a HINTS ${Unicorn_LIBRARY_DIRS})
+find_package(Threads REQUIRED)
+add_library(stereovp_unicorn INTERFACE)
+if(STEREOVP_UNICORN_ARCHIVE)
+  target_include_directories(stereovp_unicorn INTERFACE ${Unicorn_INCLUDE_DIRS})
+  target_link_libraries(stereovp_unicorn INTERFACE ${STEREOVP_UNICORN_ARCHIVE} Threads::Threads m)
+else()
+  target_link_libraries(stereovp_unicorn INTERFACE PkgConfig::Unicorn)
+endif()
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)

@@ -42,8 +42,8 @@ case "${1:-}" in
     data=/usr/share/doc/opencv-doc/examples/data
     mkdir -p out
     build/platform/stereovp run configs/census_640x480.yaml --firmware build/sw/apps/census_stereo.elf \
-      --load "$data/aloeL.jpg@0x10000000:640x480" --load "$data/aloeR.jpg@0x11000000:640x480" \
-      --dump 0x12000000:640x480:jet64@out/disparity.png \
+      --load "$data/aloeL.jpg@left:640x480" --load "$data/aloeR.jpg@right:640x480" \
+      --dump disparity:640x480:jet64@out/disparity.png \
       --report out/report.json --trace out/trace.json
     echo "stereovp: wrote out/disparity.png, out/report.json, out/trace.json"
     ;;

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""Accuracy of the census pipeline run on the VP (census_stereo_aloe firmware,
-configs/census_640x480.yaml) on Middlebury Aloe at 385x333 (x0.3, where D = 64
-covers every disparity), with `stereovp eval`, beside OpenCV StereoBM/SGBM and
-the kernels on the same images in the same run (bench/accuracy_aloe).
+"""Accuracy of the census pipeline run on the VP (census_stereo firmware with
+`-- --width 385 --height 333 --frames 1 --delta 2`, configs/census_640x480.yaml)
+on Middlebury Aloe at 385x333 (x0.3, where D = 64 covers every disparity), with
+`stereovp eval`, beside OpenCV StereoBM/SGBM and the kernels on the same images
+in the same run (bench/accuracy_aloe).
 
 usage: bench/aloe_vp.py [BUILD_DIR] [--out DIR]
 """
@@ -27,12 +28,14 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     vp = build / "platform/stereovp"
     subprocess.run([str(vp), "run", str(ROOT / "configs/census_640x480.yaml"),
-                    "--firmware", str(build / "sw/apps/census_stereo_aloe.elf"),
-                    "--load", f"{ALOE / 'aloeL.jpg'}@0x10000000:{W}x{H}",
-                    "--load", f"{ALOE / 'aloeR.jpg'}@0x11000000:{W}x{H}",
-                    "--dump", f"0x12000000:{W}x{H}:png8@{out / 'disparity.png'}",
-                    "--dump", f"0x12000000:{W}x{H}:jet64@{out / 'disparity_colour.png'}",
-                    "--report", str(out / "report.json")], check=True, capture_output=True)
+                    "--firmware", str(build / "sw/apps/census_stereo.elf"),
+                    "--load", f"{ALOE / 'aloeL.jpg'}@left:{W}x{H}",
+                    "--load", f"{ALOE / 'aloeR.jpg'}@right:{W}x{H}",
+                    "--dump", f"disparity:{W}x{H}:png8@{out / 'disparity.png'}",
+                    "--dump", f"disparity:{W}x{H}:jet64@{out / 'disparity_colour.png'}",
+                    "--report", str(out / "report.json"),
+                    "--", "--width", str(W), "--height", str(H), "--frames", "1", "--delta", "2"],
+                   check=True, capture_output=True)
     ev = subprocess.run([str(vp), "eval", "--disparity", str(out / "disparity.png"),
                          "--gt", str(ALOE / "aloeGT.png"), "--invalid", "65"],
                         check=True, capture_output=True, text=True).stdout.strip()

@@ -4,9 +4,9 @@ interconnect, the seven HLS block models) beside the frame-level kernels alone
 (CensusPipeline) on the same Aloe pair, in one run (docs/PERFORMANCE.md).
 
 usage: bench/census_speed.py [BUILD_DIR] [--repeat N]
-The VP figure is the difference of report.json's wall_time_s (simulation only:
-config validation and elaboration excluded) between census_stereo_bench (20
-frames) and census_stereo (3 frames), per frame; best of N runs of each.
+The VP figure is the difference of report.json's wall_time.simulation_s
+(config validation and elaboration excluded) between a 20-frame and a 3-frame
+census_stereo run (`-- --frames N`), per frame; best of N runs of each.
 """
 import argparse
 import json
@@ -19,14 +19,15 @@ ROOT = Path(__file__).resolve().parents[1]
 ALOE = Path("/usr/share/doc/opencv-doc/examples/data")
 
 
-def vp_wall(vp, elf, tmp, dumps=()):
-    """report.json's wall_time_s (simulation only) and the frames run."""
+def vp_wall(vp, elf, tmp, frames, dumps=()):
+    """report.json's wall_time.simulation_s and the frames run."""
     cmd = [str(vp), "run", str(ROOT / "configs/census_640x480.yaml"), "--firmware", str(elf),
-           "--load", f"{ALOE / 'aloeL.jpg'}@0x10000000:640x480",
-           "--load", f"{ALOE / 'aloeR.jpg'}@0x11000000:640x480", "--report", str(tmp / "report.json"), *dumps]
+           "--load", f"{ALOE / 'aloeL.jpg'}@left:640x480",
+           "--load", f"{ALOE / 'aloeR.jpg'}@right:640x480", "--report", str(tmp / "report.json"), *dumps,
+           "--", "--frames", str(frames)]
     subprocess.run(cmd, check=True, capture_output=True)
     report = json.loads((tmp / "report.json").read_text())
-    return report["wall_time_s"], report["pipeline"]["frames"]
+    return report["wall_time"]["simulation_s"], report["pipeline"]["frames"]
 
 
 def main():
@@ -41,13 +42,13 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         # The pixels the VP saw (its memory, dumped) go through the kernels alone.
-        vp_wall(vp, apps / "census_stereo.elf", tmp, ["--dump", f"0x10000000:640x480:png8@{tmp / 'left.png'}",
-                                                      "--dump", f"0x11000000:640x480:png8@{tmp / 'right.png'}"])
+        vp_wall(vp, apps / "census_stereo.elf", tmp, 1, ["--dump", f"left:640x480:png8@{tmp / 'left.png'}",
+                                                         "--dump", f"right:640x480:png8@{tmp / 'right.png'}"])
         short, long_ = [], []
         kernels = []
         for _ in range(a.repeat):
-            short.append(vp_wall(vp, apps / "census_stereo.elf", tmp))
-            long_.append(vp_wall(vp, apps / "census_stereo_bench.elf", tmp))
+            short.append(vp_wall(vp, apps / "census_stereo.elf", tmp, 3))
+            long_.append(vp_wall(vp, apps / "census_stereo.elf", tmp, 20))
             out = subprocess.run([str(ref), str(tmp / "left.png"), str(tmp / "right.png"), str(tmp / "ref.png"),
                                   "--repeat", "20"], check=True, capture_output=True, text=True).stdout
             kernels.append(float(re.search(r"([\d.]+) ms per frame", out).group(1)))

@@ -30,7 +30,7 @@ double run_vp_once() {
     std::ifstream in(report);
     const auto j = nlohmann::json::parse(in);
     g_instructions = j["cpu"]["instructions"].get<double>();
-    return j["wall_time_s"].get<double>();
+    return j["wall_time"]["simulation_s"].get<double>();
 }
 
 void BM_Stereovp(benchmark::State& state) {

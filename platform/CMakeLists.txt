@@ -1,11 +1,44 @@
+# The platform library has no OpenCV: image codecs, resizing and `eval` live in
+# the module stereovp_opencv, dlopen'ed on first use (opencv_module.h).
 stereovp_add_component(platform
-  SOURCES config.cpp units.cpp platform.cpp builtin_models.cpp simulation.cpp report.cpp accel_models.cpp
-    image_io.cpp pipeline_report.cpp
+  SOURCES config.cpp config_cache.cpp process.cpp install_layout.cpp sha256.cpp units.cpp platform.cpp
+    builtin_models.cpp simulation.cpp process_clock.cpp report.cpp accel_models.cpp image_io.cpp pgm.cpp
+    opencv_module.cpp output_file.cpp pipeline_report.cpp
   DEPS PkgConfig::SystemC nlohmann_json::nlohmann_json stereovp_cpu stereovp_bus stereovp_mem stereovp_periph stereovp_dma stereovp_stream stereovp_accel
-       opencv_core opencv_imgproc opencv_imgcodecs)
-target_compile_definitions(stereovp_platform PRIVATE
-  STEREOVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STEREOVP_PYTHON="${STEREOVP_GEN_PYTHON}")
+       ${CMAKE_DL_LIBS})
+target_compile_definitions(stereovp_platform PRIVATE STEREOVP_PYTHON="${STEREOVP_GEN_PYTHON}")
+
+# The install layout, mirrored in the build tree (install_layout.h):
+#   bin/stereovp (here: build/platform/stereovp), lib/stereovp/stereovp_opencv.so,
+#   share/stereovp/python/gen (the validator and the block catalog).
+add_library(stereovp_opencv MODULE opencv_codec.cpp)
+target_include_directories(stereovp_opencv PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(stereovp_opencv PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(stereovp_opencv PRIVATE stereovp_eval opencv_core opencv_imgproc opencv_imgcodecs)
+set_target_properties(stereovp_opencv PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/stereovp)
+
+# The validator package, copied whole so nothing stale survives a change in gen/.
+set(_python_dir ${CMAKE_BINARY_DIR}/share/stereovp/python)
+add_custom_command(
+  OUTPUT ${_python_dir}/gen/.copied
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${_python_dir}/gen
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/gen -DDST=${_python_dir}/gen
+          -P ${PROJECT_SOURCE_DIR}/cmake/copy_python_package.cmake
+  COMMAND ${CMAKE_COMMAND} -E touch ${_python_dir}/gen/.copied
+  DEPENDS ${STEREOVP_GEN_DEPENDS} ${PROJECT_SOURCE_DIR}/cmake/copy_python_package.cmake
+  COMMENT "Packaging the config validator into share/stereovp/python"
+  VERBATIM)
+add_custom_target(stereovp_python_package DEPENDS ${_python_dir}/gen/.copied)
 
 add_executable(stereovp main.cpp)
 target_compile_options(stereovp PRIVATE ${STEREOVP_WARNINGS})
-target_link_libraries(stereovp PRIVATE stereovp_platform stereovp_eval CLI11::CLI11)
+target_compile_definitions(stereovp PRIVATE STEREOVP_VERSION="${PROJECT_VERSION}"
+  STEREOVP_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_link_libraries(stereovp PRIVATE stereovp_platform CLI11::CLI11)
+add_dependencies(stereovp stereovp_opencv stereovp_python_package)
+
+install(TARGETS stereovp RUNTIME DESTINATION bin)
+install(TARGETS stereovp_opencv LIBRARY DESTINATION lib/stereovp)
+install(DIRECTORY ${_python_dir}/gen DESTINATION share/stereovp/python
+  PATTERN "__pycache__" EXCLUDE PATTERN ".copied" EXCLUDE)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs DESTINATION share/stereovp)

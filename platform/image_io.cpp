@@ -1,13 +1,15 @@
 #include "platform/image_io.h"
 
+#include <sys/stat.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "platform/config.h"
+#include "platform/opencv_module.h"
+#include "platform/output_file.h"
+#include "platform/pgm.h"
 #include "platform/platform.h"
 
 namespace stereovp {
@@ -25,13 +27,6 @@ int jet_range(const std::string& format) {
     return *end == '\0' && n >= 1 && n <= 255 ? int(n) : -1;
 }
 
-uint64_t parse_address(const std::string& text, const std::string& option) {
-    char* end = nullptr;
-    const unsigned long long v = std::strtoull(text.c_str(), &end, 0);
-    if (text.empty() || *end != '\0') throw InputError(option + ": '" + text + "' is not an address (e.g. 0x10000000)");
-    return v;
-}
-
 // "WxH" with both in 1..65535.
 void parse_size(const std::string& text, const std::string& option, int& w, int& h) {
     const auto x = text.find('x');
@@ -45,13 +40,40 @@ void parse_size(const std::string& text, const std::string& option, int& w, int&
         throw InputError(option + ": '" + text + "' is not a size WIDTHxHEIGHT (e.g. 640x480)");
 }
 
+std::string bytes_text(uint64_t n) { return std::to_string(n) + " bytes"; }
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+GreyImage decode(const std::string& file, const std::vector<uint8_t>& bytes, const LoadSpec& spec,
+                 const std::string& option) {
+    if (ends_with(file, ".raw")) {
+        if (!spec.width) throw InputError(option + ": a .raw file needs its size, FILE@BUFFER:WxH");
+        const uint64_t want = uint64_t(spec.width) * uint64_t(spec.height);
+        if (bytes.size() != want)
+            throw InputError(option + ": " + file + " holds " + bytes_text(bytes.size()) + ", not the " +
+                             std::to_string(spec.width) + "x" + std::to_string(spec.height) + " = " +
+                             bytes_text(want) + " of 8-bit raw pixels");
+        return GreyImage{spec.width, spec.height, bytes};
+    }
+    try {
+        if (auto pgm = decode_pgm(bytes)) return *pgm;
+        return opencv_module().read_grey(file);
+    } catch (const SetupError&) {
+        throw;
+    } catch (const std::runtime_error& e) {
+        throw InputError("--load " + file + ": " + e.what());
+    }
+}
+
 }  // namespace
 
 LoadSpec parse_load(const std::string& text) {
     const std::string option = "--load " + text;
     const auto at = text.rfind('@');
-    if (at == std::string::npos || at == 0)
-        throw InputError(option + ": expected FILE@ADDR[:WxH], e.g. left.png@0x10000000:640x480");
+    if (at == std::string::npos || at == 0 || at + 1 == text.size())
+        throw InputError(option + ": expected FILE@BUFFER[:WxH], e.g. left.png@left:640x480");
     LoadSpec s;
     s.file = text.substr(0, at);
     std::string rest = text.substr(at + 1);
@@ -60,7 +82,7 @@ LoadSpec parse_load(const std::string& text) {
         parse_size(rest.substr(colon + 1), option, s.width, s.height);
         rest = rest.substr(0, colon);
     }
-    s.address = parse_address(rest, option);
+    s.target = rest;
     return s;
 }
 
@@ -69,10 +91,10 @@ DumpSpec parse_dump(const std::string& text) {
     const auto at = text.find('@');
     const auto c1 = text.find(':');
     const auto c2 = c1 == std::string::npos ? c1 : text.find(':', c1 + 1);
-    if (at == std::string::npos || c2 == std::string::npos || c2 > at || at + 1 == text.size())
-        throw InputError(option + ": expected ADDR:WxH:FORMAT@FILE, e.g. 0x12000000:640x480:png8@disparity.png");
+    if (at == std::string::npos || c2 == std::string::npos || c2 > at || at + 1 == text.size() || c1 == 0)
+        throw InputError(option + ": expected BUFFER:WxH:FORMAT@FILE, e.g. disparity:640x480:png8@disparity.png");
     DumpSpec s;
-    s.address = parse_address(text.substr(0, c1), option);
+    s.target = text.substr(0, c1);
     parse_size(text.substr(c1 + 1, c2 - c1 - 1), option, s.width, s.height);
     s.format = text.substr(c2 + 1, at - c2 - 1);
     s.file = text.substr(at + 1);
@@ -81,60 +103,76 @@ DumpSpec parse_dump(const std::string& text) {
     return s;
 }
 
-std::pair<int, int> load_image(Platform& platform, const LoadSpec& spec) {
-    cv::Mat img = cv::imread(spec.file, cv::IMREAD_GRAYSCALE);
-    if (img.empty()) throw InputError("--load " + spec.file + ": cannot read the file as an image");
-    if (spec.width && (img.cols != spec.width || img.rows != spec.height)) {
-        const bool shrink = spec.width < img.cols && spec.height < img.rows;
-        cv::Mat resized;
-        cv::resize(img, resized, cv::Size(spec.width, spec.height), 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
-        img = resized;
+MemoryTarget resolve_target(const nlohmann::json& config, const std::string& target, const std::string& option) {
+    MemoryTarget t;
+    const auto& buffers = config.value("buffers", nlohmann::json::object());
+    if (target.empty() || !buffers.contains(target) || target.front() == '_') {
+        std::string names;
+        for (const auto& [name, b] : buffers.items())
+            if (name.front() != '_') names += (names.empty() ? "" : ", ") + name;
+        throw InputError(option + ": no buffer '" + target + "' in the config (" +
+                         (names.empty() ? "it has no buffers: add a `buffers:` section" : "buffers: " + names) + ")");
     }
-    if (!img.isContinuous()) img = img.clone();
-    try {
-        platform.debug_access(spec.address, img.data, img.total(), true);
-    } catch (const InputError& e) {
-        throw InputError("--load " + spec.file + " (" + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
-                         "): " + e.what());
-    }
-    return {img.cols, img.rows};
+    const auto& b = buffers.at(target);
+    t.address = b.at("base").get<uint64_t>();
+    t.limit = b.at("size").get<uint64_t>();
+    t.label = "buffer " + target + " (" + bytes_text(t.limit) + ")";
+    return t;
 }
 
-void check_dump(Platform& platform, const DumpSpec& spec) {
-    // Reading the range once before the run checks it lies in one memory region.
-    std::vector<uint8_t> scratch(static_cast<std::size_t>(spec.width) * spec.height);
+std::pair<int, int> load_image(Platform& platform, const LoadSpec& spec) {
+    const std::string option = "--load " + spec.file + "@" + spec.target;
+    const MemoryTarget target = resolve_target(platform.config(), spec.target, option);
+    struct stat st;
+    std::ifstream in(spec.file, std::ios::binary);
+    if (stat(spec.file.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || !in)
+        throw InputError("--load " + spec.file + ": cannot read the file as an image");
+    std::vector<uint8_t> bytes(static_cast<std::size_t>(st.st_size));
+    if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
+        throw InputError("--load " + spec.file + ": cannot read the file as an image");
+    GreyImage img = decode(spec.file, bytes, spec, option);
+    if (spec.width && (img.width != spec.width || img.height != spec.height))
+        img = opencv_module().resize(img, spec.width, spec.height);
+    const std::string size = std::to_string(img.width) + "x" + std::to_string(img.height);
+    if (img.pixels.size() > target.limit)
+        throw InputError(option + ": the " + size + " image (" + bytes_text(img.pixels.size()) + ") does not fit " +
+                         target.label + "; give a smaller :WxH");
     try {
-        platform.debug_access(spec.address, scratch.data(), scratch.size(), false);
+        platform.debug_access(target.address, img.pixels.data(), img.pixels.size(), true);
     } catch (const InputError& e) {
-        throw InputError("--dump " + spec.file + ": " + e.what());
+        throw InputError("--load " + spec.file + " (" + size + "): " + e.what());
     }
-    // Fail before the run, not after it, when the file cannot be created.
-    std::ofstream probe(spec.file, std::ios::binary | std::ios::app);
-    if (!probe) throw InputError("--dump " + spec.file + ": cannot open the file for writing");
+    return {img.width, img.height};
+}
+
+void check_dump(const nlohmann::json& config, const DumpSpec& spec) {
+    const std::string option = "--dump " + spec.target + ":" + std::to_string(spec.width) + "x" +
+                               std::to_string(spec.height);
+    const MemoryTarget target = resolve_target(config, spec.target, option);
+    const uint64_t bytes = uint64_t(spec.width) * uint64_t(spec.height);
+    if (bytes > target.limit)
+        throw InputError(option + ": " + bytes_text(bytes) + " is more than " + target.label + " holds");
+    // The validator keeps buffers inside their memory: only the file can still fail, so try it now.
+    check_output_file(spec.file, "--dump");
 }
 
 void dump_image(Platform& platform, const DumpSpec& spec) {
-    cv::Mat img(spec.height, spec.width, CV_8UC1);
-    platform.debug_access(spec.address, img.data, img.total(), false);
+    const MemoryTarget target = resolve_target(platform.config(), spec.target, "--dump " + spec.target);
+    GreyImage img{spec.width, spec.height, std::vector<uint8_t>(uint64_t(spec.width) * uint64_t(spec.height))};
+    platform.debug_access(target.address, img.pixels.data(), img.pixels.size(), false);
     // Encoded by format, not by the file name's extension.
     std::vector<uint8_t> bytes;
-    bool ok = true;
-    if (spec.format == "raw8") {
-        bytes.assign(img.data, img.data + img.total());
-    } else if (spec.format.rfind("jet", 0) == 0) {
-        double max = jet_range(spec.format);
-        if (max == 0) cv::minMaxLoc(img, nullptr, &max);
-        cv::Mat scaled, colour;
-        img.convertTo(scaled, CV_8U, max > 0 ? 255.0 / max : 1.0);
-        cv::applyColorMap(scaled, colour, cv::COLORMAP_JET);
-        if (jet_range(spec.format) > 0) colour.setTo(cv::Scalar(0, 0, 0), img > max);  // invalid: black
-        ok = cv::imencode(".png", colour, bytes);
-    } else {
-        ok = cv::imencode(spec.format == "pgm8" ? ".pgm" : ".png", img, bytes);
-    }
+    if (spec.format == "raw8")
+        bytes = img.pixels;
+    else if (spec.format == "pgm8")
+        bytes = encode_pgm(img);
+    else if (spec.format == "png8")
+        bytes = opencv_module().encode_png(img);
+    else
+        bytes = opencv_module().encode_jet_png(img, jet_range(spec.format));
     std::ofstream out(spec.file, std::ios::binary);
     out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!ok || !out) throw InputError("--dump " + spec.file + ": cannot write the file");
+    if (!out) throw InputError("--dump " + spec.file + ": cannot write the file");
 }
 
 }  // namespace stereovp

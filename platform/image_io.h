@@ -1,29 +1,36 @@
 // Images into and out of simulated memory without a file system:
-// `stereovp run --load FILE@ADDR[:WxH] --dump ADDR:WxH:FORMAT@FILE`.
+// `stereovp run --load FILE@BUFFER[:WxH] --dump BUFFER:WxH:FORMAT@FILE`.
 #pragma once
 #include <cstdint>
 #include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "platform/grey_image.h"
 
 namespace stereovp {
 
 class Platform;
 
-/// @brief --load FILE@ADDR[:WxH]: an image file (PNG, PGM, JPG, anything
-/// OpenCV reads) converted to 8-bit grey, resized to WxH if given (INTER_AREA
-/// when shrinking, else bilinear), stored row-major with stride = width.
+/// @brief --load FILE@TARGET[:WxH]: an image file converted to 8-bit grey,
+/// resized to WxH if given (INTER_AREA when shrinking, else bilinear), stored
+/// row-major with stride = width. TARGET is a buffer of the config's
+/// `buffers:`. PGM (P5, maxval 255) and `.raw` files (8-bit,
+/// exactly W x H bytes, :WxH required) are read natively; PNG, JPG and
+/// anything else OpenCV reads, and resizing, go through the OpenCV module.
 struct LoadSpec {
     std::string file;
-    uint64_t address = 0;
+    std::string target;
     int width = 0, height = 0;  ///< 0: the file's own size
 };
 
-/// @brief --dump ADDR:WxH:FORMAT@FILE: W x H bytes read after the run.
-/// Formats: png8 and pgm8 (the bytes as 8-bit grey), raw8 (the bytes), jet
+/// @brief --dump TARGET:WxH:FORMAT@FILE: W x H bytes read after the run.
+/// Formats: pgm8 and raw8 (natively), png8 (the bytes as 8-bit grey), jet
 /// (colour PNG: values scaled so the largest maps to 255, then
 /// cv::COLORMAP_JET), jetN (0..N scaled to the colour map, values above N
 /// black: jet64 shows a D = 64 disparity map with its invalid 65 in black).
 struct DumpSpec {
-    uint64_t address = 0;
+    std::string target;
     int width = 0, height = 0;
     std::string format;
     std::string file;
@@ -33,11 +40,20 @@ struct DumpSpec {
 LoadSpec parse_load(const std::string& text);
 DumpSpec parse_dump(const std::string& text);
 
-/// Reads, converts and writes the image into memory (InputError: unreadable
-/// file, range outside one memory region). Returns the stored W x H.
+/// @brief Where a --load/--dump TARGET lies: a named buffer, whose size bounds the image.
+struct MemoryTarget {
+    uint64_t address = 0;
+    uint64_t limit = 0;  ///< bytes available
+    std::string label;   ///< "buffer left (307200 bytes)"
+};
+/// InputError for an unknown buffer name, listing the config's buffers.
+MemoryTarget resolve_target(const nlohmann::json& config, const std::string& target, const std::string& option);
+
+/// Reads and converts the file (InputError: unreadable, larger than its
+/// buffer, outside one memory region). Returns the stored W x H.
 std::pair<int, int> load_image(Platform& platform, const LoadSpec& spec);
-/// Checks a dump's range before the run, so a bad one fails in a second.
-void check_dump(Platform& platform, const DumpSpec& spec);
+/// Checks a dump's buffer, size and file before the run, so a bad one fails in a second.
+void check_dump(const nlohmann::json& config, const DumpSpec& spec);
 void dump_image(Platform& platform, const DumpSpec& spec);
 
 }  // namespace stereovp

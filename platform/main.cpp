@@ -4,6 +4,7 @@
 #include <systemc>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -12,13 +13,37 @@
 #include "platform/image_io.h"
 #include "platform/pipeline_report.h"
 #include "platform/model_registry.h"
+#include "platform/opencv_module.h"
+#include "platform/output_file.h"
 #include "platform/platform.h"
+#include "platform/process_clock.h"
 #include "platform/report.h"
 #include "platform/simulation.h"
 #include "platform/units.h"
-#include "tools/eval.h"
+#include "stereovp/catalog_hash.h"
 
 namespace {
+
+double g_main_entry_s = 0;  // process_elapsed_s() when main() began
+
+// Seconds since the previous call (the first: since `start`).
+class Lap {
+public:
+    double operator()() {
+        const auto now = std::chrono::steady_clock::now();
+        const double s = std::chrono::duration<double>(now - last_).count();
+        last_ = now;
+        return s;
+    }
+
+private:
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+std::string version_text() {
+    return std::string("stereovp ") + STEREOVP_VERSION + "\nblock catalog " + stereovp::kCatalogHash +
+           "\nbuild " + STEREOVP_BUILD_TYPE;
+}
 
 struct RunArgs {
     std::string config;
@@ -51,17 +76,25 @@ void warn_size_mismatch(const nlohmann::json& config, const std::string& file, s
 
 int run_command(const RunArgs& a) {
     using namespace stereovp;
+    Lap lap;
+    RunResult::WallTime phases;
+    phases.before_main_s = g_main_entry_s;
     auto max_time = parse_duration(a.max_time);
     if (!max_time) throw InputError("--max-time " + a.max_time + ": expected a duration such as 10ms, 2s, 500us");
+    for (const auto& [path, option] : {std::pair{a.report, "--report"}, {a.trace, "--trace"}, {a.uart_out, "--uart-out"}})
+        if (!path.empty()) check_output_file(path, option);
     std::vector<std::string> sets = a.sets;
     if (!a.quantum.empty()) sets.push_back("cpu.quantum=" + a.quantum);
+    lap();
     const nlohmann::json config = load_config(a.config, sets);
+    phases.config_s = lap();
     ElfImage elf;
     try {
         elf = ElfImage::load(a.firmware);
     } catch (const ElfError& e) {
         throw InputError(e.what());
     }
+    phases.firmware_s = lap();
     ModelRegistry registry;
     register_builtin_models(registry);
     PlatformOptions options;
@@ -69,24 +102,34 @@ int run_command(const RunArgs& a) {
     options.trace = !a.trace.empty();
     options.firmware_argv = {a.firmware};
     options.firmware_argv.insert(options.firmware_argv.end(), a.firmware_args.begin(), a.firmware_args.end());
-    // Image options are parsed before elaboration so a typo costs no simulation.
+    // Image options are checked before elaboration so a typo costs no simulation.
     std::vector<LoadSpec> loads;
     std::vector<DumpSpec> dumps;
     for (const auto& l : a.loads) loads.push_back(parse_load(l));
     for (const auto& d : a.dumps) dumps.push_back(parse_dump(d));
+    for (const auto& l : loads) resolve_target(config, l.target, "--load " + l.file + "@" + l.target);
+    for (const auto& d : dumps) check_dump(config, d);
+    lap();
     Platform platform(config, registry, std::move(elf), options);
+    phases.elaboration_s = lap();
     for (const auto& l : loads) warn_size_mismatch(config, l.file, load_image(platform, l));
-    for (const auto& d : dumps) check_dump(platform, d);
-    const RunResult result = simulate(platform, *max_time);
+    phases.images_s = lap();
+    RunResult result = simulate(platform, *max_time);
+    phases.startup_s = result.wall.startup_s;
+    phases.simulation_s = result.wall.simulation_s;
+    result.wall = phases;
     std::fflush(stdout);
     if (!result.message.empty()) std::fprintf(stderr, "stereovp: %s\n", result.message.c_str());
-    if (!a.report.empty()) write_json(make_report(platform, result), a.report);
     if (!a.trace.empty()) platform.write_trace(a.trace);
     for (const auto& d : dumps) dump_image(platform, d);
     const std::string pipeline = pipeline_summary(pipeline_report(platform.config(), platform.component_reports()));
     const std::string summary =
         platform.bus_summary() + pipeline + (pipeline.empty() ? "" : bus_headline(platform.bus_report()));
     if (!summary.empty()) std::fprintf(stderr, "%s", summary.c_str());  // stderr: stdout is the UART's
+    // Last, so its shutdown figure covers everything the run does after the simulation.
+    result.wall.shutdown_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - result.simulation_end).count();
+    if (!a.report.empty()) write_json(make_report(platform, result), a.report);
     return result.exit_status;
 }
 
@@ -96,9 +139,11 @@ int sc_main(int argc, char** argv) {
     sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
     CLI::App app{"stereovp: SystemC virtual platform of an FPGA stereo-vision SoC"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", version_text(), "print the version, the block catalog hash and the build type");
     RunArgs run;
     CLI::App* cmd = app.add_subcommand("run", "run firmware on the SoC a config describes");
-    cmd->add_option("config", run.config, "SoC config (YAML)")->required();
+    cmd->add_option("config", run.config, "SoC config: YAML, or a resolved config (JSON) from python3 -m gen.config")
+        ->required();
     cmd->add_option("--firmware", run.firmware, "AArch64 ELF to run")->required();
     cmd->add_option("--set", run.sets, "override a config value, KEY.PATH=VALUE (repeatable)");
     cmd->add_option("--max-time", run.max_time, "stop after this much simulated time (default 10s)");
@@ -106,9 +151,12 @@ int sc_main(int argc, char** argv) {
     cmd->add_option("--uart-out", run.uart_out, "write UART output to FILE instead of stdout");
     cmd->add_option("--report", run.report, "write the run's report as JSON to FILE");
     cmd->add_option("--trace", run.trace, "write a Perfetto / Chrome trace-event timeline of bus and DMA activity to FILE");
-    cmd->add_option("--load", run.loads, "before the run, store an image as 8-bit grey: FILE@ADDR[:WxH] (repeatable)");
+    cmd->add_option("--load", run.loads,
+                    "before the run, store an image as 8-bit grey in a config buffer: FILE@BUFFER[:WxH] (repeatable)");
     cmd->add_option("--dump", run.dumps,
-                    "after the run, write memory as an image: ADDR:WxH:FORMAT@FILE, FORMAT png8|pgm8|raw8|jet|jetN (repeatable)");
+                    "after the run, write a config buffer as an image: BUFFER:WxH:FORMAT@FILE, "
+                    "FORMAT png8|pgm8|raw8|jet|jetN (repeatable)");
+    cmd->footer("Arguments after -- go to the firmware's main(argc, argv) (semihosting SYS_GET_CMDLINE).");
     CLI::App* eval = app.add_subcommand("eval", "accuracy of a disparity map: bad-1, bad-2, density")->allow_extras();
     eval->footer("  --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...");
     // Everything after the first `--` is the firmware's, untouched by CLI11.
@@ -126,12 +174,15 @@ int sc_main(int argc, char** argv) {
         const int rc = app.exit(e);
         return rc == 0 ? 0 : stereovp::kExitBadInput;
     }
-    if (eval->parsed()) return stereovp::eval::run_eval_cli(eval->remaining());
     try {
+        if (eval->parsed()) return stereovp::opencv_module().eval(eval->remaining());
         return run_command(run);
     } catch (const stereovp::InputError& e) {
         std::fprintf(stderr, "%s\n", e.what());
         return stereovp::kExitBadInput;
+    } catch (const stereovp::SetupError& e) {
+        std::fprintf(stderr, "stereovp: %s\n", e.what());
+        return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "stereovp: internal error: %s\n", e.what());
         return 1;
@@ -141,6 +192,7 @@ int sc_main(int argc, char** argv) {
 // Our own main instead of libsystemc's: SystemC prints its banner in
 // sc_elab_and_sim before sc_main unless this variable is set.
 int main(int argc, char** argv) {
+    g_main_entry_s = stereovp::process_elapsed_s();
     setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
     return sc_core::sc_elab_and_sim(argc, argv);
 }

@@ -14,11 +14,18 @@ nlohmann::json make_report(Platform& platform, const RunResult& r) {
     j["exit_status"] = r.exit_status;
     if (!r.message.empty()) j["message"] = r.message;
     j["sim_time_s"] = r.sim_time_s;
-    j["wall_time_s"] = r.wall_time_s;
+    j["wall_time"] = {{"startup_s", r.wall.startup_s},
+                      {"simulation_s", r.wall.simulation_s},
+                      {"shutdown_s", r.wall.shutdown_s},
+                      {"startup", {{"before_main_s", r.wall.before_main_s},
+                                   {"config_s", r.wall.config_s},
+                                   {"firmware_s", r.wall.firmware_s},
+                                   {"elaboration_s", r.wall.elaboration_s},
+                                   {"images_s", r.wall.images_s}}}};
     const auto& cpu_cfg = platform.config().at("cpu");
     j["cpu"] = {
         {"instructions", r.instructions},
-        {"mips", r.wall_time_s > 0 ? static_cast<double>(r.instructions) / r.wall_time_s / 1e6 : 0.0},
+        {"mips", r.wall.simulation_s > 0 ? static_cast<double>(r.instructions) / r.wall.simulation_s / 1e6 : 0.0},
         {"frequency_hz", cpu_cfg.at("frequency")},
         {"cpi", cpu_cfg.at("cpi")},
     };

@@ -1,4 +1,5 @@
 #pragma once
+#include <chrono>
 #include <string>
 
 namespace stereovp {
@@ -17,7 +18,17 @@ struct RunResult {
     int exit_status = 0;
     std::string message;
     double sim_time_s = 0;
-    double wall_time_s = 0;
+    /// Wall time of the run's phases (report.json `wall_time`).
+    struct WallTime {
+        double startup_s = 0;     ///< process start to sc_start: loading, config, elaboration, images
+        double simulation_s = 0;  ///< sc_start until it returned
+        double shutdown_s = 0;    ///< after that until the report is written: dumps, trace, summary
+        /// Start-up by phase: dynamic loading and static constructors before main; the
+        /// config (validator or cache); the firmware ELF; elaboration (SystemC modules,
+        /// Unicorn's uc_open, memory maps); the --load/--dump images.
+        double before_main_s = 0, config_s = 0, firmware_s = 0, elaboration_s = 0, images_s = 0;
+    } wall;
+    std::chrono::steady_clock::time_point simulation_end;
     unsigned long long instructions = 0;
 
     static const char* end_name(End e);

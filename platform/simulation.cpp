@@ -4,6 +4,8 @@
 #include <cinttypes>
 #include <cstdio>
 
+#include "platform/process_clock.h"
+
 namespace stereovp {
 
 const char* RunResult::end_name(End e) {
@@ -23,12 +25,12 @@ RunResult simulate(Platform& platform, const sc_core::sc_time& max_time) {
     // SystemC reports a warning when sc_stop is called after the end; the
     // CPU stops the kernel itself, so quiet the reports we expect.
     sc_core::sc_report_handler::set_actions(sc_core::SC_ID_SIMULATION_STOP_CALLED_TWICE_, sc_core::SC_DO_NOTHING);
+    RunResult r;
+    r.wall.startup_s = process_elapsed_s();
     const auto t0 = std::chrono::steady_clock::now();
     sc_core::sc_start(max_time);
-    const auto t1 = std::chrono::steady_clock::now();
-
-    RunResult r;
-    r.wall_time_s = std::chrono::duration<double>(t1 - t0).count();
+    r.simulation_end = std::chrono::steady_clock::now();
+    r.wall.simulation_s = std::chrono::duration<double>(r.simulation_end - t0).count();
     // The kernel's time: the core may have run ahead of a --max-time stop.
     r.sim_time_s = sc_core::sc_time_stamp().to_seconds();
     r.instructions = cpu.instructions();

@@ -2,6 +2,8 @@
 stereovp_add_component(eval
   SOURCES eval.cpp
   DEPS opencv_core opencv_imgproc opencv_imgcodecs)
+# Linked into the dlopen'ed module stereovp_opencv as well.
+set_target_properties(stereovp_eval PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(stereovp-eval eval_main.cpp)
 target_link_libraries(stereovp-eval PRIVATE stereovp_eval)

@@ -4,7 +4,7 @@
 // one image pair: the golden output the VP's disparity map must equal, and the
 // "kernels alone" side of the speed comparison (prints wall time per frame).
 // Defaults match sw/apps/census_stereo on configs/census_640x480.yaml: D = 64,
-// delta = 1 (the LRCHECK DELTA reset value), 3x3 mean and median, 7x7 census.
+// delta = 2, 3x3 mean and median, 7x7 census.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -35,7 +35,6 @@ int main(int argc, char** argv) {
         return 2;
     }
     stereovp::kernels::PipelineParams p;
-    p.lr_delta = 1;
     int repeat = 1;
     for (int i = 4; i + 1 < argc; i += 2) {
         const std::string a = argv[i];

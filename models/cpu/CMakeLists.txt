@@ -1,3 +1,3 @@
 stereovp_add_component(cpu
   SOURCES elf_image.cpp semihosting.cpp generic_timer.cpp unicorn_util.cpp arm_cpu.cpp arm_cpu_events.cpp
-  DEPS PkgConfig::SystemC PkgConfig::Unicorn stereovp_common)
+  DEPS PkgConfig::SystemC stereovp_unicorn stereovp_common)

@@ -25,13 +25,19 @@ class Run:
         self.report = report
 
 
+@pytest.fixture(scope="session")
+def config_cache(tmp_path_factory):
+    """The tests' resolved-config cache ($XDG_CACHE_HOME), not the user's."""
+    return tmp_path_factory.mktemp("xdg-cache")
+
+
 @pytest.fixture
-def stereovp(tmp_path):
+def stereovp(tmp_path, config_cache):
     """stereovp('run', config, firmware=name, argv=[...], ...) -> Run with stdout, stderr, rc, report.
 
-    argv: the firmware's arguments, passed after `--`."""
+    argv: the firmware's arguments, passed after `--`; env: variables to set."""
 
-    def run(*args, firmware=None, report=True, timeout=300, argv=None):
+    def run(*args, firmware=None, report=True, timeout=300, argv=None, env=None, cwd=ROOT):
         cmd = [str(BIN), *[str(a) for a in args]]
         if firmware:
             cmd += ["--firmware", str(FIRMWARE / f"{firmware}.elf")]
@@ -40,7 +46,8 @@ def stereovp(tmp_path):
             cmd += ["--report", str(report_path)]
         if argv is not None:
             cmd += ["--", *[str(a) for a in argv]]
-        proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=timeout)
+        environment = {**os.environ, "XDG_CACHE_HOME": str(config_cache), **(env or {})}
+        proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout, env=environment)
         data = json.loads(report_path.read_text()) if report_path.exists() else None
         return Run(proc, data)
 

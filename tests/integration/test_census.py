@@ -11,8 +11,8 @@ from conftest import BIN, ROOT
 
 CONFIG = "configs/census_640x480.yaml"
 REFERENCE = BIN.parent.parent / "tools" / "stereovp-census-reference"
-LEFT, RIGHT, OUT = 0x10000000, 0x11000000, 0x12000000  # sw/apps/census_stereo defaults
-W, H = 96, 64  # census_stereo_small
+W, H = 96, 64  # a small frame: the blocks take any size up to max_width x max_height
+SMALL = ["--width", W, "--height", H, "--frames", 2]
 
 
 def write_pgm(path, w, h, pixels):
@@ -37,23 +37,47 @@ def pair(tmp_path):
     return tmp_path / "left.pgm", tmp_path / "right.pgm"
 
 
-def run_small(stereovp, tmp_path, left, right, *extra):
-    return stereovp("run", CONFIG, "--load", f"{left}@{LEFT:#x}", "--load", f"{right}@{RIGHT:#x}",
-                    "--dump", f"{OUT:#x}:{W}x{H}:pgm8@{tmp_path / 'disparity.pgm'}", *extra,
-                    firmware="census_stereo_small")
+def run_small(stereovp, tmp_path, left, right, *extra, argv=()):
+    return stereovp("run", CONFIG, "--load", f"{left}@left", "--load", f"{right}@right",
+                    "--dump", f"disparity:{W}x{H}:pgm8@{tmp_path / 'disparity.pgm'}", *extra,
+                    firmware="census_stereo", argv=SMALL + list(argv))
+
+
+def reference(tmp_path, pair, *options):
+    ref = tmp_path / "reference.pgm"
+    subprocess.run([str(REFERENCE), str(pair[0]), str(pair[1]), str(ref), *map(str, options)], check=True,
+                   capture_output=True)
+    return read_pgm(ref)
 
 
 def test_disparity_equals_the_frame_kernels_bit_for_bit(stereovp, tmp_path, pair):
     r = run_small(stereovp, tmp_path, *pair)
     assert r.rc == 0, r.err
     assert "census_stereo: PASS" in r.out
-    ref = tmp_path / "reference.pgm"
-    subprocess.run([str(REFERENCE), str(pair[0]), str(pair[1]), str(ref)], check=True, capture_output=True)
-    got, want = read_pgm(tmp_path / "disparity.pgm"), read_pgm(ref)
+    got, want = read_pgm(tmp_path / "disparity.pgm"), reference(tmp_path, pair, "--delta", 2)
     assert got[:2] == (W, H)
     assert got == want, "VP disparity differs from models/kernels census_pipeline"
     # Most of a textured shift-by-7 pair is found at 7 (left border and invalid pixels aside).
     assert got[2].count(7) > W * H * 0.6
+
+
+@pytest.mark.parametrize("d, delta", [(20, 1), (4, 3)])
+def test_disparity_at_a_runtime_range_equals_the_kernels_at_that_range(stereovp, tmp_path, pair, d, delta):
+    # The hardware is synthesised for D = 64; the firmware asks for 0..d at run time.
+    r = run_small(stereovp, tmp_path, *pair, argv=["--max-disparity", d, "--delta", delta])
+    assert r.rc == 0, r.err
+    assert f"D={d} (synthesised 64), delta {delta}" in r.out
+    got = read_pgm(tmp_path / "disparity.pgm")
+    assert got == reference(tmp_path, pair, "--max-disparity", d, "--delta", delta)
+    assert max(got[2]) <= d + 1, "candidates 0..d, invalid d+1"
+    if d >= 7:
+        assert got[2].count(7) > W * H * 0.5
+    else:
+        assert got[2].count(7) == 0, "a shift of 7 is out of range"
+    blocks = r.report["components"]
+    # Timing stays that of the synthesised block.
+    assert r.report["pipeline"]["accelerator_frame_s"] == pytest.approx(W * H / 100e6)
+    assert blocks["hamming"]["depth_cycles"] == 64 + 1 + 6 + 2
 
 
 def test_report_has_block_statistics_and_the_timing_physics(stereovp, tmp_path, pair):
@@ -86,9 +110,9 @@ def test_640x480_accelerator_is_about_325_fps(stereovp, tmp_path):
     aloe = Path("/usr/share/doc/opencv-doc/examples/data")
     if not (aloe / "aloeL.jpg").exists():
         pytest.skip("opencv-doc's Aloe images are not installed")
-    r = stereovp("run", CONFIG, "--load", f"{aloe / 'aloeL.jpg'}@{LEFT:#x}:640x480",
-                 "--load", f"{aloe / 'aloeR.jpg'}@{RIGHT:#x}:640x480",
-                 "--dump", f"{OUT:#x}:640x480:jet64@{tmp_path / 'disparity.png'}", firmware="census_stereo")
+    r = stereovp("run", CONFIG, "--load", f"{aloe / 'aloeL.jpg'}@left:640x480",
+                 "--load", f"{aloe / 'aloeR.jpg'}@right:640x480",
+                 "--dump", f"disparity:640x480:jet64@{tmp_path / 'disparity.png'}", firmware="census_stereo")
     assert r.rc == 0, r.err
     p = r.report["pipeline"]
     assert p["fps"] == pytest.approx(100e6 / (640 * 480))  # 325.5
@@ -98,23 +122,58 @@ def test_640x480_accelerator_is_about_325_fps(stereovp, tmp_path):
 
 
 @pytest.mark.parametrize("option, message", [
-    (["--load", "no/such.png@0x10000000"], "no/such.png: cannot read the file as an image"),
-    (["--load", "LEFT@0x7fffff00"], "overflows ddr.mem, which ends at 0x80000000"),
-    (["--load", "LEFT@0xa0000000"], "is in dma_left.regs, which is not a memory"),
-    (["--load", "LEFT@0x10000000:64y48"], "is not a size WIDTHxHEIGHT"),
-    (["--load", "LEFT"], "expected FILE@ADDR[:WxH]"),
-    (["--dump", "0x12000000:96x64:tiff@x.tif"], "unknown format 'tiff' (known: png8, pgm8, raw8, jet, jetN (e.g. jet64))"),
-    (["--dump", "0x12000000:96x64@x.png"], "expected ADDR:WxH:FORMAT@FILE"),
-    (["--dump", "0xf0000000:96x64:png8@x.png"], "is not in any memory region"),
-    (["--dump", "0x12000000:96x64:png8@no/such/dir/x.png"], "no/such/dir/x.png: cannot open the file for writing"),
-    (["--set", "components.census_left.window=6"], "window"),
-    (["--set", "components.lr_check.max_disparity=255"], "does not fit 8 output bits"),
+    (["--load", "no/such.png@left"], "--load no/such.png: cannot read the file as an image"),
+    (["--load", "LEFT@lft"], "--load LEFT@lft: no buffer 'lft' in the config (buffers: disparity, left, right)"),
+    (["--load", "LEFT@0x7ff1f000"], "no buffer '0x7ff1f000' in the config"),
+    (["--load", "LEFT@left:700x480"],
+     "--load LEFT@left: the 700x480 image (336000 bytes) does not fit buffer left (307200 bytes); give a smaller :WxH"),
+    (["--load", "LEFT@left:64y48"], "--load LEFT@left:64y48: '64y48' is not a size WIDTHxHEIGHT (e.g. 640x480)"),
+    (["--load", "LEFT"], "--load LEFT: expected FILE@BUFFER[:WxH], e.g. left.png@left:640x480"),
+    (["--load", "RAW@left"], "--load RAW@left: a .raw file needs its size, FILE@BUFFER:WxH"),
+    (["--load", "RAW@left:96x63"], "--load RAW@left: RAW holds 6144 bytes, not the 96x63 = 6048 bytes of 8-bit raw pixels"),
+    (["--dump", "disparity:96x64:tiff@x.tif"],
+     "--dump disparity:96x64:tiff@x.tif: unknown format 'tiff' (known: png8, pgm8, raw8, jet, jetN (e.g. jet64))"),
+    (["--dump", "disparity:96x64@x.png"], "expected BUFFER:WxH:FORMAT@FILE, e.g. disparity:640x480:png8@disparity.png"),
+    (["--dump", "disparity:700x480:png8@x.png"],
+     "--dump disparity:700x480: 336000 bytes is more than buffer disparity (307200 bytes) holds"),
+    (["--dump", "disp:96x64:png8@x.png"], "--dump disp:96x64: no buffer 'disp' in the config (buffers: disparity, left, right)"),
+    (["--dump", "disparity:96x64:png8@no/such/dir/x.png"], "--dump no/such/dir/x.png: cannot open the file for writing"),
+    (["--set", "components.census_left.window=6"],
+     "components.census_left.window: '6' must be odd"),
+    (["--set", "components.lr_check.max_disparity=255"],
+     "components.lr_check.max_disparity: invalid value 256 does not fit 8 output bits"),
+    (["--set", "buffers.left.size=1KiB"],
+     "--load LEFT@left: the 96x64 image (6144 bytes) does not fit buffer left (1024 bytes); give a smaller :WxH"),
 ])
-def test_bad_image_options_and_parameters_exit_2_with_a_message(stereovp, pair, option, message):
-    option = [str(pair[0]) + o[4:] if o.startswith("LEFT") else o for o in option]
-    r = stereovp("run", CONFIG, *option, firmware="census_stereo_small", report=False)
+def test_bad_image_options_and_parameters_exit_2_with_a_message(stereovp, tmp_path, pair, option, message):
+    raw = tmp_path / "left.raw"
+    raw.write_bytes(read_pgm(pair[0])[2])
+    option = [o.replace("LEFT", str(pair[0])).replace("RAW", str(raw)) for o in option]
+    if option[0] == "--set":
+        option += ["--load", f"{pair[0]}@left"]
+    message = message.replace("LEFT", str(pair[0])).replace("RAW", str(raw))
+    r = stereovp("run", CONFIG, *option, firmware="census_stereo", report=False)
     assert r.rc == 2, r.err
     assert message in r.err
+
+
+def test_pgm_and_raw_images_never_load_opencv(stereovp, tmp_path, pair):
+    """PGM and raw8 are read and written natively; the OpenCV module is for everything else."""
+    raw = tmp_path / "right.raw"
+    raw.write_bytes(read_pgm(pair[1])[2])
+    r = stereovp("run", CONFIG, "--load", f"{pair[0]}@left", "--load", f"{raw}@right:{W}x{H}",
+                 "--dump", f"disparity:{W}x{H}:pgm8@{tmp_path / 'd.pgm'}",
+                 "--dump", f"disparity:{W}x{H}:raw8@{tmp_path / 'd.raw'}",
+                 firmware="census_stereo", argv=SMALL, env={"LD_DEBUG": "files"})
+    assert r.rc == 0, r.err
+    assert "stereovp_opencv" not in r.err and "libopencv" not in r.err
+    assert read_pgm(tmp_path / "d.pgm")[2] == (tmp_path / "d.raw").read_bytes()
+    assert read_pgm(tmp_path / "d.pgm") == reference(tmp_path, pair), "the raw right image is the PGM's pixels"
+    png = stereovp("run", CONFIG, "--load", f"{pair[0]}@left", "--load", f"{raw}@right:{W}x{H}",
+                   "--dump", f"disparity:{W}x{H}:png8@{tmp_path / 'd.png'}",
+                   firmware="census_stereo", argv=SMALL, env={"LD_DEBUG": "files"})
+    assert png.rc == 0, png.err
+    assert "stereovp_opencv.so" in png.err, "PNG output loads the module"
 
 
 def test_an_image_of_another_size_is_flagged(stereovp, tmp_path, pair):
@@ -154,7 +213,7 @@ def test_a_slower_block_sets_the_frame_time_and_back_pressures_upstream(stereovp
 
 def test_runs_are_deterministic(stereovp, tmp_path, pair):
     def strip(report):
-        report.pop("wall_time_s")
+        report.pop("wall_time")
         report["cpu"].pop("mips")
         return report
     first = run_small(stereovp, tmp_path, *pair)

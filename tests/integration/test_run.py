@@ -14,8 +14,11 @@ def test_hello_prints_and_exits_zero(stereovp):
     assert "Hello from stereovp on zu9eg (1200 MHz Cortex-A53, UART0 at 0xff000000)" in r.out
     assert "SystemC" not in r.out, "stdout carries UART output only"
     assert r.report["end"] == "exit" and r.report["exit_status"] == 0
-    for key in ("sim_time_s", "wall_time_s"):
-        assert r.report[key] > 0
+    assert r.report["sim_time_s"] > 0
+    wall = r.report["wall_time"]
+    assert all(wall[k] > 0 for k in ("startup_s", "simulation_s", "shutdown_s"))
+    # The named phases happen inside start-up, one after another.
+    assert 0 < sum(wall["startup"].values()) <= wall["startup_s"]
     assert r.report["cpu"]["instructions"] > 1000
     assert r.report["cpu"]["mips"] > 0
 
@@ -120,7 +123,7 @@ def test_same_inputs_same_report(stereovp):
     a = stereovp("run", DEFAULT, firmware="dma_loopback_irq")
     b = stereovp("run", DEFAULT, firmware="dma_loopback_irq")
     for r in (a, b):
-        r.report.pop("wall_time_s")
+        r.report.pop("wall_time")
         r.report["cpu"].pop("mips")
     assert a.out == b.out
     assert a.report == b.report

@@ -1,0 +1,68 @@
+// The OpenCV side of stereovp, built as the module stereovp_opencv.so and
+// loaded by platform/opencv_module.cpp only when an image needs it.
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <stdexcept>
+
+#include "platform/opencv_module.h"
+#include "tools/eval.h"
+
+namespace stereovp {
+
+namespace {
+
+cv::Mat view(const GreyImage& image) {
+    return cv::Mat(image.height, image.width, CV_8UC1, const_cast<uint8_t*>(image.pixels.data()));
+}
+
+GreyImage copy(const cv::Mat& m) {
+    GreyImage out;
+    out.width = m.cols;
+    out.height = m.rows;
+    const cv::Mat c = m.isContinuous() ? m : m.clone();
+    out.pixels.assign(c.data, c.data + c.total());
+    return out;
+}
+
+std::vector<uint8_t> encode(const cv::Mat& m) {
+    std::vector<uint8_t> bytes;
+    if (!cv::imencode(".png", m, bytes)) throw std::runtime_error("PNG encoding failed");
+    return bytes;
+}
+
+class OpenCvCodec : public OpenCvModule {
+public:
+    GreyImage read_grey(const std::string& path) override {
+        cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
+        if (img.empty()) throw std::runtime_error("cannot read the file as an image");
+        return copy(img);
+    }
+    GreyImage resize(const GreyImage& image, int width, int height) override {
+        const bool shrink = width < image.width && height < image.height;
+        cv::Mat resized;
+        cv::resize(view(image), resized, cv::Size(width, height), 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
+        return copy(resized);
+    }
+    std::vector<uint8_t> encode_png(const GreyImage& image) override { return encode(view(image)); }
+    std::vector<uint8_t> encode_jet_png(const GreyImage& image, int max_value) override {
+        const cv::Mat img = view(image);
+        double max = max_value;
+        if (max == 0) cv::minMaxLoc(img, nullptr, &max);
+        cv::Mat scaled, colour;
+        img.convertTo(scaled, CV_8U, max > 0 ? 255.0 / max : 1.0);
+        cv::applyColorMap(scaled, colour, cv::COLORMAP_JET);
+        if (max_value > 0) colour.setTo(cv::Scalar(0, 0, 0), img > max);  // invalid: black
+        return encode(colour);
+    }
+    int eval(const std::vector<std::string>& args) override { return eval::run_eval_cli(args); }
+};
+
+}  // namespace
+
+}  // namespace stereovp
+
+extern "C" stereovp::OpenCvModule* stereovp_opencv_module() {
+    static stereovp::OpenCvCodec codec;
+    return &codec;
+}

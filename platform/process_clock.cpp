@@ -1,0 +1,57 @@
+#include "platform/process_clock.h"
+
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace stereovp {
+
+namespace {
+
+// Field 22 of /proc/self/stat: start time in clock ticks since boot (CLOCK_BOOTTIME).
+bool start_ticks(unsigned long long& ticks) {
+    std::ifstream in("/proc/self/stat");
+    std::string line;
+    if (!std::getline(in, line)) return false;
+    const auto close = line.rfind(')');  // the command name may hold blanks
+    if (close == std::string::npos) return false;
+    std::istringstream fields(line.substr(close + 2));
+    std::string f;
+    for (int i = 3; i < 22 && fields >> f; ++i) {
+    }
+    return static_cast<bool>(fields >> ticks);
+}
+
+// Time on a CPU plus time runnable but waiting for one, since the fork.
+bool scheduled_seconds(double& s) {
+    std::ifstream in("/proc/self/schedstat");
+    unsigned long long run = 0, wait = 0;
+    if (!(in >> run >> wait)) return false;
+    s = double(run + wait) * 1e-9;
+    return true;
+}
+
+}  // namespace
+
+double process_elapsed_s() {
+    static const auto first = std::chrono::steady_clock::now();
+    unsigned long long ticks = 0;
+    timespec now{};
+    const long hz = sysconf(_SC_CLK_TCK);
+    if (!start_ticks(ticks) || hz <= 0 || clock_gettime(CLOCK_BOOTTIME, &now) != 0)
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - first).count();
+    const double boot_now = double(now.tv_sec) + double(now.tv_nsec) * 1e-9;
+    // The start lies in [ticks, ticks + 1) / hz.
+    const double most = boot_now - double(ticks) / double(hz);
+    const double least = std::max(0.0, most - 1.0 / double(hz));
+    double scheduled = 0;
+    if (!scheduled_seconds(scheduled)) return most;
+    return std::clamp(scheduled, least, most);
+}
+
+}  // namespace stereovp
