@@ -15,7 +15,8 @@ function(stereovp_add_component name)
 endfunction()
 
 # stereovp_add_gtest(NAME SOURCES ... [DEPS ...] [LABELS ...] [SYSTEMC])
-# SYSTEMC: the test links SystemC, whose library owns main() and calls sc_main.
+# SYSTEMC: the test links SystemC, whose library calls sc_main (tests/support's
+# main sets up and runs it), and the SystemC bench helpers of tests/support.
 # Each TEST then runs in its own process under ctest, since SystemC cannot
 # elaborate twice in one process.
 function(stereovp_add_gtest name)
@@ -24,7 +25,7 @@ function(stereovp_add_gtest name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${STEREOVP_GEN_CXX_DIR})
   target_compile_options(${name} PRIVATE ${STEREOVP_WARNINGS})
   if(ARG_SYSTEMC)
-    target_link_libraries(${name} PRIVATE ${ARG_DEPS} stereovp_sc_gtest_main)
+    target_link_libraries(${name} PRIVATE ${ARG_DEPS} stereovp_sc_gtest_main stereovp_sc_test_support)
   else()
     target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   endif()

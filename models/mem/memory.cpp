@@ -33,6 +33,11 @@ unsigned Memory::copy(tlm::tlm_generic_payload& trans) {
         trans.set_response_status(tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
         return 0;
     }
+    // A memory is not a FIFO: the base protocol has a target refuse streaming it does not do.
+    if (trans.get_streaming_width() < trans.get_data_length()) {
+        trans.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
+        return 0;
+    }
     uint8_t* mem = data_ + trans.get_address();
     const unsigned len = trans.get_data_length();
     if (trans.is_read())

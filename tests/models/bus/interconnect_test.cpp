@@ -10,6 +10,7 @@
 
 #include "models/bus/router.h"
 #include "models/mem/memory.h"
+#include "tests/support/sc_bench.h"
 
 namespace stereovp {
 namespace {
@@ -21,7 +22,7 @@ constexpr uint32_t burst = 4096;
 struct TrafficGenerator : sc_core::sc_module {
     SC_HAS_PROCESS(TrafficGenerator);
     TrafficGenerator(sc_core::sc_module_name n, BusMaster& m, unsigned count, bool write = false)
-        : sc_module(n), master(m), count(count), write(write) {
+        : sc_module(n), master(m), count(count), write(write), completion(std::string(n)) {
         master.on_complete([this](uint64_t) { completions.push_back(sc_core::sc_time_stamp()); });
         SC_THREAD(run);
     }
@@ -29,12 +30,14 @@ struct TrafficGenerator : sc_core::sc_module {
         return uint64_t{burst} * std::count_if(completions.begin(), completions.end(), [t](sc_time c) { return c <= t; });
     }
     void run() {
-        for (unsigned i = 0; i < count; ++i) {
-            while (!master.can_issue()) wait(master.completed_event());
-            master.issue(i, uint64_t{i} * burst, burst, write);
-        }
-        while (master.in_flight()) wait(master.completed_event());
-        finished = sc_core::sc_time_stamp();
+        completion.run([this] {
+            for (unsigned i = 0; i < count; ++i) {
+                while (!master.can_issue()) wait(master.completed_event());
+                master.issue(i, uint64_t{i} * burst, burst, write);
+            }
+            while (master.in_flight()) wait(master.completed_event());
+            finished = sc_core::sc_time_stamp();
+        });
     }
     double bytes_per_second() const { return double(count) * burst / finished.to_seconds(); }
     BusMaster& master;
@@ -42,6 +45,7 @@ struct TrafficGenerator : sc_core::sc_module {
     bool write;
     sc_time finished;
     std::vector<sc_time> completions;
+    test::BenchBody completion;  // all bursts completed: the timing figures below are meaningful
 };
 
 struct Bench {
@@ -64,7 +68,7 @@ TEST(Interconnect, OneOutstandingBurstPaysEveryStageAndTheLatency) {
     b.bus.add_port("hp0", hp);
     BusMaster& m = b.bus.add_master("gen", "hp0", {64, 250'000'000, 1});
     TrafficGenerator gen("gen", m, 64);
-    sc_core::sc_start();
+    test::run_bench();
     // Per burst: master interface 512 beats, link 1 + 256 cycles, DDR 4096 B / 15.36 GB/s, 60 ns.
     const double per_burst = seconds(512, 250e6) + seconds(257, 250e6) + burst / ddr.bytes_per_second + 60e-9;
     EXPECT_NEAR(gen.finished.to_seconds(), 64 * per_burst, 0.02 * 64 * per_burst);
@@ -78,7 +82,7 @@ TEST(Interconnect, EnoughOutstandingBurstsRunAtTheSlowestStage) {
     b.bus.add_port("hp0", {64, 250'000'000, 1, 0});  // the link is the bottleneck: 2 GB/s less address cycles
     BusMaster& m = b.bus.add_master("gen", "hp0", {128, 250'000'000, 8});
     TrafficGenerator gen("gen", m, 256);
-    sc_core::sc_start();
+    test::run_bench();
     const double link = seconds(1 + 512, 250e6);
     const double fill = seconds(256, 250e6) + link + burst / ddr.bytes_per_second + 60e-9;
     const double expected = 255 * link + fill;  // bytes / link bandwidth + latency terms
@@ -92,7 +96,7 @@ TEST(Interconnect, DdrBoundMasterGetsBandwidthTimesEfficiency) {
     b.bus.add_port("hp0", hp);
     BusMaster& m = b.bus.add_master("gen", "hp0", {128, 250'000'000, 8});
     TrafficGenerator gen("gen", m, 256, true);
-    sc_core::sc_start();
+    test::run_bench();
     const double t_ddr = burst / ddr.bytes_per_second;
     const double expected = 255 * t_ddr + seconds(256, 250e6) + seconds(257, 250e6) + t_ddr + 50e-9;
     EXPECT_NEAR(gen.finished.to_seconds(), expected, 0.02 * expected);
@@ -116,7 +120,7 @@ struct Contention {
 TEST(Interconnect, TwoEqualMastersShareTheDdrRoundRobin) {
     Contention c(Arbitration::round_robin, 250'000'000);
     TrafficGenerator a("a", *c.hi, 512), b("b", *c.lo, 512);
-    sc_core::sc_start();
+    test::run_bench();
     const double ddr = 4e9;
     EXPECT_NEAR(a.bytes_per_second(), ddr / 2, 0.05 * ddr / 2);
     EXPECT_NEAR(b.bytes_per_second(), ddr / 2, 0.05 * ddr / 2);
@@ -130,7 +134,7 @@ TEST(Interconnect, TwoEqualMastersShareTheDdrRoundRobin) {
 TEST(Interconnect, FixedPriorityGivesTheHighPriorityMasterItsDemand) {
     Contention c(Arbitration::priority, 187'500'000);  // hi demands 3 GB/s, more than a fair half
     TrafficGenerator a("a", *c.hi, 512), b("b", *c.lo, 2048);
-    sc_core::sc_start();
+    test::run_bench();
     const double demand = burst / (seconds(256, 187.5e6));
     EXPECT_NEAR(a.bytes_per_second(), demand, 0.02 * demand);
     // While hi runs, lo gets the rest of the DDR: 1 GB/s.

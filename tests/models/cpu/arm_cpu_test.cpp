@@ -9,6 +9,8 @@
 
 #include "models/bus/router.h"
 #include "models/mem/memory.h"
+#include "tests/support/sc_bench.h"
+#include "tests/support/tlm_protocol_checker.h"
 
 namespace stereovp {
 namespace {
@@ -71,18 +73,24 @@ struct Probe : sc_core::sc_module {
     }
 };
 
+// The core's bus traffic (MMIO b_transport, the DMI request for RAM) passes a
+// TLM protocol checker; a bench is complete when the core has stopped.
 struct Soc {
     Memory ram{"ram", 1 << 20, sc_core::SC_ZERO_TIME};
     Probe probe{"probe"};
     Router router{"router"};
+    test::TlmProtocolChecker checker{"checker"};
     std::unique_ptr<ArmCpu> cpu;
+    test::BenchCompletion stopped{"the core stopped (exit or fault)",
+                                  [this] { return cpu->stop().kind != CpuStop::Kind::none; }};
     explicit Soc(const std::vector<uint32_t>& code, CpuParams params = {}) {
         router.add_target("ram", 0, 1 << 20).bind(ram.target_socket);
         router.add_target("probe", 0x200000, 0x1000).bind(probe.socket);
         cpu = std::make_unique<ArmCpu>("cpu", params,
                                        std::vector<AddressWindow>{{"ram", 0, 1 << 20}, {"probe", 0x200000, 0x1000}},
                                        program(code));
-        cpu->initiator_socket.bind(router.add_master("cpu"));
+        cpu->initiator_socket.bind(checker.target_socket);
+        checker.initiator_socket.bind(router.add_master("cpu"));
     }
 };
 
@@ -108,7 +116,7 @@ TEST(ArmCpu, RunsLoopAcrossManyQuantaAndExits) {
     CpuParams params;
     params.quantum = sc_time(100, SC_NS);  // many slices: the result must not depend on them
     Soc soc(loop_program(n), params);
-    sc_core::sc_start(sc_time(1, sc_core::SC_SEC));
+    test::run_bench(sc_time(1, sc_core::SC_SEC));
     ASSERT_EQ(soc.cpu->stop().kind, CpuStop::Kind::exit) << soc.cpu->stop().message;
     EXPECT_EQ(soc.cpu->stop().exit_code, static_cast<int>(expected_x2(n) & 0xFF));
     // 4 instructions per iteration plus set-up and exit, counted per block.
@@ -123,7 +131,7 @@ TEST(ArmCpu, CpiScalesTime) {
     params.cpi = 2.0;
     params.frequency_hz = 500'000'000;
     Soc soc(loop_program(100'000), params);
-    sc_core::sc_start(sc_time(1, sc_core::SC_SEC));
+    test::run_bench(sc_time(1, sc_core::SC_SEC));
     ASSERT_EQ(soc.cpu->stop().kind, CpuStop::Kind::exit);
     EXPECT_NEAR(soc.cpu->now().to_seconds(), soc.cpu->instructions() * 2.0 / 500e6, 1e-9);
 }
@@ -133,11 +141,12 @@ TEST(ArmCpu, MmioBecomesBTransportWithLocalTime) {
     std::vector<uint32_t> p = {movz(5, 0x20, 16), kLdrW6X5_8, kStrW6X5_12, movz(2, 7)};
     append_exit_with_x2(p);
     Soc soc(p);
-    sc_core::sc_start(sc_time(1, sc_core::SC_SEC));
+    test::run_bench(sc_time(1, sc_core::SC_SEC));
     ASSERT_EQ(soc.cpu->stop().kind, CpuStop::Kind::exit) << soc.cpu->stop().message;
     EXPECT_EQ(soc.cpu->stop().exit_code, 7);
     EXPECT_EQ(soc.probe.last_address, 12u) << "region-relative address";
     EXPECT_EQ(soc.probe.stored, 0x5A5A0008u) << "the read value came back from the probe";
+    EXPECT_EQ(soc.checker.transactions(), 2u) << "both accesses passed the checker";
     // Two 100 ns slave accesses are in the core's time.
     EXPECT_GE(soc.cpu->now(), sc_time(200, SC_NS));
     EXPECT_LT(soc.cpu->now(), sc_time(220, SC_NS));
@@ -146,7 +155,7 @@ TEST(ArmCpu, MmioBecomesBTransportWithLocalTime) {
 TEST(ArmCpu, UnmappedReadStopsWithPcAndAddress) {
     // movz x5, #0x40, lsl 16 (0x400000 is in no window); ldr w6, [x5, #8]
     Soc soc({movz(5, 0x40, 16), kLdrW6X5_8, kBranchSelf});
-    sc_core::sc_start(sc_time(1, sc_core::SC_SEC));
+    test::run_bench(sc_time(1, sc_core::SC_SEC));
     ASSERT_EQ(soc.cpu->stop().kind, CpuStop::Kind::fault);
     const std::string& m = soc.cpu->stop().message;
     EXPECT_NE(m.find("4-byte read at address 0x400008"), std::string::npos) << m;
@@ -162,7 +171,7 @@ TEST(ArmCpu, GenericTimerCountsSimulatedTime) {
     p[3] = 0xB5FFFFE0;
     append_exit_with_x2(p);
     Soc soc(p);
-    sc_core::sc_start(sc_time(1, sc_core::SC_SEC));
+    test::run_bench(sc_time(1, sc_core::SC_SEC));
     ASSERT_EQ(soc.cpu->stop().kind, CpuStop::Kind::exit);
     // 100 MHz timer: ticks = instructions before the MRS / 1.2 GHz x 100 MHz.
     const double expected_ticks = (2.0 * n + 3) / 1.2e9 * 100e6;

@@ -39,7 +39,7 @@ void start_mm2s(DmaBench& b, uint64_t sa, uint32_t length) {
 }
 void run(const BenchParams& p, std::function<void(DmaBench&)> body) {
     DmaBench bench("bench", p, std::move(body));
-    sc_core::sc_start();
+    test::run_bench();
 }
 // Halted with exactly `error` (and Err_Irq), RS cleared, the channel's line up.
 void expect_halted_with(DmaBench& b, uint32_t cr_offset, uint32_t sr_offset, uint32_t error) {
@@ -81,6 +81,9 @@ TEST(AxiDma, ResetValuesRunStopResetAndInterruptAcknowledge) {
         EXPECT_EQ(b.rd(r::S2MM_DMASR::offset), sr::HALTED::mask);
         EXPECT_EQ(b.rd(r::MM2S_SA::offset), 0u);
         EXPECT_FALSE(b.s2mm_irq);
+        // 256 bytes: one burst each way through the data checker.
+        EXPECT_EQ(b.dma_checker.transactions(), 2u);
+        EXPECT_GT(b.cpu_checker.transactions(), 20u);
     });
 }
 

@@ -1,8 +1,9 @@
 #pragma once
-#include "tests/support/register_io.h"
 // A DMA test bench: router, 16 MiB DDR at 0, an error slave, the DMA's registers
 // at regs_base, the interconnect with one HP port, and the DMA looped back
-// MM2S -> stream -> S2MM. The test body runs in a thread as the CPU would.
+// MM2S -> stream -> S2MM. The test body runs in a thread as the CPU would; both
+// initiators (the CPU's register accesses, the DMA's data) pass a TLM protocol
+// checker, the DMA's checking the data against the memory too.
 #include <cstring>
 #include <functional>
 
@@ -15,6 +16,9 @@
 #include "models/dma/axi_dma.h"
 #include "models/mem/memory.h"
 #include "models/stream/axi_stream.h"
+#include "tests/support/register_io.h"
+#include "tests/support/sc_bench.h"
+#include "tests/support/tlm_protocol_checker.h"
 
 namespace stereovp::test {
 
@@ -57,15 +61,19 @@ struct DmaBench : sc_core::sc_module {
         dma = std::make_unique<AxiDma>("dma", p.dma, bus.add_master("dma.mm2s", "hp0", p.master),
                                        bus.add_master("dma.s2mm", "hp0", p.master));
         router.add_target("dma.regs", regs_base, 0x10000).bind(dma->target_socket);
-        dma->initiator_socket.bind(router.add_master("dma"));
-        cpu.bind(router.add_master("cpu"));
+        dma->initiator_socket.bind(dma_checker.target_socket);
+        dma_checker.initiator_socket.bind(router.add_master("dma"));
+        cpu.bind(cpu_checker.target_socket);
+        cpu_checker.initiator_socket.bind(router.add_master("cpu"));
         dma->connect_mm2s(&stream);
         dma->connect_s2mm(&stream);
         dma->mm2s_irq.connect([this](bool l) { mm2s_irq = l; irq_changed.notify(sc_core::SC_ZERO_TIME); });
         dma->s2mm_irq.connect([this](bool l) { s2mm_irq = l; irq_changed.notify(sc_core::SC_ZERO_TIME); });
         SC_THREAD(run);
     }
-    void run() { body_(*this); }
+    void run() {
+        completion.run([this] { body_(*this); });
+    }
 
     uint32_t rd(uint32_t offset) {
         uint32_t v = 0;
@@ -89,6 +97,9 @@ struct DmaBench : sc_core::sc_module {
     AxiStreamChannel stream;
     std::unique_ptr<AxiDma> dma;
     tlm_utils::simple_initiator_socket<DmaBench> cpu{"cpu"};
+    TlmProtocolChecker cpu_checker{"cpu_checker"};
+    TlmProtocolChecker dma_checker{"dma_checker", {true, true}};
+    BenchBody completion{"dma test body"};
     BenchParams params;
     bool mm2s_irq = false;
     bool s2mm_irq = false;

@@ -5,9 +5,13 @@
 #include <gtest/gtest.h>
 #include <tlm_utils/simple_initiator_socket.h>
 
+#include <functional>
+
 #include "stereovp/regs/gic400_cpu_interface.h"
 #include "stereovp/regs/gic400_distributor.h"
 #include "tests/support/register_io.h"
+#include "tests/support/sc_bench.h"
+#include "tests/support/tlm_protocol_checker.h"
 
 namespace stereovp {
 namespace {
@@ -34,129 +38,155 @@ struct Driver : sc_core::sc_module {
     void target_cpu0(unsigned id) { wr_d(gicd::ITARGETSR::offset + id, 1, 1); }
 };
 
-struct Bench {
-    Bench() : gic("gic"), drv("drv") {
-        drv.dist.bind(gic.distributor_socket);
-        drv.cpu.bind(gic.cpu_interface_socket);
+// The driver's register traffic passes a TLM protocol checker per socket; the
+// test body runs in the bench's thread, after the driver's usual set-up.
+struct Bench : sc_core::sc_module {
+    SC_HAS_PROCESS(Bench);
+    Bench(sc_core::sc_module_name n, std::function<void(Bench&)> body)
+        : sc_module(n), gic("gic"), drv("drv"), body_(std::move(body)) {
+        drv.dist.bind(dist_checker.target_socket);
+        dist_checker.initiator_socket.bind(gic.distributor_socket);
+        drv.cpu.bind(cpu_checker.target_socket);
+        cpu_checker.initiator_socket.bind(gic.cpu_interface_socket);
         gic.irq_out.connect([this](bool l) { irq = l; });
-        drv.wr_d(gicd::CTLR::offset, 3);
-        drv.wr_c(gicc::CTLR::offset, 3);
-        drv.wr_c(gicc::PMR::offset, 0xFF);
-        drv.wr_c(gicc::BPR::offset, 0);
+        SC_THREAD(run);
+    }
+    void run() {
+        completion.run([this] {
+            drv.wr_d(gicd::CTLR::offset, 3);
+            drv.wr_c(gicc::CTLR::offset, 3);
+            drv.wr_c(gicc::PMR::offset, 0xFF);
+            drv.wr_c(gicc::BPR::offset, 0);
+            body_(*this);
+        });
     }
     Gic400 gic;
     Driver drv;
+    test::TlmProtocolChecker dist_checker{"dist_checker"}, cpu_checker{"cpu_checker"};
+    test::BenchBody completion{"gic driver"};
     bool irq = false;
+
+private:
+    std::function<void(Bench&)> body_;
 };
+
+void run(std::function<void(Bench&)> body) {
+    Bench bench("bench", std::move(body));
+    test::run_bench();
+}
 
 constexpr unsigned dma_irq = 121, uart_irq = 53, timer_ppi = 30;
 
 TEST(Gic400, EnablePendingTargetAcknowledgeAndEnd) {
-    Bench b;
-    b.drv.priority(dma_irq, 0xA0);
-    b.gic.set_input(dma_irq, true);
-    EXPECT_FALSE(b.irq) << "disabled";
-    EXPECT_TRUE(b.drv.rd_d(gicd::ISPENDR::offset + 4 * (dma_irq / 32)) & (1u << (dma_irq % 32))) << "but pending";
-    b.drv.enable(dma_irq);
-    EXPECT_FALSE(b.irq) << "an SPI targeting no CPU is not signalled";
-    b.drv.target_cpu0(dma_irq);
-    EXPECT_TRUE(b.irq);
-    EXPECT_EQ(b.drv.rd_d(gicd::ICENABLER::offset + 12) & (1u << (dma_irq % 32)), 1u << (dma_irq % 32))
-        << "set- and clear-enable read the same state";
-    EXPECT_EQ(b.drv.rd_c(gicc::HPPIR::offset), dma_irq);
-    EXPECT_EQ(b.drv.iar(), dma_irq);
-    EXPECT_FALSE(b.irq) << "active: not signalled again";
-    EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0xA0u);
-    EXPECT_EQ(b.drv.iar(), Gic400::spurious);
-    b.gic.set_input(dma_irq, false);  // the device's handler cleared its status
-    b.drv.eoi(dma_irq);
-    EXPECT_FALSE(b.irq);
-    EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0xFFu) << "idle priority";
-    b.gic.set_input(dma_irq, true);
-    EXPECT_TRUE(b.irq) << "level input asserted again";
-    b.drv.wr_d(gicd::ICENABLER::offset + 12, 1u << (dma_irq % 32));
-    EXPECT_FALSE(b.irq) << "clear-enable masks it";
-    b.drv.wr_d(gicd::CTLR::offset, 0);
-    b.drv.enable(dma_irq);
-    EXPECT_FALSE(b.irq) << "distributor disabled";
+    run([](Bench& b) {
+        b.drv.priority(dma_irq, 0xA0);
+        b.gic.set_input(dma_irq, true);
+        EXPECT_FALSE(b.irq) << "disabled";
+        EXPECT_TRUE(b.drv.rd_d(gicd::ISPENDR::offset + 4 * (dma_irq / 32)) & (1u << (dma_irq % 32))) << "but pending";
+        b.drv.enable(dma_irq);
+        EXPECT_FALSE(b.irq) << "an SPI targeting no CPU is not signalled";
+        b.drv.target_cpu0(dma_irq);
+        EXPECT_TRUE(b.irq);
+        EXPECT_EQ(b.drv.rd_d(gicd::ICENABLER::offset + 12) & (1u << (dma_irq % 32)), 1u << (dma_irq % 32))
+            << "set- and clear-enable read the same state";
+        EXPECT_EQ(b.drv.rd_c(gicc::HPPIR::offset), dma_irq);
+        EXPECT_EQ(b.drv.iar(), dma_irq);
+        EXPECT_FALSE(b.irq) << "active: not signalled again";
+        EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0xA0u);
+        EXPECT_EQ(b.drv.iar(), Gic400::spurious);
+        b.gic.set_input(dma_irq, false);  // the device's handler cleared its status
+        b.drv.eoi(dma_irq);
+        EXPECT_FALSE(b.irq);
+        EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0xFFu) << "idle priority";
+        b.gic.set_input(dma_irq, true);
+        EXPECT_TRUE(b.irq) << "level input asserted again";
+        b.drv.wr_d(gicd::ICENABLER::offset + 12, 1u << (dma_irq % 32));
+        EXPECT_FALSE(b.irq) << "clear-enable masks it";
+        b.drv.wr_d(gicd::CTLR::offset, 0);
+        b.drv.enable(dma_irq);
+        EXPECT_FALSE(b.irq) << "distributor disabled";
+    });
 }
 
 TEST(Gic400, HigherPriorityFirstAndPriorityMask) {
-    Bench b;
-    for (unsigned id : {dma_irq, uart_irq}) {
-        b.drv.enable(id);
-        b.drv.target_cpu0(id);
-    }
-    b.drv.priority(dma_irq, 0x80);
-    b.drv.priority(uart_irq, 0x40);  // lower value, higher priority
-    b.drv.enable(timer_ppi);
-    b.drv.priority(timer_ppi, 0xC0);
-    b.gic.set_input(dma_irq, true);
-    b.gic.set_input(uart_irq, true);
-    b.gic.set_input(timer_ppi, true);
-    EXPECT_EQ((b.drv.rd_d(gicd::IPRIORITYR::offset + 52) >> 8) & 0xFF, 0x40u) << "ID 53: byte 1 of word 13";
-    b.drv.priority(timer_ppi, 0xC7);
-    EXPECT_EQ((b.drv.rd_d(gicd::IPRIORITYR::offset + 28) >> 16) & 0xFF, 0xC0u) << "5 implemented priority bits";
+    run([](Bench& b) {
+        for (unsigned id : {dma_irq, uart_irq}) {
+            b.drv.enable(id);
+            b.drv.target_cpu0(id);
+        }
+        b.drv.priority(dma_irq, 0x80);
+        b.drv.priority(uart_irq, 0x40);  // lower value, higher priority
+        b.drv.enable(timer_ppi);
+        b.drv.priority(timer_ppi, 0xC0);
+        b.gic.set_input(dma_irq, true);
+        b.gic.set_input(uart_irq, true);
+        b.gic.set_input(timer_ppi, true);
+        EXPECT_EQ((b.drv.rd_d(gicd::IPRIORITYR::offset + 52) >> 8) & 0xFF, 0x40u) << "ID 53: byte 1 of word 13";
+        b.drv.priority(timer_ppi, 0xC7);
+        EXPECT_EQ((b.drv.rd_d(gicd::IPRIORITYR::offset + 28) >> 16) & 0xFF, 0xC0u) << "5 implemented priority bits";
 
-    b.drv.wr_c(gicc::PMR::offset, 0x40);
-    EXPECT_FALSE(b.irq) << "priority 0x40 is not below a PMR of 0x40";
-    EXPECT_EQ(b.drv.iar(), Gic400::spurious);
-    b.drv.wr_c(gicc::PMR::offset, 0x90);
-    EXPECT_EQ(b.drv.iar(), uart_irq) << "highest priority first";
-    EXPECT_EQ(b.drv.iar(), Gic400::spurious) << "0x80 cannot preempt the running 0x40";
-    b.drv.eoi(uart_irq);
-    b.gic.set_input(uart_irq, false);
-    EXPECT_EQ(b.drv.iar(), dma_irq);
-    b.drv.eoi(dma_irq);
-    b.gic.set_input(dma_irq, false);
-    EXPECT_EQ(b.drv.iar(), Gic400::spurious) << "the timer's 0xC0 is masked by PMR 0x90";
-    b.drv.wr_c(gicc::PMR::offset, 0xF0);
-    EXPECT_EQ(b.drv.iar(), timer_ppi);
+        b.drv.wr_c(gicc::PMR::offset, 0x40);
+        EXPECT_FALSE(b.irq) << "priority 0x40 is not below a PMR of 0x40";
+        EXPECT_EQ(b.drv.iar(), Gic400::spurious);
+        b.drv.wr_c(gicc::PMR::offset, 0x90);
+        EXPECT_EQ(b.drv.iar(), uart_irq) << "highest priority first";
+        EXPECT_EQ(b.drv.iar(), Gic400::spurious) << "0x80 cannot preempt the running 0x40";
+        b.drv.eoi(uart_irq);
+        b.gic.set_input(uart_irq, false);
+        EXPECT_EQ(b.drv.iar(), dma_irq);
+        b.drv.eoi(dma_irq);
+        b.gic.set_input(dma_irq, false);
+        EXPECT_EQ(b.drv.iar(), Gic400::spurious) << "the timer's 0xC0 is masked by PMR 0x90";
+        b.drv.wr_c(gicc::PMR::offset, 0xF0);
+        EXPECT_EQ(b.drv.iar(), timer_ppi);
+    });
 }
 
 TEST(Gic400, HigherPriorityPreemptsRunningAndEndsInOrder) {
-    Bench b;
-    for (unsigned id : {dma_irq, uart_irq}) {
-        b.drv.enable(id);
-        b.drv.target_cpu0(id);
-    }
-    b.drv.priority(dma_irq, 0xA0);
-    b.drv.priority(uart_irq, 0x20);
-    b.gic.set_input(dma_irq, true);
-    EXPECT_EQ(b.drv.iar(), dma_irq);
-    b.gic.set_input(uart_irq, true);
-    EXPECT_TRUE(b.irq) << "0x20 preempts the running 0xA0";
-    EXPECT_EQ(b.drv.iar(), uart_irq);
-    EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0x20u);
-    b.gic.set_input(uart_irq, false);
-    b.drv.eoi(uart_irq);
-    EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0xA0u) << "back to the preempted one";
-    b.gic.set_input(dma_irq, false);
-    b.drv.eoi(dma_irq);
-    EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0xFFu);
+    run([](Bench& b) {
+        for (unsigned id : {dma_irq, uart_irq}) {
+            b.drv.enable(id);
+            b.drv.target_cpu0(id);
+        }
+        b.drv.priority(dma_irq, 0xA0);
+        b.drv.priority(uart_irq, 0x20);
+        b.gic.set_input(dma_irq, true);
+        EXPECT_EQ(b.drv.iar(), dma_irq);
+        b.gic.set_input(uart_irq, true);
+        EXPECT_TRUE(b.irq) << "0x20 preempts the running 0xA0";
+        EXPECT_EQ(b.drv.iar(), uart_irq);
+        EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0x20u);
+        b.gic.set_input(uart_irq, false);
+        b.drv.eoi(uart_irq);
+        EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0xA0u) << "back to the preempted one";
+        b.gic.set_input(dma_irq, false);
+        b.drv.eoi(dma_irq);
+        EXPECT_EQ(b.drv.rd_c(gicc::RPR::offset), 0xFFu);
+    });
 }
 
 TEST(Gic400, EdgeTriggeredLatchesAndSoftwarePendingAndSgi) {
-    Bench b;
-    b.drv.enable(dma_irq);
-    b.drv.target_cpu0(dma_irq);
-    b.drv.wr_d(gicd::ICFGR::offset + 4 * (dma_irq / 16), 2u << ((dma_irq % 16) * 2));  // edge
-    b.gic.set_input(dma_irq, true);
-    b.gic.set_input(dma_irq, false);
-    EXPECT_TRUE(b.irq) << "the edge stays latched";
-    EXPECT_EQ(b.drv.iar(), dma_irq);
-    b.drv.eoi(dma_irq);
-    EXPECT_FALSE(b.irq);
+    run([](Bench& b) {
+        b.drv.enable(dma_irq);
+        b.drv.target_cpu0(dma_irq);
+        b.drv.wr_d(gicd::ICFGR::offset + 4 * (dma_irq / 16), 2u << ((dma_irq % 16) * 2));  // edge
+        b.gic.set_input(dma_irq, true);
+        b.gic.set_input(dma_irq, false);
+        EXPECT_TRUE(b.irq) << "the edge stays latched";
+        EXPECT_EQ(b.drv.iar(), dma_irq);
+        b.drv.eoi(dma_irq);
+        EXPECT_FALSE(b.irq);
 
-    b.drv.wr_d(gicd::ISPENDR::offset + 4 * (dma_irq / 32), 1u << (dma_irq % 32));
-    EXPECT_TRUE(b.irq) << "set-pending by software";
-    b.drv.wr_d(gicd::ICPENDR::offset + 4 * (dma_irq / 32), 1u << (dma_irq % 32));
-    EXPECT_FALSE(b.irq);
+        b.drv.wr_d(gicd::ISPENDR::offset + 4 * (dma_irq / 32), 1u << (dma_irq % 32));
+        EXPECT_TRUE(b.irq) << "set-pending by software";
+        b.drv.wr_d(gicd::ICPENDR::offset + 4 * (dma_irq / 32), 1u << (dma_irq % 32));
+        EXPECT_FALSE(b.irq);
 
-    b.drv.wr_d(gicd::SGIR::offset, (2u << 24) | 5);  // SGI 5 to this CPU
-    EXPECT_EQ(b.drv.iar(), 5u) << "SGIs are always enabled";
-    b.drv.eoi(5);
-    EXPECT_EQ(b.drv.rd_d(gicd::ITARGETSR::offset), 0x01010101u) << "SGI targets read as this CPU";
+        b.drv.wr_d(gicd::SGIR::offset, (2u << 24) | 5);  // SGI 5 to this CPU
+        EXPECT_EQ(b.drv.iar(), 5u) << "SGIs are always enabled";
+        b.drv.eoi(5);
+        EXPECT_EQ(b.drv.rd_d(gicd::ITARGETSR::offset), 0x01010101u) << "SGI targets read as this CPU";
+    });
 }
 
 }  // namespace

@@ -5,16 +5,23 @@
 
 #include <functional>
 
+#include "tests/support/sc_bench.h"
+
 namespace stereovp {
 namespace {
 
 using sc_core::sc_time;
 using sc_core::SC_US;
 
+// One side of a channel: its body runs in a thread; run_bench fails the test if it never finishes.
 struct Side : sc_core::sc_module {
     SC_HAS_PROCESS(Side);
-    Side(sc_core::sc_module_name n, std::function<void()> body) : sc_module(n), body(std::move(body)) { SC_THREAD(run); }
-    void run() { body(); }
+    Side(sc_core::sc_module_name n, std::function<void()> body)
+        : sc_module(n), completion(std::string(n)), body(std::move(body)) {
+        SC_THREAD(run);
+    }
+    void run() { completion.run(body); }
+    test::BenchBody completion;
     std::function<void()> body;
 };
 
@@ -47,7 +54,7 @@ TEST(AxiStream, FullFifoStallsTheWriterUntilTheReaderDrains) {
             sc_core::wait(sc_time(1, SC_US));
         }
     });
-    sc_core::sc_start();
+    test::run_bench();
     ASSERT_EQ(got.size(), 4u);
     EXPECT_TRUE(got[0].user);
     EXPECT_TRUE(got[3].last);
@@ -75,7 +82,7 @@ TEST(AxiStream, EmptyFifoStallsTheReaderAndCancelWakesIt) {
         EXPECT_TRUE(ch.read(p));
         second_read = ch.read(p, &abort, [&] { return cancelled; });
     });
-    sc_core::sc_start();
+    test::run_bench();
     EXPECT_FALSE(second_read) << "a cancelled read returns without data";
     EXPECT_EQ(ch.reader_stall(), sc_time(10, SC_US));
     EXPECT_EQ(ch.writer_stall(), sc_core::SC_ZERO_TIME);
