@@ -45,10 +45,42 @@ void BM_Stereovp(benchmark::State& state) {
 }
 
 // Bare Unicorn: DDR as plain RAM, the UART as a stub that is always ready, and
-// a stop at the semihosting exit. No time, no bus, no SystemC.
+// the VP's own semihosting (the BSP asks for its command line, then exits). No
+// time, no bus, no SystemC.
 uint64_t uart_read(uc_engine*, uint64_t offset, unsigned, void*) { return offset == 0x2C ? 0x0A : 0; }
 void uart_write(uc_engine*, uint64_t, unsigned, uint64_t, void*) {}
-void on_exit_hlt(uc_engine* uc, uint64_t, uint32_t, void*) { uc_emu_stop(uc); }
+
+class BareHost : public stereovp::Semihosting::Host {
+public:
+    explicit BareHost(uc_engine* uc) : uc_(uc) {}
+    bool read_memory(uint64_t a, void* d, uint64_t n) override { return uc_mem_read(uc_, a, d, n) == UC_ERR_OK; }
+    bool write_memory(uint64_t a, const void* d, uint64_t n) override { return uc_mem_write(uc_, a, d, n) == UC_ERR_OK; }
+    uint64_t now_ps() override { return 0; }
+    void output(int, std::string_view) override {}
+
+private:
+    uc_engine* uc_;
+};
+
+struct Bare {
+    stereovp::Semihosting semihosting;
+    BareHost host;
+};
+
+void on_hlt(uc_engine* uc, uint64_t address, uint32_t, void* user) {
+    auto* bare = static_cast<Bare*>(user);
+    uint64_t op = 0, param = 0;
+    uc_reg_read(uc, UC_ARM64_REG_X0, &op);
+    uc_reg_read(uc, UC_ARM64_REG_X1, &param);
+    const auto r = bare->semihosting.call(static_cast<uint32_t>(op), param, bare->host);
+    if (r.exit || r.bad_pointer) {
+        uc_emu_stop(uc);
+        return;
+    }
+    const uint64_t next = address + 4;
+    uc_reg_write(uc, UC_ARM64_REG_X0, &r.x0);
+    uc_reg_write(uc, UC_ARM64_REG_PC, &next);
+}
 
 double run_bare_once(const stereovp::ElfImage& img) {
     uc_engine* uc;
@@ -56,6 +88,8 @@ double run_bare_once(const stereovp::ElfImage& img) {
     uc_ctl_set_cpu_model(uc, UC_CPU_ARM64_A53);
     uc_mem_map(uc, 0, 0x80000000ull, UC_PROT_ALL);
     uc_mmio_map(uc, 0xFF000000, 0x1000, uart_read, nullptr, uart_write, nullptr);
+    Bare bare{{}, BareHost(uc)};
+    bare.semihosting.set_command_line({g_elf});
     uc_hook h;
     for (const auto& s : img.segments) {
         uc_mem_write(uc, s.address, s.bytes.data(), s.bytes.size());
@@ -63,7 +97,7 @@ double run_bare_once(const stereovp::ElfImage& img) {
             uint32_t insn;
             std::memcpy(&insn, s.bytes.data() + off, 4);
             if (insn == stereovp::Semihosting::kHltEncoding)
-                uc_hook_add(uc, &h, UC_HOOK_CODE, reinterpret_cast<void*>(&on_exit_hlt), nullptr, s.address + off,
+                uc_hook_add(uc, &h, UC_HOOK_CODE, reinterpret_cast<void*>(&on_hlt), &bare, s.address + off,
                             s.address + off);
         }
     }

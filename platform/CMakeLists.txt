@@ -36,6 +36,11 @@ target_compile_definitions(stereovp PRIVATE STEREOVP_VERSION="${PROJECT_VERSION}
   STEREOVP_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 target_link_libraries(stereovp PRIVATE stereovp_platform CLI11::CLI11)
 add_dependencies(stereovp stereovp_opencv stereovp_python_package)
+# Not position independent: the statically linked Unicorn's ~45k relative
+# relocations would otherwise be applied (and their pages copied) at every start.
+include(CheckPIESupported)
+check_pie_supported(LANGUAGES CXX)
+set_target_properties(stereovp PROPERTIES POSITION_INDEPENDENT_CODE OFF)
 
 install(TARGETS stereovp RUNTIME DESTINATION bin)
 install(TARGETS stereovp_opencv LIBRARY DESTINATION lib/stereovp)

@@ -24,8 +24,6 @@
 
 namespace {
 
-double g_main_entry_s = 0;  // process_elapsed_s() when main() began
-
 // Seconds since the previous call (the first: since `start`).
 class Lap {
 public:
@@ -78,7 +76,7 @@ int run_command(const RunArgs& a) {
     using namespace stereovp;
     Lap lap;
     RunResult::WallTime phases;
-    phases.before_main_s = g_main_entry_s;
+    phases.before_main_s = before_main_s();
     auto max_time = parse_duration(a.max_time);
     if (!max_time) throw InputError("--max-time " + a.max_time + ": expected a duration such as 10ms, 2s, 500us");
     for (const auto& [path, option] : {std::pair{a.report, "--report"}, {a.trace, "--trace"}, {a.uart_out, "--uart-out"}})
@@ -109,7 +107,6 @@ int run_command(const RunArgs& a) {
     for (const auto& d : a.dumps) dumps.push_back(parse_dump(d));
     for (const auto& l : loads) resolve_target(config, l.target, "--load " + l.file + "@" + l.target);
     for (const auto& d : dumps) check_dump(config, d);
-    lap();
     Platform platform(config, registry, std::move(elf), options);
     phases.elaboration_s = lap();
     for (const auto& l : loads) warn_size_mismatch(config, l.file, load_image(platform, l));
@@ -192,7 +189,7 @@ int sc_main(int argc, char** argv) {
 // Our own main instead of libsystemc's: SystemC prints its banner in
 // sc_elab_and_sim before sc_main unless this variable is set.
 int main(int argc, char** argv) {
-    g_main_entry_s = stereovp::process_elapsed_s();
+    stereovp::mark_main_entry();
     setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
     return sc_core::sc_elab_and_sim(argc, argv);
 }

@@ -36,15 +36,12 @@ bool scheduled_seconds(double& s) {
     return true;
 }
 
-}  // namespace
-
-double process_elapsed_s() {
-    static const auto first = std::chrono::steady_clock::now();
+// Seconds since the process started, from /proc (see the header); -1 without it.
+double kernel_elapsed_s() {
     unsigned long long ticks = 0;
     timespec now{};
     const long hz = sysconf(_SC_CLK_TCK);
-    if (!start_ticks(ticks) || hz <= 0 || clock_gettime(CLOCK_BOOTTIME, &now) != 0)
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - first).count();
+    if (!start_ticks(ticks) || hz <= 0 || clock_gettime(CLOCK_BOOTTIME, &now) != 0) return -1;
     const double boot_now = double(now.tv_sec) + double(now.tv_nsec) * 1e-9;
     // The start lies in [ticks, ticks + 1) / hz.
     const double most = boot_now - double(ticks) / double(hz);
@@ -52,6 +49,33 @@ double process_elapsed_s() {
     double scheduled = 0;
     if (!scheduled_seconds(scheduled)) return most;
     return std::clamp(scheduled, least, most);
+}
+
+struct MainEntry {
+    bool marked = false;
+    double before_main = 0;
+    std::chrono::steady_clock::time_point at;
+};
+MainEntry& main_entry() {
+    static MainEntry m;
+    return m;
+}
+
+}  // namespace
+
+void mark_main_entry() {
+    MainEntry& m = main_entry();
+    m.at = std::chrono::steady_clock::now();
+    m.before_main = std::max(0.0, kernel_elapsed_s());
+    m.marked = true;
+}
+
+double before_main_s() { return main_entry().before_main; }
+
+double process_elapsed_s() {
+    const MainEntry& m = main_entry();
+    if (!m.marked) return std::max(0.0, kernel_elapsed_s());
+    return m.before_main + std::chrono::duration<double>(std::chrono::steady_clock::now() - m.at).count();
 }
 
 }  // namespace stereovp

@@ -20,7 +20,8 @@ static uint64_t run(uint64_t n)
 {
     uint64_t x = COMPUTE_LOOP_SEED;
     uint64_t sum = 0;
-    for (uint64_t i = 0; i < n; i++) {
+    /* Counting down keeps the body at 6 instructions (subs + b.ne close it). */
+    for (uint64_t i = n; i != 0; i--) {
         x ^= x << 13;
         x ^= x >> 7;
         x ^= x << 17;
