@@ -176,6 +176,19 @@ def test_pgm_and_raw_images_never_load_opencv(stereovp, tmp_path, pair):
     assert "stereovp_opencv.so" in png.err, "PNG output loads the module"
 
 
+@pytest.mark.parametrize("argv, message", [
+    (["--width", 641], "census_stereo.elf: --width 641 is out of range 1..640"),
+    (["--max-disparity", 65], "census_stereo.elf: --max-disparity 65 is out of range 0..64"),
+    (["--delta", 0], "census_stereo.elf: --delta 0 is out of range 1..255"),
+])
+def test_bad_arguments_print_the_usage_and_exit_2(stereovp, argv, message):
+    r = stereovp("run", CONFIG, firmware="census_stereo", argv=argv)
+    assert r.rc == 2
+    assert message in r.out
+    assert "usage: census_stereo.elf [--width N] [--height N] [--frames N] [--delta N] [--max-disparity N]" in r.out
+    assert "frame 0" not in r.out
+
+
 def test_an_image_of_another_size_is_flagged(stereovp, tmp_path, pair):
     r = run_small(stereovp, tmp_path, *pair)
     assert "is 96x64 but the pipeline is configured for 640x480" in r.err

@@ -2,6 +2,8 @@
 import re
 import resource
 
+import pytest
+
 from conftest import FIRMWARE
 
 DEFAULT = "configs/zu9eg.yaml"
@@ -30,8 +32,12 @@ def test_exit_code_is_the_firmwares(stereovp):
 
 def test_sim_time_is_instructions_over_frequency(stereovp):
     # Without I/O waits, simulated time is instructions x CPI / f.
-    r = stereovp("run", DEFAULT, "--set", "cpu.frequency=600MHz", "--set", "cpu.cpi=2.0", firmware="compute_loop")
+    r = stereovp("run", DEFAULT, "--set", "cpu.frequency=600MHz", "--set", "cpu.cpi=2.0", firmware="compute_loop",
+                 argv=["--iterations", 2_000_000])
     assert r.rc == 0, r.err
+    assert "compute_loop: 2000000 iterations" in r.out
+    # The loop body is 6 instructions (sw/apps/compute_loop): the count follows the argument.
+    assert 12_000_000 <= r.report["cpu"]["instructions"] < 12_000_000 + 100_000
     expected = r.report["cpu"]["instructions"] * 2.0 / 600e6
     assert abs(r.report["sim_time_s"] - expected) / expected < 0.02
 
@@ -109,6 +115,37 @@ def test_dma_loopback_polling_and_interrupt(stereovp):
         r = stereovp("run", DEFAULT, firmware=fw)
         assert r.rc == 0, r.out + r.err
         assert "dma_loopback: PASS" in r.out
+        assert r.report["components"]["dma0"]["mm2s"]["bytes"] == 4 * 262144, "the defaults: 4 x 256 KiB"
+
+
+def test_dma_loopback_takes_size_and_count_from_its_arguments(stereovp):
+    r = stereovp("run", DEFAULT, firmware="dma_loopback_irq", argv=["--bytes", "0x10000", "--repeat=3"])
+    assert r.rc == 0, r.out + r.err
+    assert "dma_loopback (interrupt): 3 x 65536 bytes on dma0" in r.out
+    assert r.report["components"]["dma0"]["s2mm"] == {"transfers": 3, "bytes": 3 * 65536, "errors": 0}
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--bytes", "6"], "dma_loopback: --bytes 6 is not a whole number of 32-bit words"),
+    (["--bytes", str(32 << 20)], "dma_loopback_poll.elf: --bytes 33554432 is out of range 4..16777216"),
+    (["--repeat"], "dma_loopback_poll.elf: --repeat needs a number, got 'nothing'"),
+    (["--repeat", "two"], "dma_loopback_poll.elf: --repeat needs a number, got 'two'"),
+    (["--frobnicate", "1"], "dma_loopback_poll.elf: unknown argument '--frobnicate'"),
+])
+def test_bad_firmware_arguments_print_the_usage_and_exit_2(stereovp, argv, message):
+    r = stereovp("run", DEFAULT, firmware="dma_loopback_poll", argv=argv)
+    assert r.rc == 2, r.out
+    assert message in r.out
+    if "not a whole number" not in message:
+        assert "usage: dma_loopback_poll.elf [--bytes N] [--repeat N] [--verify-all N]" in r.out
+    assert r.report["end"] == "exit", "the firmware's own exit, not the VP's bad input"
+
+
+def test_firmware_help_lists_ranges_and_defaults(stereovp):
+    r = stereovp("run", "configs/census_640x480.yaml", firmware="census_stereo", argv=["--help"])
+    assert r.rc == 0
+    assert "  --max-disparity  largest disparity searched (invalid = D+1) (0..64, default 64)" in r.out
+    assert "  --width          frame width in pixels (1..640, default 640)" in r.out
 
 
 def test_dma_contention_splits_ddr_evenly(stereovp):
