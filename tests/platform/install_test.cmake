@@ -59,4 +59,18 @@ run_installed(_out _err _rc --version)
 if(NOT _rc EQUAL 0 OR NOT _out MATCHES "block catalog [0-9a-f]+")
   message(FATAL_ERROR "installed stereovp --version (${_rc}):\n${_out}${_err}")
 endif()
+# A binary moved away from its lib/ and share/ says what is missing instead of failing obscurely.
+file(MAKE_DIRECTORY "${_work}/alone/bin")
+file(COPY "${PREFIX}/bin/stereovp" DESTINATION "${_work}/alone/bin")
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=STEREOVP_HOME "XDG_CACHE_HOME=${_work}/cache-alone"
+                        "${_work}/alone/bin/stereovp" run zu9eg.yaml --firmware "${ELF}"
+                WORKING_DIRECTORY "${_work}" ERROR_VARIABLE _err RESULT_VARIABLE _rc OUTPUT_QUIET)
+if(NOT _rc EQUAL 1 OR NOT _err MATCHES "stereovp: the config validator is missing: no ${_work}/alone/share/stereovp/python/gen/config")
+  message(FATAL_ERROR "a stereovp without its validator (${_rc}):\n${_err}")
+endif()
+execute_process(COMMAND "${_work}/alone/bin/stereovp" eval --disparity a.png --gt b.png
+                WORKING_DIRECTORY "${_work}" ERROR_VARIABLE _err RESULT_VARIABLE _rc OUTPUT_QUIET)
+if(NOT _rc EQUAL 1 OR NOT _err MATCHES "stereovp: cannot load the image module ${_work}/alone/lib/stereovp/stereovp_opencv.so")
+  message(FATAL_ERROR "a stereovp without its image module (${_rc}):\n${_err}")
+endif()
 message(STATUS "installed into ${PREFIX}, ran from ${_work}")
