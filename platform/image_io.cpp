@@ -46,7 +46,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-GreyImage decode(const std::string& file, const std::vector<uint8_t>& bytes, const LoadSpec& spec,
+GreyImage decode(const std::string& file, std::vector<uint8_t>& bytes, const LoadSpec& spec,
                  const std::string& option) {
     if (ends_with(file, ".raw")) {
         if (!spec.width) throw InputError(option + ": a .raw file needs its size, FILE@BUFFER:WxH");
@@ -55,7 +55,7 @@ GreyImage decode(const std::string& file, const std::vector<uint8_t>& bytes, con
             throw InputError(option + ": " + file + " holds " + bytes_text(bytes.size()) + ", not the " +
                              std::to_string(spec.width) + "x" + std::to_string(spec.height) + " = " +
                              bytes_text(want) + " of 8-bit raw pixels");
-        return GreyImage{spec.width, spec.height, bytes};
+        return GreyImage{spec.width, spec.height, std::move(bytes)};
     }
     try {
         if (auto pgm = decode_pgm(bytes)) return *pgm;

@@ -30,7 +30,7 @@ struct HeaderReader {
 
 }  // namespace
 
-std::optional<GreyImage> decode_pgm(const std::vector<uint8_t>& file) {
+std::optional<GreyImage> decode_pgm(std::vector<uint8_t>& file) {
     if (file.size() < 2 || file[0] != 'P' || file[1] != '5') return std::nullopt;
     HeaderReader h{file};
     long w = 0, ht = 0, maxval = 0;
@@ -45,7 +45,9 @@ std::optional<GreyImage> decode_pgm(const std::vector<uint8_t>& file) {
     GreyImage img;
     img.width = static_cast<int>(w);
     img.height = static_cast<int>(ht);
-    img.pixels.assign(file.begin() + static_cast<long>(data), file.begin() + static_cast<long>(data + bytes));
+    file.resize(data + bytes);
+    file.erase(file.begin(), file.begin() + static_cast<long>(data));
+    img.pixels = std::move(file);
     return img;
 }
 

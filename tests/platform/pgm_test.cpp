@@ -20,6 +20,7 @@ GreyImage random_image(int w, int h, unsigned seed) {
 }
 
 std::vector<uint8_t> bytes(const std::string& s) { return {s.begin(), s.end()}; }
+std::optional<GreyImage> decode(std::vector<uint8_t> file) { return decode_pgm(file); }
 
 TEST(Pgm, ReadsWhatOpenCvWrites) {
     const GreyImage img = random_image(37, 11, 1);
@@ -43,16 +44,18 @@ TEST(Pgm, OpenCvReadsWhatItWrites) {
 }
 
 TEST(Pgm, HeaderCommentsAndWhitespace) {
-    const auto got = decode_pgm(bytes("P5 # made by hand\n2\t# width\n 1\n255\n\x07\x08"));
+    const auto got = decode(bytes("P5 # made by hand\n2\t# width\n 1\n255\n\x07\x08"));
     ASSERT_TRUE(got);
     EXPECT_EQ(got->pixels, (std::vector<uint8_t>{7, 8}));
 }
 
 TEST(Pgm, LeavesOtherFilesToOpenCvAndRejectsShortData) {
-    EXPECT_FALSE(decode_pgm(bytes("\x89PNG\r\n")));
-    EXPECT_FALSE(decode_pgm(bytes("P2\n2 1\n255\n1 2\n"))) << "ASCII PGM";
-    EXPECT_FALSE(decode_pgm(bytes("P5\n2 1\n65535\n\0\1\0\2"))) << "16-bit PGM";
-    EXPECT_THROW(decode_pgm(bytes("P5\n4 4\n255\n\1\2\3")), std::runtime_error);
+    EXPECT_FALSE(decode(bytes("\x89PNG\r\n")));
+    EXPECT_FALSE(decode(bytes("P2\n2 1\n255\n1 2\n"))) << "ASCII PGM";
+    EXPECT_FALSE(decode(bytes("P5\n2 1\n65535\n"))) << "16-bit PGM";
+    EXPECT_THROW(decode(bytes("P5\n4 4\n255\n\1\2\3")), std::runtime_error);
+    auto trailing = bytes("P5\n2 1\n255\n\5\6\7");
+    EXPECT_EQ(decode_pgm(trailing)->pixels, (std::vector<uint8_t>{5, 6})) << "bytes after the image are not pixels";
 }
 
 }  // namespace
