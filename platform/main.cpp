@@ -57,17 +57,17 @@ struct RunArgs {
     std::vector<std::string> firmware_args;  ///< after `--`
 };
 
-// The streaming blocks take their size from registers, so a loaded image of
-// another size is legal but usually a mistake: say so before the run.
+// The streaming blocks take their size from registers (the firmware's
+// arguments), so an image of another size is legal; say which size to run.
 void warn_size_mismatch(const nlohmann::json& config, const std::string& file, std::pair<int, int> size) {
     for (const auto& c : config.at("components")) {
         if (c.value("kind", "") != "hls") continue;
         const int w = c.at("max_width"), h = c.at("max_height");
         if (size.first != w || size.second != h)
             std::fprintf(stderr,
-                         "stereovp: warning: --load %s is %dx%d but the pipeline is configured for %dx%d "
-                         "(add :%dx%d to resize)\n",
-                         file.c_str(), size.first, size.second, w, h, w, h);
+                         "stereovp: note: --load %s is %dx%d, not the HLS blocks' largest frame %dx%d: run the "
+                         "firmware at %dx%d, or add :%dx%d to resize\n",
+                         file.c_str(), size.first, size.second, w, h, size.first, size.second, w, h);
         return;
     }
 }

@@ -191,7 +191,8 @@ def test_bad_arguments_print_the_usage_and_exit_2(stereovp, argv, message):
 
 def test_an_image_of_another_size_is_flagged(stereovp, tmp_path, pair):
     r = run_small(stereovp, tmp_path, *pair)
-    assert "is 96x64 but the pipeline is configured for 640x480" in r.err
+    assert (f"stereovp: note: --load {pair[0]} is 96x64, not the HLS blocks' largest frame 640x480: run the "
+            "firmware at 96x64, or add :640x480 to resize") in r.err
 
 
 def test_eval_subcommand_prints_bad_pixels_and_density(stereovp, tmp_path, pair):
