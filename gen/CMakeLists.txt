@@ -41,6 +41,7 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/__init__.py
   ${_gen_src}/__main__.py
   ${_gen_src}/catalog.py
+  ${_gen_src}/catalog_hash.py
   ${_gen_src}/errors.py
   ${_gen_src}/expr.py
   ${_gen_src}/units.py
@@ -49,11 +50,13 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/resources.py
   ${_gen_src}/config/__init__.py
   ${_gen_src}/config/__main__.py
+  ${_gen_src}/config/buffers.py
   ${_gen_src}/config/checks.py
   ${_gen_src}/config/overrides.py
   ${_gen_src}/config/schema.py
   ${_gen_src}/generators/__init__.py
   ${_gen_src}/generators/base.py
+  ${_gen_src}/generators/catalog_hash.py
   ${_gen_src}/generators/cxx_regs.py
   ${_gen_src}/generators/cxx_model.py
   ${_gen_src}/generators/soc_header.py

@@ -1,5 +1,7 @@
 // hamming_correlation: two census streams in, both winner-take-all disparity
-// streams out, through the correlation kernel's line stream.
+// streams out, through the correlation kernel's line stream; MAX_DISPARITY
+// (reset: the synthesised max_disparity) is latched at ap_start.
+#include <algorithm>
 #include <cstring>
 #include <optional>
 
@@ -11,17 +13,27 @@ namespace stereovp {
 
 namespace {
 
+namespace hr = regs::hamming_correlation;
+
 class HammingBlock : public StreamBlock {
 public:
     using Model = model::hamming_correlation::Model;
 
     HammingBlock(const std::string& name, const Model::Params& p)
         : StreamBlock(name.c_str(), hls_block_spec<Model>(p)) {
-        params_.max_disparity = p.max_disparity;
+        params_.max_disparity = synthesised_ = p.max_disparity;
         params_.validate();
+        regs().set(hr::MAX_DISPARITY::offset, unsigned(synthesised_));
+        watch_parameter(hr::MAX_DISPARITY::offset);
     }
 
 private:
+    // A run-time range above the synthesised one searches the synthesised range.
+    void latch_parameters() override {
+        const int d = std::min(int(regs().get(hr::MAX_DISPARITY::offset) & hr::MAX_DISPARITY::VALUE::mask), synthesised_);
+        if (d != params_.max_disparity) stream_.reset();
+        params_.max_disparity = d;
+    }
     void begin_frame(int width, int) override {
         if (!stream_ || width_ != width) stream_.emplace(params_, width);
         width_ = width;
@@ -39,6 +51,7 @@ private:
     void end_frame() override {}
 
     kernels::CorrelationParams params_;
+    int synthesised_ = 0;
     std::optional<kernels::CorrelationStream> stream_;
     std::vector<uint64_t> left_, right_;
     int width_ = 0;
