@@ -12,7 +12,7 @@ from typing import List, Optional
 from . import catalog as catalog_mod
 from .config import load_config
 from .errors import GenError
-from .generators import CONFIG_GENERATORS, CxxModel, CxxRegs, OutputDir, make_env
+from .generators import CONFIG_GENERATORS, CatalogHashHeader, CxxModel, CxxRegs, OutputDir, make_env
 
 
 def generate_cxx(outdir: str) -> List[str]:
@@ -20,7 +20,7 @@ def generate_cxx(outdir: str) -> List[str]:
     env = make_env()
     # Unchanged headers keep their timestamps, so a catalog edit recompiles only its users.
     with OutputDir(outdir, keep_unchanged=True) as out:
-        for gen in (CxxRegs(cat, env), CxxModel(cat, env)):
+        for gen in (CxxRegs(cat, env), CxxModel(cat, env), CatalogHashHeader(cat, env)):
             gen.generate(None, out)
     return out.files
 

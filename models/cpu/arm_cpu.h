@@ -65,6 +65,8 @@ public:
     void set_trace(class TraceRecorder* trace);
     /// Ends the last running slice at the current time.
     void finish_trace();
+    /// The firmware's argv for semihosting SYS_GET_CMDLINE (argv[0] = its path).
+    void set_command_line(const std::vector<std::string>& argv) { semihosting_.set_command_line(argv); }
     /// Simulated time after which the core stops on its own (--max-time).
     void set_time_limit(const sc_core::sc_time& limit) { time_limit_ = limit; }
 

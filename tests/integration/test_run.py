@@ -2,6 +2,10 @@
 import re
 import resource
 
+import pytest
+
+from conftest import FIRMWARE
+
 DEFAULT = "configs/zu9eg.yaml"
 
 
@@ -12,8 +16,11 @@ def test_hello_prints_and_exits_zero(stereovp):
     assert "Hello from stereovp on zu9eg (1200 MHz Cortex-A53, UART0 at 0xff000000)" in r.out
     assert "SystemC" not in r.out, "stdout carries UART output only"
     assert r.report["end"] == "exit" and r.report["exit_status"] == 0
-    for key in ("sim_time_s", "wall_time_s"):
-        assert r.report[key] > 0
+    assert r.report["sim_time_s"] > 0
+    wall = r.report["wall_time"]
+    assert all(wall[k] > 0 for k in ("startup_s", "simulation_s", "shutdown_s"))
+    # The named phases happen inside start-up, one after another.
+    assert 0 < sum(wall["startup"].values()) <= wall["startup_s"]
     assert r.report["cpu"]["instructions"] > 1000
     assert r.report["cpu"]["mips"] > 0
 
@@ -25,8 +32,12 @@ def test_exit_code_is_the_firmwares(stereovp):
 
 def test_sim_time_is_instructions_over_frequency(stereovp):
     # Without I/O waits, simulated time is instructions x CPI / f.
-    r = stereovp("run", DEFAULT, "--set", "cpu.frequency=600MHz", "--set", "cpu.cpi=2.0", firmware="compute_loop")
+    r = stereovp("run", DEFAULT, "--set", "cpu.frequency=600MHz", "--set", "cpu.cpi=2.0", firmware="compute_loop",
+                 argv=["--iterations", 2_000_000])
     assert r.rc == 0, r.err
+    assert "compute_loop: 2000000 iterations" in r.out
+    # The loop body is 6 instructions (sw/apps/compute_loop): the count follows the argument.
+    assert 12_000_000 <= r.report["cpu"]["instructions"] < 12_000_000 + 100_000
     expected = r.report["cpu"]["instructions"] * 2.0 / 600e6
     assert abs(r.report["sim_time_s"] - expected) / expected < 0.02
 
@@ -69,6 +80,23 @@ def test_semihosting_calls(stereovp):
     assert r.rc == 23, "SYS_EXIT_EXTENDED carries the app's code"
 
 
+def test_firmware_arguments_reach_main(stereovp):
+    args = ["--width", "385", "two words", "", 'say "hi"', "c:\\dir\\", "tab\tin"]
+    r = stereovp("run", DEFAULT, firmware="print_args", argv=args)
+    assert r.rc == 0, r.err
+    elf = FIRMWARE / "print_args.elf"
+    expected = [f"argc = {len(args) + 1}", f"argv[0] = [{elf}]"] + [f"argv[{i + 1}] = [{a}]" for i, a in enumerate(args)]
+    assert r.out.splitlines() == expected
+
+
+def test_command_line_longer_than_the_firmware_buffer_stops_it(stereovp):
+    r = stereovp("run", DEFAULT, firmware="print_args", argv=["x" * 5000])
+    assert r.rc == 2, r.out + r.err
+    assert "bsp: cannot get the command line: semihosting SYS_GET_CMDLINE failed " \
+           "(longer than the firmware's 4096-byte buffer, BSP_CMDLINE_MAX?)" in r.out
+    assert "argc" not in r.out, "main must not run"
+
+
 def test_wfi_idles_the_host(stereovp):
     before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime
     r = stereovp("run", DEFAULT, firmware="timer_irq")
@@ -87,6 +115,37 @@ def test_dma_loopback_polling_and_interrupt(stereovp):
         r = stereovp("run", DEFAULT, firmware=fw)
         assert r.rc == 0, r.out + r.err
         assert "dma_loopback: PASS" in r.out
+        assert r.report["components"]["dma0"]["mm2s"]["bytes"] == 4 * 262144, "the defaults: 4 x 256 KiB"
+
+
+def test_dma_loopback_takes_size_and_count_from_its_arguments(stereovp):
+    r = stereovp("run", DEFAULT, firmware="dma_loopback_irq", argv=["--bytes", "0x10000", "--repeat=3"])
+    assert r.rc == 0, r.out + r.err
+    assert "dma_loopback (interrupt): 3 x 65536 bytes on dma0" in r.out
+    assert r.report["components"]["dma0"]["s2mm"] == {"transfers": 3, "bytes": 3 * 65536, "errors": 0}
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--bytes", "6"], "dma_loopback: --bytes 6 is not a whole number of 32-bit words"),
+    (["--bytes", str(32 << 20)], "dma_loopback_poll.elf: --bytes 33554432 is out of range 4..16777216"),
+    (["--repeat"], "dma_loopback_poll.elf: --repeat needs a number, got 'nothing'"),
+    (["--repeat", "two"], "dma_loopback_poll.elf: --repeat needs a number, got 'two'"),
+    (["--frobnicate", "1"], "dma_loopback_poll.elf: unknown argument '--frobnicate'"),
+])
+def test_bad_firmware_arguments_print_the_usage_and_exit_2(stereovp, argv, message):
+    r = stereovp("run", DEFAULT, firmware="dma_loopback_poll", argv=argv)
+    assert r.rc == 2, r.out
+    assert message in r.out
+    if "not a whole number" not in message:
+        assert "usage: dma_loopback_poll.elf [--bytes N] [--repeat N] [--verify-all N]" in r.out
+    assert r.report["end"] == "exit", "the firmware's own exit, not the VP's bad input"
+
+
+def test_firmware_help_lists_ranges_and_defaults(stereovp):
+    r = stereovp("run", "configs/census_640x480.yaml", firmware="census_stereo", argv=["--help"])
+    assert r.rc == 0
+    assert "  --max-disparity  largest disparity searched (invalid = D+1) (0..64, default 64)" in r.out
+    assert "  --width          frame width in pixels (1..640, default 640)" in r.out
 
 
 def test_dma_contention_splits_ddr_evenly(stereovp):
@@ -101,7 +160,7 @@ def test_same_inputs_same_report(stereovp):
     a = stereovp("run", DEFAULT, firmware="dma_loopback_irq")
     b = stereovp("run", DEFAULT, firmware="dma_loopback_irq")
     for r in (a, b):
-        r.report.pop("wall_time_s")
+        r.report.pop("wall_time")
         r.report["cpu"].pop("mips")
     assert a.out == b.out
     assert a.report == b.report

@@ -1,6 +1,7 @@
 // Shared rig of the HLS block benches: blocks built from config entries by
-// type, one register initiator per block, images fed and collected through
-// AXI-Stream channels, and a run that fails when the bench body never finished.
+// type, one register initiator per block through the TLM protocol checker,
+// images fed and collected through AXI-Stream channels, and a run that fails
+// when the bench body never finished (tests/support/sc_bench.h).
 #pragma once
 #include <gtest/gtest.h>
 
@@ -18,6 +19,8 @@
 #include "models/stream/axi_stream.h"
 #include "stereovp/regs/hls_control.h"
 #include "tests/support/register_io.h"
+#include "tests/support/sc_bench.h"
+#include "tests/support/tlm_protocol_checker.h"
 
 namespace stereovp::test {
 
@@ -36,19 +39,23 @@ inline kernels::Image8 texture(int w, int h, unsigned seed) {
     return img;
 }
 
-/// @brief Drives blocks' registers from one initiator socket per block; the
-/// body runs in a thread and must run to its end (checked by run()).
+/// @brief Drives blocks' registers from one initiator socket per block, each
+/// through a TLM protocol checker; the body runs in a thread and must run to
+/// its end (checked by run()).
 struct Bench : sc_core::sc_module {
     SC_HAS_PROCESS(Bench);
     std::vector<std::unique_ptr<tlm_utils::simple_initiator_socket<Bench>>> sockets;
+    std::vector<std::unique_ptr<TlmProtocolChecker>> checkers;
     std::function<void(Bench&)> body;
-    bool finished = false;
+    BenchBody completion{"accel bench body"};
     // Sockets exist only if made in the constructor (SystemC's rule for ports).
     Bench(sc_core::sc_module_name n, const std::vector<StreamBlock*>& blocks) : sc_module(n) {
         for (StreamBlock* b : blocks) {
-            sockets.push_back(std::make_unique<tlm_utils::simple_initiator_socket<Bench>>(
-                ("socket_" + std::to_string(sockets.size())).c_str()));
-            sockets.back()->bind(b->target_socket);
+            const std::string index = std::to_string(sockets.size());
+            sockets.push_back(std::make_unique<tlm_utils::simple_initiator_socket<Bench>>(("socket_" + index).c_str()));
+            checkers.push_back(std::make_unique<TlmProtocolChecker>(("checker_" + index).c_str()));
+            sockets.back()->bind(checkers.back()->target_socket);
+            checkers.back()->initiator_socket.bind(b->target_socket);
         }
         SC_THREAD(thread);
     }
@@ -68,15 +75,11 @@ struct Bench : sc_core::sc_module {
     }
     /// Simulates until nothing is left to do; fails the test if the body is
     /// still waiting then (a deadlock: its checks would never have run).
-    void run() {
-        sc_core::sc_start();
-        EXPECT_TRUE(finished) << "the bench body did not run to its end (deadlock)";
-    }
+    void run() { run_bench(); }
 
 private:
     void thread() {
-        body(*this);
-        finished = true;
+        completion.run([this] { body(*this); });
     }
 };
 
