@@ -39,10 +39,10 @@ def main():
     ev = subprocess.run([str(vp), "eval", "--disparity", str(out / "disparity.png"),
                          "--gt", str(ALOE / "aloeGT.png"), "--invalid", "65"],
                         check=True, capture_output=True, text=True).stdout.strip()
-    fps = json.loads((out / "report.json").read_text())["pipeline"]["fps"]
+    fps = json.loads((out / "report.json").read_text())["pipeline"]["measured"]["fps"]
     peers = subprocess.run([str(build / "bench/accuracy_aloe"), "--size", f"{W}x{H}"],
                            check=True, capture_output=True, text=True).stdout
-    print(f"VP census_stereo (delta 2), Aloe {W}x{H}: {ev}; modelled accelerator {fps:.0f} fps at 100 MHz")
+    print(f"VP census_stereo (delta 2), Aloe {W}x{H}: {ev}; one frame {fps:.0f} fps at 100 MHz")
     print(peers.strip())
 
 

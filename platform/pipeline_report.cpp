@@ -131,11 +131,17 @@ nlohmann::json measured(const std::vector<Frame>& f) {
         overlapped = overlapped || f[i].start < f[i - 1].done;
         if (i >= 2) gaps += std::max(0.0, f[i].start - f[i - 1].done);
     }
-    // Steady state: frames after the first, start to next start (the last: to its end).
-    const double frame_s = n >= 2 ? (f[n - 1].done - f[1].start) / double(n - 1) : f[0].done - f[0].start;
+    // Steady state: the frames after the first, each from its start to the next one's, so that
+    // a period holds one frame's traffic wherever the firmware starts it (DMAs before blocks).
+    // With two frames only the second frame's own time is known (no next start).
+    const std::size_t counted = n >= 3 ? n - 2 : 1;
+    const double frame_s = n >= 3   ? (f[n - 1].start - f[1].start) / double(counted)
+                           : n == 2 ? f[1].done - f[1].start
+                                    : f[0].done - f[0].start;
     return {{"frames", n},
-            {"frames_counted", n >= 2 ? n - 1 : 1},
+            {"frames_counted", counted},
             {"steady_state", n >= 2},
+            {"start_to_start", n >= 3},
             {"overlapped", overlapped},
             {"frame_s", frame_s},
             {"fps", frame_s > 0 ? 1.0 / frame_s : 0.0},
@@ -143,25 +149,34 @@ nlohmann::json measured(const std::vector<Frame>& f) {
             {"first_frame_s", f[0].done - f[0].start}};
 }
 
-const PipelineStage* slowest(const std::vector<PipelineStage>& stages) {
+bool streaming(const PipelineStage& s) { return s.kind == "block" || s.kind == "stream" || s.kind == "dma"; }
+
+const PipelineStage* slowest(const std::vector<PipelineStage>& stages, bool want_streaming) {
     const PipelineStage* best = nullptr;
     for (const auto& s : stages)
-        if (!best || s.frame_s > best->frame_s) best = &s;
+        if (streaming(s) == want_streaming && (!best || s.frame_s > best->frame_s)) best = &s;
     return best;
 }
 
+// Frames one at a time (the firmware waits for each) also pay the fill on the streaming
+// path; a port or memory serves a frame's bytes whenever they come, so it bounds the
+// period alone.
 nlohmann::json analytic(const std::vector<PipelineStage>& stages, double fill_s, bool overlapped) {
-    const PipelineStage* slow = slowest(stages);
-    const double stream_s = slow ? slow->frame_s : 0;
-    // Frames one at a time (the firmware waits for each) also pay the fill.
-    const double frame_s = overlapped ? stream_s : stream_s + fill_s;
-    return {{"bound_by", slow ? slow->name : ""},
-            {"stage_frame_s", stream_s},
+    const PipelineStage* stream = slowest(stages, true);
+    const PipelineStage* memory = slowest(stages, false);
+    const double stream_only_s = stream ? stream->frame_s : 0, memory_s = memory ? memory->frame_s : 0;
+    const double stream_s = overlapped ? stream_only_s : stream_only_s + fill_s;
+    const bool memory_bound = memory_s > stream_s;
+    const PipelineStage* bound = memory_bound ? memory : stream;
+    const double frame_s = std::max(stream_s, memory_s);
+    const double slowest_s = std::max(stream_only_s, memory_s);
+    return {{"bound_by", bound ? bound->name : ""},
+            {"stage_frame_s", bound ? bound->frame_s : 0.0},
             {"fill_s", fill_s},
             {"frame_s", frame_s},
             {"fps", frame_s > 0 ? 1.0 / frame_s : 0.0},
-            {"throughput_fps", stream_s > 0 ? 1.0 / stream_s : 0.0},
-            {"includes_fill", !overlapped}};
+            {"throughput_fps", slowest_s > 0 ? 1.0 / slowest_s : 0.0},
+            {"includes_fill", !overlapped && !memory_bound}};
 }
 
 }  // namespace

@@ -76,7 +76,7 @@ def test_disparity_at_a_runtime_range_equals_the_kernels_at_that_range(stereovp,
         assert got[2].count(7) == 0, "a shift of 7 is out of range"
     blocks = r.report["components"]
     # Timing stays that of the synthesised block.
-    assert r.report["pipeline"]["accelerator_frame_s"] == pytest.approx(W * H / 100e6)
+    assert r.report["pipeline"]["analytic"]["stage_frame_s"] == pytest.approx(W * H / 100e6)
     assert blocks["hamming"]["depth_cycles"] == 64 + 1 + 6 + 2
 
 
@@ -252,6 +252,21 @@ def test_a_slow_dma_stream_sets_the_rate_and_is_named(stereovp, tmp_path, clock_
     assert p["critical_stage"] == p["analytic"]["bound_by"]
     for name, s in r.report["streams"].items():  # no link ever beats its width x clock
         assert s["bytes"] / (s["width_bits"] / 8) / s["clock_hz"] <= r.report["sim_time_s"] + 1e-12, name
+
+
+@pytest.mark.parametrize("efficiency", [0.005, 0.011])
+def test_a_slow_ddr_bounds_the_rate_on_its_own_and_is_named(stereovp, efficiency):
+    # 2400 MT/s x 8 bytes x efficiency serves a frame's two 307200-byte reads and its write.
+    r = stereovp("run", CONFIG, "--set", f"components.ddr.efficiency={efficiency}", firmware="census_stereo")
+    assert r.rc == 0, r.err
+    p = r.report["pipeline"]
+    ddr_s = 3 * 640 * 480 / (2400e6 * 8 * efficiency)
+    assert p["analytic"]["bound_by"] == "ddr" and p["critical_stage"] == "ddr"
+    assert p["analytic"]["frame_s"] == pytest.approx(ddr_s) and not p["analytic"]["includes_fill"]
+    assert p["measured"]["fps"] <= p["analytic"]["fps"]
+    assert all(s["utilisation"] <= 1 for s in p["stages"]), p["stages"]
+    if p["below_bound"] > 0.01:
+        assert p["bottleneck"] == "ddr" and "bottleneck ddr" in r.err, r.err
 
 
 def test_a_frame_larger_than_a_block_is_refused_with_a_warning_and_a_deadlock_report(stereovp, tmp_path, pair):

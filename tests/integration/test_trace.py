@@ -10,7 +10,7 @@ from collections import defaultdict
 import pytest
 
 from conftest import BIN, FIRMWARE, ROOT
-from test_census import LEFT, OUT, RIGHT, pair  # noqa: F401  (pair is a fixture)
+from test_census import SMALL, pair  # noqa: F401  (pair is a fixture)
 
 CONFIG = "configs/census_640x480.yaml"
 W, H = 96, 64
@@ -50,9 +50,9 @@ def validate(events):
 def census_trace(stereovp, tmp_path, pair):
     left, right = pair
     trace = tmp_path / "trace.json"
-    r = stereovp("run", CONFIG, "--load", f"{left}@{LEFT:#x}", "--load", f"{right}@{RIGHT:#x}",
-                 "--dump", f"{OUT:#x}:{W}x{H}:pgm8@{tmp_path / 'd.pgm'}", "--trace", trace,
-                 firmware="census_stereo_small")
+    r = stereovp("run", CONFIG, "--load", f"{left}@left", "--load", f"{right}@right",
+                 "--dump", f"disparity:{W}x{H}:pgm8@{tmp_path / 'd.pgm'}", "--trace", trace,
+                 firmware="census_stereo", argv=SMALL)
     assert r.rc == 0, r.err
     return json.loads(trace.read_text())
 
@@ -105,14 +105,17 @@ def peak_rss_mb(args):
 
 
 def test_trace_is_written_while_running_in_bounded_memory(tmp_path):
-    # 4 x 256 KiB through the DMA: thousands of bursts, each a slice on three tracks.
-    run = ["run", "configs/zu9eg.yaml", "--firmware", FIRMWARE / "dma_loopback_irq.elf"]
-    trace = tmp_path / "loop.json"
-    plain = peak_rss_mb(run)
-    traced = peak_rss_mb(run + ["--trace", trace])
-    events = json.loads(trace.read_text())["traceEvents"]
-    validate(events)
-    size_mb = trace.stat().st_size / 1e6
-    assert size_mb > 5, f"only {size_mb:.1f} MB: too small to tell"
-    # The events go to disk as they happen: tracing adds far less memory than the file holds.
-    assert traced - plain < size_mb / 4, f"{traced - plain:.1f} MB more for a {size_mb:.1f} MB trace"
+    # The same 1 MiB loopback once and 32 times: the same memory touched, 32
+    # times the bursts (each a slice on three tracks and counter samples).
+    def traced(repeat):
+        trace = tmp_path / f"loop{repeat}.json"
+        rss = peak_rss_mb(["run", "configs/zu9eg.yaml", "--firmware", FIRMWARE / "dma_loopback_irq.elf",
+                           "--trace", trace, "--", "--bytes", str(1 << 20), "--repeat", str(repeat)])
+        return rss, trace
+    small_rss, _ = traced(1)
+    large_rss, large = traced(32)
+    validate(json.loads(large.read_text())["traceEvents"])
+    size_mb = large.stat().st_size / 1e6
+    assert size_mb > 20, f"only {size_mb:.1f} MB: too small to tell"
+    # Held in memory, even at 40 bytes a slice, the events would add several MB.
+    assert large_rss - small_rss < 3, f"{large_rss - small_rss:.1f} MB more for a {size_mb:.0f} MB trace"
