@@ -106,6 +106,7 @@ class LineBuffer:
     rows: Any
     depth: Any
     bits: Any
+    count: Any = 1       # identical memories (an HLS array partitioned into one per row, image, ...)
 
 
 @dataclass
@@ -257,6 +258,8 @@ class _Loader:
             if src is None:
                 continue
             for name, spec_node in src.value.items():
+                if name in params and self._own_default(name, spec_node, params):
+                    continue
                 if name in params:
                     self.err(src.key_loc(name), f"params.{name}", f"parameter '{name}' defined twice")
                     continue
@@ -266,6 +269,17 @@ class _Loader:
         for name, spec in params.items():
             self._param_default(name, spec, params, locs[name])
         return params, locs
+
+    def _own_default(self, name: str, node: Node, params: Dict[str, Dict[str, Any]]) -> bool:
+        """An entry may give a parameter of gen/schema/hls.yaml its own default
+        (e.g. ii: {default: "ndisp // parallel_units"}): {default[, description]} only."""
+        if node.kind != "map" or "default" not in node.value or set(node.value) - {"default", "description"}:
+            return False
+        spec = dict(params[name])
+        spec.pop("default_expr", None)
+        spec.update(node.plain())
+        params[name] = spec
+        return True
 
     def _param_spec(self, name: str, node: Node) -> Optional[Dict[str, Any]]:
         path = f"params.{name}"
@@ -493,9 +507,11 @@ class _Loader:
         res = node.get("resources")
         plain = res.plain() if res else {}
         for i, lb in enumerate(plain.get("line_buffers") or []):
-            for key in ("rows", "depth", "bits"):
-                self._expr_ok(lb.get(key), block.params, res.loc, f"resources.line_buffers[{i}].{key}")
-            block.line_buffers.append(LineBuffer(lb.get("name", f"lb{i}"), lb.get("rows"), lb.get("depth"), lb.get("bits")))
+            for key in ("rows", "depth", "bits", "count"):
+                if key in lb or key != "count":
+                    self._expr_ok(lb.get(key), block.params, res.loc, f"resources.line_buffers[{i}].{key}")
+            block.line_buffers.append(LineBuffer(lb.get("name", f"lb{i}"), lb.get("rows"), lb.get("depth"),
+                                                 lb.get("bits"), lb.get("count", 1)))
         for key in ("lut", "ff", "dsp"):
             if key in plain and self._expr_ok(plain[key], block.params, res.loc, f"resources.{key}"):
                 block.formulas[key] = plain[key]

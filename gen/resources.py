@@ -6,8 +6,10 @@ single read returns the whole column the window generator needs and a single
 write shifts it (simple dual-port: one read port, one write port).  That memory
 is mapped onto Xilinx RAMB18 primitives using their aspect ratios
 (16Kx1, 8Kx2, 4Kx4, 2Kx9, 1Kx18 and, in simple dual-port mode, 512x36); we
-take the configuration that needs the fewest primitives.  The Yosys test checks
-that synth_xilinx infers exactly this count (a RAMB36 counts as two).
+take the configuration that needs the fewest primitives.  A line buffer with
+``count`` > 1 is that many identical memories (an HLS array partitioned into
+one memory per row, per image, ...).  The Yosys test checks that synth_xilinx
+infers exactly this count (a RAMB36 counts as two).
 """
 from __future__ import annotations
 
@@ -45,10 +47,11 @@ def estimate(block: Any, params: Dict[str, Any]) -> Dict[str, Any]:
         rows = int(expr.evaluate(lb.rows, params))
         depth = int(expr.evaluate(lb.depth, params))
         bits = int(expr.evaluate(lb.bits, params))
-        count, shape = bram18k_shape(rows, depth, bits)
-        buffers.append({"name": lb.name, "rows": rows, "depth": depth, "bits": bits,
-                        "width": rows * bits, "bram18k": count,
-                        "primitive": f"{shape[0]}x{shape[1]}" if count else ""})
+        copies = max(0, int(expr.evaluate(lb.count, params)))
+        each, shape = bram18k_shape(rows, depth, bits)
+        buffers.append({"name": lb.name, "count": copies, "rows": rows, "depth": depth, "bits": bits,
+                        "width": rows * bits, "bram18k": copies * each,
+                        "primitive": f"{shape[0]}x{shape[1]}" if each else ""})
     result: Dict[str, Any] = {"line_buffers": buffers,
                               "bram18k": sum(b["bram18k"] for b in buffers)}
     for key in ("lut", "ff", "dsp"):

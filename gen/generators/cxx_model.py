@@ -100,7 +100,7 @@ def header_model(block: Block) -> Dict[str, Any]:
     params = [member(n, block.params[n]) for n in _dependency_order(block)]
     ports = [{"name": s.name, "dir": s.direction, "width": expr.to_cxx(s.width, _p)} for s in block.streams]
     buffers = [{"name": lb.name, "rows": expr.to_cxx(lb.rows, _p), "depth": expr.to_cxx(lb.depth, _p),
-                "bits": expr.to_cxx(lb.bits, _p)} for lb in block.line_buffers]
+                "bits": expr.to_cxx(lb.bits, _p), "count": expr.to_cxx(lb.count, _p)} for lb in block.line_buffers]
     formulas = {k: expr.to_cxx(v, _p) for k, v in block.formulas.items()}
     wg = block.window_generator
     hls = block.kind == "hls"

@@ -65,8 +65,13 @@ def skeleton_model(block: Block) -> Dict[str, Any]:
         later = [f"({x['width']})" for x in outs[i + 1:]]
         o["offset"] = " + ".join(later) if later else "0"
     extra = [r.name for r in window.registers if r.name not in ("CTRL", "GIE", "IER", "ISR", "WIDTH", "HEIGHT")]
-    lb = block.line_buffers[0] if block.line_buffers else None
     wg = block.window_generator
+    lb = block.line_buffers[0] if block.line_buffers and wg else None
+    # Line buffers beyond the window generator's are datapath memories: the
+    # placeholder writes and reads them so that synthesis keeps their BRAM.
+    memories = [{"name": m.name, "count": expr.to_verilog(m.count), "depth": expr.to_verilog(m.depth),
+                 "width": f"({expr.to_verilog(m.rows)}) * ({expr.to_verilog(m.bits)})"}
+                for m in block.line_buffers[1 if lb else 0:]]
     return {"module": block.type, "regs_module": f"{block.namespace(window)}_regs",
             "aw": expr.clog2(window.size), "params": verilog_params(block), "ins": ins, "outs": outs,
             "registers": window.registers, "extra_regs": extra,
@@ -75,7 +80,7 @@ def skeleton_model(block: Block) -> Dict[str, Any]:
             "line_buffer": None if lb is None else {"rows": expr.to_verilog(lb.rows),
                                                     "depth": expr.to_verilog(lb.depth),
                                                     "bits": expr.to_verilog(lb.bits)},
-            "block": block}
+            "memories": memories, "block": block}
 
 
 class Rtl(Generator):
@@ -90,8 +95,10 @@ class Rtl(Generator):
         shared = []
         if any(b.kind == "hls" for b in blocks):
             shared.append("stereovp_fold")
+        if any(b.kind == "hls" and (b.window_generator or b.line_buffers) for b in blocks):
+            shared.append("stereovp_line_buffer")
         if any(b.kind == "hls" and b.window_generator for b in blocks):
-            shared += ["stereovp_line_buffer", "stereovp_window"]
+            shared.append("stereovp_window")
         for name in shared:
             out.write(f"rtl/{name}.v", self.render(f"{name}.v.j2"))
             files.append(f"{name}.v")

@@ -41,15 +41,17 @@ inline int bram18k_count(int depth, int width) {
 }
 
 /// @brief A block's line buffer: `rows` image rows in one memory of `depth`
-/// words (one per column) of rows x bits, so one read returns a window column.
+/// words (one per column) of rows x bits, so one read returns a window column;
+/// `count` identical memories (an HLS array partitioned per row, image, ...).
 struct LineBuffer {
     std::string name;
     int rows = 0;
     int depth = 0;
     int bits = 0;
-    int bram18k() const { return rows > 0 && bits > 0 ? bram18k_count(depth, rows * bits) : 0; }
+    int count = 1;
+    int bram18k() const { return count > 0 && rows > 0 && bits > 0 ? count * bram18k_count(depth, rows * bits) : 0; }
     nlohmann::json report() const {
-        return {{"name", name}, {"rows", rows}, {"depth", depth}, {"bits", bits}, {"bram18k", bram18k()}};
+        return {{"name", name}, {"count", count}, {"rows", rows}, {"depth", depth}, {"bits", bits}, {"bram18k", bram18k()}};
     }
 };
 

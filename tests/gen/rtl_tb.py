@@ -175,11 +175,12 @@ def block_testbench(model, params, width, height, latency):
             n_out{i} = n_out{i} + 1;
         end
         if ({n}_tvalid && first_out < 0) first_out = cycle;""")
-    in0 = ins[0]["name"]
+    # A source block (no input stream) makes its own beats: count those.
+    in_beat = f"{ins[0]['name']}_tvalid && {ins[0]['name']}_tready" if ins else "dut.beat_in"
     drive = "\n".join(f"            {s['name']}_tvalid = (n_in < n_goal) && (!noisy || ($random & 1));"
                       f" {s['name']}_tdata = n_in;" for s in ins)
     # All inputs are presented together, so only a common valid is meaningful.
-    drive += "\n" + "\n".join(f"            {s['name']}_tvalid = {in0}_tvalid;" for s in ins[1:])
+    drive += "\n" + "\n".join(f"            {s['name']}_tvalid = {ins[0]['name']}_tvalid;" for s in ins[1:])
     backp = "\n".join(f"            {s['name']}_tready = !noisy || ($random & 1);" for s in outs)
     out_counts = " || ".join(f"n_out{i} !== n_goal" for i in range(len(outs)))
     return f"""module tb;
@@ -200,7 +201,7 @@ def block_testbench(model, params, width, height, latency):
         {(',' + chr(10) + '        ').join(conns)});
     always @(posedge clk) begin
         cycle <= cycle + 1;
-        if ({in0}_tvalid && {in0}_tready) begin
+        if ({in_beat}) begin
             if (first_in < 0) first_in = cycle;
             n_in = n_in + 1;
         end
