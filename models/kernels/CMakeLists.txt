@@ -6,6 +6,7 @@ stereovp_add_component(kernels
   SOURCES
     census.cpp
     correlation.cpp
+    simd.cpp
     validation.cpp
     pipeline.cpp
     ${_type_kernels})

@@ -55,8 +55,7 @@ void keys_generic(const std::uint64_t* l, const std::uint64_t* r, int w, int dma
   correlation_keys<SwarPopcount>(l, r, w, dmax, blr, brl);
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#define STEREOVP_X86_CLONES 1
+#ifdef STEREOVP_X86_CLONES
 __attribute__((target("avx2"))) void keys_avx2(const std::uint64_t* l, const std::uint64_t* r,
                                                int w, int dmax, std::uint16_t* blr,
                                                std::uint16_t* brl) {
@@ -70,37 +69,7 @@ __attribute__((target("avx512f,avx512bw,avx512vl,avx512vpopcntdq,popcnt"))) void
 }
 #endif
 
-CorrelationIsa resolve(CorrelationIsa isa) {
-  if (isa != CorrelationIsa::Auto) {
-    if (!correlation_isa_supported(isa)) {
-      throw std::invalid_argument("correlation: ISA not supported by this CPU");
-    }
-    return isa;
-  }
-  for (CorrelationIsa c : {CorrelationIsa::Avx512Popcnt, CorrelationIsa::Avx2}) {
-    if (correlation_isa_supported(c)) return c;
-  }
-  return CorrelationIsa::Generic;
-}
-
 }  // namespace
-
-bool correlation_isa_supported(CorrelationIsa isa) {
-  switch (isa) {
-    case CorrelationIsa::Auto:
-    case CorrelationIsa::Generic:
-      return true;
-#ifdef STEREOVP_X86_CLONES
-    case CorrelationIsa::Avx2:
-      return __builtin_cpu_supports("avx2");
-    case CorrelationIsa::Avx512Popcnt:
-      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-             __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512vpopcntdq");
-#endif
-    default:
-      return false;
-  }
-}
 
 void CorrelationParams::validate() const {
   if (max_disparity < 0 || max_disparity > 254) {
@@ -116,13 +85,13 @@ CorrelationRowKernel::CorrelationRowKernel(const CorrelationParams& p, int width
       best_rl_(static_cast<std::size_t>(width > 0 ? width : 0)) {
   if (width < 1) throw std::invalid_argument("correlation: line width must be at least 1");
 #ifdef STEREOVP_X86_CLONES
-  switch (resolve(isa)) {
+  switch (resolve_kernel_isa("correlation", isa, {CorrelationIsa::Avx512Popcnt, CorrelationIsa::Avx2})) {
     case CorrelationIsa::Avx512Popcnt: keys_ = keys_avx512; break;
     case CorrelationIsa::Avx2: keys_ = keys_avx2; break;
     default: break;
   }
 #else
-  resolve(isa);
+  resolve_kernel_isa("correlation", isa, {});
 #endif
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "models/kernels/image.h"
+#include "models/kernels/simd.h"
 
 namespace stereovp::kernels {
 
@@ -28,10 +29,9 @@ struct DisparityPair {
   Image8 right_to_left;
 };
 
-/// Instruction set of the cost loop. All give identical results (integer
-/// arithmetic); Auto picks the best the CPU has. Tests force each one.
-enum class CorrelationIsa { Auto, Generic, Avx2, Avx512Popcnt };
-bool correlation_isa_supported(CorrelationIsa isa);
+/// Instruction set of the cost loop (simd.h); Auto picks the best the CPU has.
+using CorrelationIsa = KernelIsa;
+inline bool correlation_isa_supported(CorrelationIsa isa) { return kernel_isa_supported(isa); }
 
 /// Row kernel: one census row of each image in, one row of each map out.
 class CorrelationRowKernel {
