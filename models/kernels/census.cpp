@@ -4,6 +4,7 @@ namespace stereovp::kernels {
 
 CensusRowKernel::CensusRowKernel(const CensusParams& p, int width)
     : n_((p.validate(), detail::check_width("census", width), p.size)), width_(width),
+      zero_border_(p.border == CensusParams::Border::zero),
       padded_(static_cast<std::size_t>(p.size) * (width + p.size - 1)),
       acc_(static_cast<std::size_t>(width)) {}
 
@@ -11,7 +12,14 @@ void CensusRowKernel::operator()(const std::uint8_t* const* rows, std::uint64_t*
   const int r = n_ / 2;
   const int w = width_;
   const int pw = w + n_ - 1;
-  for (int i = 0; i < n_; ++i) detail::pad_row(rows[i], w, r, padded_.data() + i * pw);
+  for (int i = 0; i < n_; ++i) {
+    std::uint8_t* dst = padded_.data() + i * pw;
+    detail::pad_row(rows[i], w, r, dst);
+    if (zero_border_) {
+      std::fill(dst, dst + r, 0);
+      std::fill(dst + r + w, dst + pw, 0);
+    }
+  }
   const std::uint8_t* __restrict centre = rows[r];
   std::uint8_t* __restrict acc = acc_.data();
   std::uint64_t* __restrict code = out;
@@ -36,7 +44,7 @@ void CensusRowKernel::operator()(const std::uint8_t* const* rows, std::uint64_t*
 
 void census_transform(const Image8& in, const CensusParams& p, CensusImage& out) {
   CensusRowKernel kernel(p, in.width);
-  detail::run_window_frame(in, p.size, kernel, out);
+  detail::run_window_frame(in, p.size, kernel, out, p.vertical_border());
 }
 
 CensusImage census_transform(const Image8& in, const CensusParams& p) {

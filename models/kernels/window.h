@@ -13,7 +13,9 @@
 // the last line at the bottom, and holding the edge pixel of its shift
 // register at the left and right ends. A block may instead reflect rows
 // without repeating the edge (BORDER_REFLECT_101: row -1 is row 1), as OpenCV's
-// StereoBM prefilter does; the horizontal rule stays the row kernel's own.
+// StereoBM prefilter does, or read zero rows outside the image (a constant
+// border, as XfOpenCV's census does); the horizontal rule stays the row
+// kernel's own.
 #pragma once
 
 #include <algorithm>
@@ -31,9 +33,11 @@ namespace detail {
 inline int clamp_index(int i, int n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
 
 /// Which input row stands for row i of an n-row image at the top and bottom.
-enum class VerticalBorder { replicate, reflect101 };
+enum class VerticalBorder { replicate, reflect101, zero };
 
+/// The input row standing for row i, or -1 for a row of zeros.
 inline int border_index(int i, int n, VerticalBorder border) {
+  if (border == VerticalBorder::zero) return i < 0 || i >= n ? -1 : i;
   if (border == VerticalBorder::reflect101 && n > 1) {
     if (i < 0) i = -i;
     if (i >= n) i = 2 * (n - 1) - i;
@@ -72,8 +76,12 @@ void run_window_frame(const Image<TIn>& in, int k, RowKernel& kernel, Image<TOut
   const int r = k / 2;
   out.resize(in.width, in.height);
   std::vector<const TIn*> rows(static_cast<std::size_t>(k));
+  const std::vector<TIn> zeros(static_cast<std::size_t>(in.width), TIn{});
   for (int y = 0; y < in.height; ++y) {
-    for (int i = 0; i < k; ++i) rows[i] = in.row(border_index(y - r + i, in.height, border));
+    for (int i = 0; i < k; ++i) {
+      const int src = border_index(y - r + i, in.height, border);
+      rows[i] = src < 0 ? zeros.data() : in.row(src);
+    }
     kernel(rows.data(), out.row(y));
   }
 }
@@ -87,7 +95,7 @@ class WindowLineStream {
   WindowLineStream(int k, int width, VerticalBorder border = VerticalBorder::replicate)
       : k_(k), r_(k / 2), width_(width), border_(border),
         ring_(static_cast<std::size_t>(k - 1) * width), out_(static_cast<std::size_t>(width)),
-        rows_(static_cast<std::size_t>(k)) {}
+        zeros_(static_cast<std::size_t>(width), TIn{}), rows_(static_cast<std::size_t>(k)) {}
 
   template <typename RowKernel>
   const TOut* push(const TIn* line, RowKernel& kernel) {
@@ -95,11 +103,11 @@ class WindowLineStream {
     const TOut* result = nullptr;
     if (n >= r_) {
       const int y = n - r_;
-      // Rows above the image: replicated row 0, or reflected rows that are
-      // already in (reflecting row -j gives row j <= r = n - y).
+      // Rows above the image: replicated row 0, reflected rows that are
+      // already in (reflecting row -j gives row j <= r = n - y), or zeros.
       for (int i = 0; i < k_; ++i) {
         const int src = border_index(y - r_ + i, n + 1, border_);
-        rows_[i] = src == n ? line : slot(src);
+        rows_[i] = src < 0 ? zeros_.data() : src == n ? line : slot(src);
       }
       kernel(rows_.data(), out_.data());
       ++rows_out_;
@@ -117,7 +125,10 @@ class WindowLineStream {
       return nullptr;
     }
     const int y = rows_out_;
-    for (int i = 0; i < k_; ++i) rows_[i] = slot(border_index(y - r_ + i, rows_in_, border_));
+    for (int i = 0; i < k_; ++i) {
+      const int src = border_index(y - r_ + i, rows_in_, border_);
+      rows_[i] = src < 0 ? zeros_.data() : slot(src);
+    }
     kernel(rows_.data(), out_.data());
     ++rows_out_;
     return out_.data();
@@ -135,6 +146,7 @@ class WindowLineStream {
   VerticalBorder border_;
   std::vector<TIn> ring_;
   std::vector<TOut> out_;
+  std::vector<TIn> zeros_;
   std::vector<const TIn*> rows_;
   int rows_in_ = 0;
   int rows_out_ = 0;
@@ -151,8 +163,8 @@ template <typename RowKernel, typename Params, typename TIn, typename TOut,
           detail::VerticalBorder Border = detail::VerticalBorder::replicate>
 class WindowFilterStream {
  public:
-  WindowFilterStream(const Params& p, int width)
-      : size_(p.size), kernel_(p, width), stream_(p.size, width, Border) {}
+  WindowFilterStream(const Params& p, int width, detail::VerticalBorder border = Border)
+      : size_(p.size), kernel_(p, width), stream_(p.size, width, border) {}
   const TOut* push(const TIn* line) { return stream_.push(line, kernel_); }
   const TOut* flush() { return stream_.flush(kernel_); }
   void reset() { stream_.reset(); }

@@ -32,17 +32,31 @@ Image8 xsobel_prefilter(const Image8& in, const XSobelParams& p) {
   XSobelRowKernel kernel(p, in.width);
   Image8 out;
   detail::run_window_frame(in, p.size, kernel, out, detail::VerticalBorder::reflect101);
-  if (in.height % 2 == 1) std::fill(out.row(in.height - 1), out.row(in.height - 1) + in.width, p.pre_filter_cap);
+  auto cap_row = [&](int y) { std::fill(out.row(y), out.row(y) + in.width, p.pre_filter_cap); };
+  if (p.rows == XSobelParams::Rows::xf) {
+    cap_row(0);
+    cap_row(in.height - 1);
+  } else if (in.height % 2 == 1) {
+    cap_row(in.height - 1);
+  }
   return out;
 }
 
 XSobelStream::XSobelStream(const XSobelParams& p, int width)
-    : stream_(p, width), edge_row_(static_cast<std::size_t>(width), static_cast<std::uint8_t>(p.pre_filter_cap)) {}
+    : stream_(p, width), rule_(p.rows),
+      edge_row_(static_cast<std::size_t>(width), static_cast<std::uint8_t>(p.pre_filter_cap)) {}
+
+const std::uint8_t* XSobelStream::edge_rows(const std::uint8_t* line, bool last) const {
+  if (!line) return line;
+  if (rule_ == XSobelParams::Rows::xf) return stream_.rows_out() == 1 || last ? edge_row_.data() : line;
+  return last && stream_.rows_in() % 2 == 1 ? edge_row_.data() : line;
+}
+
+const std::uint8_t* XSobelStream::push(const std::uint8_t* line) { return edge_rows(stream_.push(line), false); }
 
 const std::uint8_t* XSobelStream::flush() {
   const std::uint8_t* line = stream_.flush();
-  const bool last = line && stream_.rows_out() == stream_.rows_in();
-  return last && stream_.rows_in() % 2 == 1 ? edge_row_.data() : line;
+  return edge_rows(line, line && stream_.rows_out() == stream_.rows_in());
 }
 
 }  // namespace stereovp::kernels

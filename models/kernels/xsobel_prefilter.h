@@ -7,7 +7,10 @@
 // values are 0..2*cap; `cap` is StereoBM's preFilterCap (1..63).
 // OpenCV's own edge rules, kept so the output equals it: the first and last
 // column are `cap` (no derivative there), and it filters rows in pairs, so
-// when the height is odd the last row is `cap` too.
+// when the height is odd the last row is `cap` too. XfOpenCV's StereoBM
+// prefilter (Rows::xf) differs only in the first and last row, which it sets
+// to `cap` (xf::Sobel with a constant border, whose border pixels its clip
+// stage zeroes).
 #pragma once
 
 #include <cstdint>
@@ -19,8 +22,10 @@ namespace stereovp::kernels {
 
 /// @brief Parameters of the x-Sobel prefilter.
 struct XSobelParams {
+  enum class Rows { opencv, xf };  ///< whose rule the first and last rows follow
   int size = 3;             ///< the Sobel window (fixed)
   int pre_filter_cap = 31;  ///< StereoBM preFilterCap, 1..63
+  Rows rows = Rows::opencv;
   void validate() const;
 };
 
@@ -43,15 +48,18 @@ Image8 xsobel_prefilter(const Image8& in, const XSobelParams& p);
 class XSobelStream {
  public:
   XSobelStream(const XSobelParams& p, int width);
-  const std::uint8_t* push(const std::uint8_t* line) { return stream_.push(line); }
+  const std::uint8_t* push(const std::uint8_t* line);
   const std::uint8_t* flush();
   void reset() { stream_.reset(); }
 
  private:
   using Rows = WindowFilterStream<XSobelRowKernel, XSobelParams, std::uint8_t, std::uint8_t,
                                   detail::VerticalBorder::reflect101>;
+  const std::uint8_t* edge_rows(const std::uint8_t* line, bool last) const;
+
   Rows stream_;
-  std::vector<std::uint8_t> edge_row_;  // all `cap`: the last row of an odd-height frame
+  XSobelParams::Rows rule_;
+  std::vector<std::uint8_t> edge_row_;  // all `cap`: rows without a derivative
 };
 
 }  // namespace stereovp::kernels

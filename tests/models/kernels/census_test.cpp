@@ -13,10 +13,11 @@ using test::random_image;
 
 // Reference written per pixel: collect the comparison results as characters
 // in raster order, then let std::bitset parse them (first char = MSB).
-CensusImage reference_census(const Image8& in, int n) {
+CensusImage reference_census(const Image8& in, int n, bool zero_border = false) {
   const int r = n / 2;
   CensusImage out(in.width, in.height);
-  auto px = [&](int x, int y) {
+  auto px = [&](int x, int y) -> int {
+    if (zero_border && (x < 0 || y < 0 || x >= in.width || y >= in.height)) return 0;
     x = std::min(std::max(x, 0), in.width - 1);
     y = std::min(std::max(y, 0), in.height - 1);
     return in.at(x, y);
@@ -67,6 +68,17 @@ TEST(Census, UsesOnlyTheLowBitsAndMatchesOnAloe) {
   for (auto c : got.pixels) all |= c;
   EXPECT_EQ(all >> 48, 0u);
   EXPECT_NE(all >> 47, 0u) << "the MSB (top-left neighbour) is never set on a real image?";
+}
+
+TEST(Census, ZeroBorderReadsZerosOutsideTheImage) {
+  CensusParams p{5};
+  p.border = CensusParams::Border::zero;
+  for (auto [w, h] : test::stream_sizes()) {
+    const Image8 in = random_image(w, h, 31u + w, 1, 255);
+    EXPECT_EQ(census_transform(in, p), reference_census(in, 5, true)) << w << "x" << h;
+    CensusStream stream(p, w, p.vertical_border());
+    EXPECT_EQ(test::run_stream<std::uint64_t>(stream, in), reference_census(in, 5, true)) << w << "x" << h;
+  }
 }
 
 TEST(Census, StreamEqualsFrame) {

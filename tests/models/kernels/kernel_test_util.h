@@ -43,6 +43,14 @@ inline cv::Mat to_mat(const Image8& img) {
   return m;
 }
 
+inline cv::Mat to_mat(const Image<float>& img) {
+  cv::Mat m(img.height, img.width, CV_32F);
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) m.at<float>(y, x) = img.at(x, y);
+  }
+  return m;
+}
+
 /// Grey Aloe view ("aloeL.jpg"/"aloeR.jpg"), empty when opencv-doc is missing.
 inline cv::Mat load_aloe(const std::string& name) {
   return cv::imread(std::string(kAloeDir) + name, cv::IMREAD_GRAYSCALE);

@@ -16,13 +16,14 @@ namespace {
 using test::from_mat;
 using test::random_image;
 
-Image8 opencv_reference(const Image8& in, int cap) {
+Image8 opencv_reference(const Image8& in, int cap, bool xf_rows = false) {
   cv::Mat d;
   cv::Sobel(test::to_mat(in), d, CV_16S, 1, 0, 3, 1, 0, cv::BORDER_REFLECT_101);
   Image8 out(in.width, in.height);
   for (int y = 0; y < in.height; ++y)
     for (int x = 0; x < in.width; ++x) {
-      const bool edge = x == 0 || x == in.width - 1 || (in.height % 2 == 1 && y == in.height - 1);
+      const bool edge_row = xf_rows ? (y == 0 || y == in.height - 1) : (in.height % 2 == 1 && y == in.height - 1);
+      const bool edge = x == 0 || x == in.width - 1 || edge_row;
       const int v = std::clamp<int>(d.at<short>(y, x), -cap, cap) + cap;
       out.at(x, y) = static_cast<std::uint8_t>(edge ? cap : v);
     }
@@ -67,6 +68,19 @@ TEST(XSobelPrefilter, StreamEqualsFrame) {
     XSobelStream stream(with_cap(20), w);
     for (int frame = 0; frame < 2; ++frame)
       EXPECT_EQ(test::run_stream<std::uint8_t>(stream, img), xsobel_prefilter(img, with_cap(20))) << w << "x" << h;
+  }
+}
+
+// XfOpenCV's prefilter: the same derivative, the first and last rows cap.
+TEST(XSobelPrefilter, XfRowsAreCapAtTheTopAndBottom) {
+  unsigned seed = 60;
+  for (auto [w, h] : test::stream_sizes()) {
+    const Image8 img = random_image(w, h, seed++);
+    XSobelParams p = with_cap(17);
+    p.rows = XSobelParams::Rows::xf;
+    EXPECT_EQ(xsobel_prefilter(img, p), opencv_reference(img, 17, true)) << w << "x" << h;
+    XSobelStream stream(p, w);
+    EXPECT_EQ(test::run_stream<std::uint8_t>(stream, img), opencv_reference(img, 17, true)) << w << "x" << h;
   }
 }
 
