@@ -12,3 +12,11 @@ add_executable(stereovp-census-reference census_reference.cpp)
 target_include_directories(stereovp-census-reference PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(stereovp-census-reference PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(stereovp-census-reference PRIVATE stereovp_kernels opencv_core opencv_imgcodecs)
+
+# The calibration block's C conversions (sw/lib/stereo_calibration.c), the
+# firmware's own code, compiled for the host too so that tools and tests
+# convert exactly as the firmware does.
+add_library(stereovp_calibration_block STATIC ${PROJECT_SOURCE_DIR}/sw/lib/stereo_calibration.c)
+target_include_directories(stereovp_calibration_block PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sw)
+target_compile_options(stereovp_calibration_block PRIVATE ${STEREOVP_WARNINGS})
+

@@ -21,7 +21,8 @@ def test_shipped_catalog_types(catalog):
     files = {os.path.splitext(f)[0] for f in os.listdir(os.path.join(ROOT, "gen", "blocks")) if f.endswith(".yaml")}
     assert {b.type for b in catalog} == files
     assert {"ddr4", "sram", "cadence_uart", "gic400", "axi_dma", "mean_filter", "census_transform",
-            "hamming_correlation", "lr_check", "median_filter", "xsobel_prefilter"} <= files
+            "hamming_correlation", "lr_check", "median_filter", "xsobel_prefilter", "remap", "rectify_map",
+            "stereo_bm", "sgbm"} <= files
 
 
 def test_every_hls_block_has_a_latency_parameter(catalog):
@@ -68,6 +69,27 @@ def test_dma_registers(catalog):
     sr = reg(dma, "S2MM_DMASR")
     assert sr.offset == 0x34 and sr.spec_masks()["w1c"] == 0x7000
     assert reg(dma, "S2MM_LENGTH").offset == 0x58
+
+
+def test_an_entry_gives_an_inherited_parameter_its_own_default(catalog):
+    """xf's matchers take NDISP/PU (and SGBM 2 NDISP/PU) cycles a pixel: their ii defaults say so."""
+    bm, sgbm = catalog.get("stereo_bm"), catalog.get("sgbm")
+    assert bm.params["ii"]["default_expr"] == "ndisp // parallel_units"
+    assert bm.params["ii"]["min"] == 1 and "max" in bm.params["ii"]
+    assert sgbm.params["ii"]["default_expr"] == "2 * ndisp // parallel_units"
+    assert "default_expr" not in catalog.get("mean_filter").params["ii"]
+
+
+def test_line_buffers_count_identical_memories(catalog):
+    """An HLS array partitioned per row is `count` memories: xf's SGBM is 205 BRAM18K at 1080p."""
+    from gen.resources import estimate
+    sgbm = catalog.get("sgbm")
+    params = {n: s.get("default") for n, s in sgbm.params.items()}
+    params.update(max_width=1920, ndisp=64, parallel_units=32, directions=4)
+    est = estimate(sgbm, params)
+    assert [(b["name"], b["count"], b["bram18k"]) for b in est["line_buffers"]] == [
+        ("census_lines", 10, 10), ("path_costs", 192, 192), ("path_minima", 3, 3)]
+    assert est["bram18k"] == 205 and est["dsp"] == 141
 
 
 @pytest.mark.parametrize("rows,depth,bits,expected", [

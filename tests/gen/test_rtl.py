@@ -22,7 +22,9 @@ CONFIG_NAMES = [os.path.splitext(os.path.basename(c))[0] for c in CONFIGS] + ["a
 # Narrower than the catalog defaults where the default would only make the
 # simulations and syntheses slower; any other hls type runs at its defaults.
 SMALL_PARAMS = {"hamming_correlation": {"max_disparity": 15, "census_bits": 24},
-                "lr_check": {"max_disparity": 15}, "census_transform": {"window": 5}}
+                "lr_check": {"max_disparity": 15}, "census_transform": {"window": 5},
+                "stereo_bm": {"window": 5, "ndisp": 16}, "sgbm": {"ndisp": 16, "parallel_units": 16},
+                "remap": {"win_rows": 8}}
 
 
 def all_blocks_config(catalog):

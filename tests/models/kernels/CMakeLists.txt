@@ -8,5 +8,5 @@ stereovp_add_gtest(kernels_test
     validation_test.cpp
     pipeline_test.cpp
     ${_type_kernel_tests}
-  DEPS stereovp_kernels opencv_core opencv_imgproc opencv_imgcodecs
+  DEPS stereovp_kernels opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d stereovp_calibration_block
   LABELS kernels unit)
