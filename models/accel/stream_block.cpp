@@ -87,6 +87,22 @@ void StreamBlock::thread() {
     }
 }
 
+void StreamBlock::set_lag(unsigned rows, unsigned pixels) {
+    params_.lag_rows = rows;
+    params_.lag_pixels = pixels;
+}
+
+void StreamBlock::delay_input(unsigned port, unsigned lines) { inputs_.at(port).delay = lines; }
+
+// Nothing to stream; clearing ap_start even with auto_restart keeps it from spinning.
+void StreamBlock::reject_start() {
+    ++stats_.rejected_starts;
+    regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_START::mask);
+    regs_.set_bits(hc::CTRL::offset, hc::CTRL::AP_READY::mask | hc::CTRL::AP_DONE::mask | hc::CTRL::AP_IDLE::mask);
+    set_event(hc::ISR::AP_READY::mask | hc::ISR::AP_DONE::mask);
+    running_ = false;
+}
+
 void StreamBlock::run_frame() {
     running_ = true;
     frame_start_ = sc_time_stamp();
@@ -96,31 +112,25 @@ void StreamBlock::run_frame() {
     regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_IDLE::mask | hc::CTRL::AP_READY::mask);
     const bool bad_size = width_ == 0 || height_ == 0 || unsigned(width_) > params_.max_width ||
                           unsigned(height_) > params_.max_height;
-    if (bad_size) {
-        // Nothing to stream; clearing ap_start even with auto_restart keeps it from spinning.
-        ++stats_.rejected_starts;
-        regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_START::mask);
-        regs_.set_bits(hc::CTRL::offset, hc::CTRL::AP_READY::mask | hc::CTRL::AP_DONE::mask | hc::CTRL::AP_IDLE::mask);
-        set_event(hc::ISR::AP_READY::mask | hc::ISR::AP_DONE::mask);
-        running_ = false;
-        return;
-    }
+    if (bad_size || !accept_parameters()) return reject_start();
     begin_frame(width_, height_);
-    // Lines whose pixels are still in the pipeline: its depth plus the window's
-    // look-ahead into the next row, in lines, and the line being written.
+    unsigned delay = 0;
+    for (const Port& p : inputs_) delay = std::max(delay, p.delay);
+    steps_ = height_ + int(delay);
+    // Lines whose pixels are still in the pipeline: its depth plus the pixel
+    // look-ahead, in lines, and the line being written.
     const uint64_t row_cycles = uint64_t(width_) * params_.ii;
-    pending_limit_ = std::size_t((params_.depth + (params_.window / 2) * params_.ii) / row_cycles) + 2;
-    line_done_.assign(static_cast<std::size_t>(height_), sc_time());
+    pending_limit_ = std::size_t((params_.depth + params_.lag_pixels * params_.ii) / row_cycles) + 2;
+    line_done_.assign(static_cast<std::size_t>(steps_), sc_time());
     emitted_ = 0;
     saw_tlast_ = false;
     input_ended_ = false;
     std::vector<std::vector<uint8_t>> lines(inputs_.size());
     std::vector<const uint8_t*> ptrs(inputs_.size());
-    for (int y = 0; y < height_; ++y) {
-        consume_line(y, lines);
-        for (std::size_t i = 0; i < lines.size(); ++i) ptrs[i] = lines[i].data();
+    for (int step = 0; step < steps_; ++step) {
+        consume_line(step, lines, ptrs);
         process_line(ptrs);
-        emit_ready(y, false);
+        emit_ready(step, false);
     }
     // ap_ready: the last input pixel is in; HLS clears ap_start here unless auto_restart.
     if (!(regs_.get(hc::CTRL::offset) & hc::CTRL::AUTO_RESTART::mask)) regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_START::mask);
@@ -128,7 +138,7 @@ void StreamBlock::run_frame() {
     set_event(hc::ISR::AP_READY::mask);
     if (!inputs_.empty() && inputs_[0].channel && !saw_tlast_ && !input_ended_) ++stats_.tlast_missing;
     end_frame();
-    emit_ready(height_ - 1, true);
+    emit_ready(steps_ - 1, true);
     while (!pending_.empty()) sc_core::wait(pending_popped_);  // ap_done: the last pixel is out
     finish_frame();
 }
@@ -196,15 +206,18 @@ StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& li
     return LineEnd::none;
 }
 
-void StreamBlock::consume_line(int y, std::vector<std::vector<uint8_t>>& lines) {
-    const bool final_line = y == height_ - 1;
+void StreamBlock::consume_line(int step, std::vector<std::vector<uint8_t>>& lines, std::vector<const uint8_t*>& ptrs) {
     const sc_time asked = sc_time_stamp();  // after any wait for room in the pipeline: back-pressure, not input stall
     bool early = false;
     for (std::size_t i = 0; i < inputs_.size(); ++i) {
         Port& port = inputs_[i];
+        const int y = step - int(port.delay);
+        ptrs[i] = nullptr;
+        if (y < 0 || y >= height_) continue;
         const LineEnd end = read_line(port, lines[i]);
+        ptrs[i] = lines[i].data();
         if (end == LineEnd::none) continue;
-        if (end == LineEnd::tlast && final_line) saw_tlast_ = true;
+        if (end == LineEnd::tlast && y == height_ - 1) saw_tlast_ = true;
         else early = true;
     }
     if (early && !input_ended_) {
@@ -212,12 +225,12 @@ void StreamBlock::consume_line(int y, std::vector<std::vector<uint8_t>>& lines) 
         ++stats_.tlast_early;
     }
     const sc_time pace = period_ * double(uint64_t(width_) * params_.ii);
-    const sc_time target = (y == 0 ? frame_start_ : line_done_[y - 1]) + pace;
+    const sc_time target = (step == 0 ? frame_start_ : line_done_[step - 1]) + pace;
     const sc_time now = sc_time_stamp();
     if (now < target) sc_core::wait(target - now);
     else stats_.stall_in += now - std::max(target, asked);
-    line_done_[y] = sc_time_stamp();
-    if (y == 0) {
+    line_done_[step] = sc_time_stamp();
+    if (step == 0) {
         const sc_time first = period_ * double(uint64_t(width_ - 1) * params_.ii);
         first_in_ = std::max(frame_start_, line_done_[0] > first ? line_done_[0] - first : sc_time());
     }
@@ -225,17 +238,17 @@ void StreamBlock::consume_line(int y, std::vector<std::vector<uint8_t>>& lines) 
 
 // When the last pixel of output line j leaves: in(min(p + lag, last)) + depth.
 sc_time StreamBlock::ready_time(int j) const {
-    const int64_t k = params_.window, w = width_;
-    const int64_t lag = (k - 1) * w + (k - 1) / 2;
-    const int64_t y_in = std::min<int64_t>(j + k - 1, height_ - 1);
+    const int64_t w = width_, rows = params_.lag_rows;
+    const int64_t lag = rows * w + params_.lag_pixels;
+    const int64_t y_in = std::min<int64_t>(j + rows, steps_ - 1);
     const int64_t pixels = (j + 1) * w + lag - (y_in + 1) * w;
     return line_done_[static_cast<std::size_t>(y_in)] + period_ * double(params_.depth) +
            period_ * double(uint64_t(pixels) * params_.ii);
 }
 
 void StreamBlock::emit_ready(int y_done, bool tail) {
-    const int k = static_cast<int>(params_.window);
-    while (emitted_ < height_ && (tail || emitted_ + k - 1 <= y_done)) {
+    const int rows = static_cast<int>(params_.lag_rows);
+    while (emitted_ < height_ && (tail || emitted_ + rows <= y_done)) {
         bool have = true;
         for (const Port& p : outputs_) have = have && !p.queued.empty();
         if (!have) break;
@@ -293,13 +306,15 @@ void StreamBlock::produce(unsigned port, const void* line) {
 nlohmann::json StreamBlock::report() const {
     const unsigned w = width_ ? unsigned(width_) : params_.max_width;
     const unsigned h = height_ ? unsigned(height_) : params_.max_height;
-    const uint64_t lag = uint64_t(params_.window - 1) * w + (params_.window - 1) / 2;
+    const uint64_t lag = uint64_t(params_.lag_rows) * w + params_.lag_pixels;
     nlohmann::json buffers = nlohmann::json::array();
     for (const catalog::LineBuffer& b : resources_.line_buffers) buffers.push_back(b.report());
     const double cycle_s = period_.to_seconds();
-    return {{"clock_hz", params_.clock_hz},
+    nlohmann::json r = {{"clock_hz", params_.clock_hz},
             {"ii", params_.ii},
             {"window", params_.window},
+            {"lag_rows", params_.lag_rows},
+            {"lag_pixels", params_.lag_pixels},
             {"depth_cycles", params_.depth},
             {"width", w},
             {"height", h},
@@ -322,6 +337,8 @@ nlohmann::json StreamBlock::report() const {
             {"line_buffers", buffers},
             {"bram18k", resources_.bram18k},
             {"resources", resources_.report()}};
+    report_extra(r);
+    return r;
 }
 
 }  // namespace stereovp

@@ -28,6 +28,10 @@ struct StreamBlockParams {
     unsigned depth = 0;             ///< pipeline depth in cycles (the instance's `latency`)
     unsigned max_width = 0;         ///< largest WIDTH the line buffers hold
     unsigned max_height = 0;
+    /// Input an output pixel waits for beyond its own position: lag_rows lines
+    /// and lag_pixels pixels (a k x k window: k-1 and (k-1)/2).
+    unsigned lag_rows = 0;
+    unsigned lag_pixels = 0;
 };
 
 /// @brief Everything a StreamBlock takes from its catalog type and instance.
@@ -48,6 +52,8 @@ HlsBlockSpec hls_block_spec(const typename M::Params& p) {
     s.params.clock_hz = p.clock;
     s.params.ii = unsigned(p.ii);
     s.params.window = unsigned(M::window_size(p));
+    s.params.lag_rows = s.params.window - 1;
+    s.params.lag_pixels = (s.params.window - 1) / 2;
     s.params.depth = unsigned(M::latency(p));
     s.params.max_width = unsigned(p.max_width);
     s.params.max_height = unsigned(p.max_height);
@@ -66,16 +72,20 @@ HlsBlockSpec hls_block_spec(const typename M::Params& p) {
 /// set; ap_done is set at the last output pixel and clears on read; ap_idle is
 /// low while a frame runs. ISR bits are set by done/ready when enabled in IER
 /// and toggle on write 1; the interrupt line is GIE && (ISR & IER).
-/// A start with WIDTH or HEIGHT of 0 or above max_width/max_height completes at
-/// once without touching the streams (`rejected_starts`).
+/// A start with WIDTH or HEIGHT of 0 or above max_width/max_height, or with
+/// parameters the block rejects, completes at once without touching the
+/// streams (`rejected_starts`).
 ///
-/// Timing, one image line per stream packet: input line y is taken no earlier
-/// than W x II cycles after line y-1 (its data may arrive later: input stall);
-/// with lag = (k-1) x W + (k-1)/2 pixels, output pixel p leaves at
-/// in(min(p + lag, last)) + depth cycles, paced at II, so the first output comes
-/// (k-1) rows + (k-1)/2 pixels + depth after the first input and a frame takes
-/// W x H x II cycles plus that fill. An output line is written when its last
-/// pixel would leave; a blocked write is output stall (back-pressure).
+/// Timing, one image line per stream packet, in steps of W x II cycles: at
+/// step s every input port takes its line s - offset (offset 0 unless the
+/// block delays a port, as remap delays its maps), no earlier than W x II
+/// cycles after step s-1 (data arriving later: input stall). With lag =
+/// lag_rows x W + lag_pixels (a k x k window: k-1 rows and (k-1)/2 pixels),
+/// output pixel p leaves at in(min(p + lag, last)) + depth cycles, paced at
+/// II, so the first output comes lag + depth after the first input and a
+/// frame takes W x H x II cycles plus that fill. An output line is written
+/// when its last pixel would leave; a blocked write is output stall
+/// (back-pressure).
 /// Stream framing: TUSER on the first output line, TLAST on the last. An input
 /// TLAST before the frame's last pixel (a short image) ends the input: the rest
 /// of the frame is zeros (`tlast_early`); a frame whose last pixel came without
@@ -110,21 +120,33 @@ protected:
     RegisterBank& regs() { return regs_; }
     /// Registers whose writes while running are counted (beside WIDTH/HEIGHT).
     void watch_parameter(uint32_t offset);
+    /// The lag of an output pixel behind the input (constructor only; the
+    /// default follows the window, see StreamBlockParams).
+    void set_lag(unsigned rows, unsigned pixels);
+    /// Input port `port` (catalog order among the inputs) takes its line y at
+    /// step y + lines; the frame then runs H + the largest delay steps.
+    void delay_input(unsigned port, unsigned lines);
 
     /// Subclass hooks, called from the block's thread.
     virtual void latch_parameters() {}
+    /// After latch_parameters(): false rejects the start (`rejected_starts`).
+    virtual bool accept_parameters() { return true; }
     virtual void begin_frame(int width, int height) = 0;
-    /// One input line per input port (in catalog order).
+    /// One step: per input port (catalog order) its line, or nullptr for a
+    /// delayed port before its first line or after its last.
     virtual void process_line(const std::vector<const uint8_t*>& inputs) = 0;
     /// After the last input line: produce the remaining output lines.
     virtual void end_frame() = 0;
     /// Queues the next output line of output `port` (width x bytes_per_pixel bytes).
     void produce(unsigned port, const void* line);
+    /// Block-specific entries of report() (e.g. a remap's window misses).
+    virtual void report_extra(nlohmann::json&) const {}
 
 private:
     struct Port {
         std::string name;
         unsigned bytes_per_pixel = 1;
+        unsigned delay = 0;  // input: steps before its first line
         AxiStreamChannel* channel = nullptr;
         std::vector<uint8_t> carry;  // input: bytes of the last packet beyond the line
         bool carry_last = false;     // the carried bytes end with TLAST
@@ -143,7 +165,8 @@ private:
     void finish_frame();
     enum class LineEnd { none, tlast, short_line };  // how the packets of one line ended
     LineEnd read_line(Port& port, std::vector<uint8_t>& line);
-    void consume_line(int y, std::vector<std::vector<uint8_t>>& lines);
+    void consume_line(int step, std::vector<std::vector<uint8_t>>& lines, std::vector<const uint8_t*>& ptrs);
+    void reject_start();
     void emit_ready(int y_done, bool tail);
     void output_thread();
     void write_line(OutputLine& line);
@@ -163,6 +186,7 @@ private:
     bool input_ended_ = false;  // TLAST seen early in this frame
     bool saw_tlast_ = false;
     int width_ = 0, height_ = 0;
+    int steps_ = 0;    // height_ + the largest input delay
     int emitted_ = 0;  // output lines handed to the output thread in this frame
     sc_core::sc_time frame_start_, first_in_;
     // Output lines computed but not yet out, with the time their last pixel
@@ -172,7 +196,7 @@ private:
     std::deque<OutputLine> pending_;
     std::size_t pending_limit_ = 2;
     sc_core::sc_event pending_pushed_, pending_popped_;
-    std::vector<sc_core::sc_time> line_done_;  // when input line y was taken
+    std::vector<sc_core::sc_time> line_done_;  // when step y's lines were taken
     Stats stats_;
     TraceRecorder* trace_ = nullptr;
     unsigned track_ = 0;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <random>
@@ -93,18 +94,24 @@ void feed(AxiStreamChannel& ch, const kernels::Image<T>& img, std::size_t chunk)
     }
 }
 
-/// Reads h lines of w pixels; framing_ok: one line per packet, TUSER first, TLAST last.
-inline kernels::Image8 collect(AxiStreamChannel& ch, int w, int h, bool* framing_ok = nullptr) {
-    kernels::Image8 out(w, h);
+/// Reads h lines of w pixels of T; framing_ok: one line per packet, TUSER first, TLAST last.
+template <typename T>
+kernels::Image<T> collect_as(AxiStreamChannel& ch, int w, int h, bool* framing_ok = nullptr) {
+    kernels::Image<T> out(w, h);
     bool ok = true;
     for (int y = 0; y < h; ++y) {
         StreamPacket p;
         ch.read(p);
-        ok = ok && p.data.size() == std::size_t(w) && p.user == (y == 0) && p.last == (y == h - 1);
-        std::copy(p.data.begin(), p.data.end(), out.row(y));
+        const bool whole = p.data.size() == std::size_t(w) * sizeof(T);
+        ok = ok && whole && p.user == (y == 0) && p.last == (y == h - 1);
+        std::memcpy(out.row(y), p.data.data(), std::min(p.data.size(), std::size_t(w) * sizeof(T)));
     }
     if (framing_ok) *framing_ok = ok;
     return out;
+}
+
+inline kernels::Image8 collect(AxiStreamChannel& ch, int w, int h, bool* framing_ok = nullptr) {
+    return collect_as<uint8_t>(ch, w, h, framing_ok);
 }
 
 }  // namespace stereovp::test
