@@ -12,4 +12,4 @@ target_compile_definitions(stereovp_platform PRIVATE
 
 add_executable(stereovp main.cpp)
 target_compile_options(stereovp PRIVATE ${STEREOVP_WARNINGS})
-target_link_libraries(stereovp PRIVATE stereovp_platform stereovp_eval CLI11::CLI11)
+target_link_libraries(stereovp PRIVATE stereovp_platform stereovp_eval stereovp_calibrate CLI11::CLI11)

@@ -15,6 +15,7 @@
 #include "platform/report.h"
 #include "platform/simulation.h"
 #include "platform/units.h"
+#include "tools/calibrate.h"
 #include "tools/eval.h"
 
 namespace {
@@ -105,6 +106,8 @@ int sc_main(int argc, char** argv) {
                     "after the run, write memory as an image: ADDR:WxH:FORMAT@FILE, FORMAT png8|pgm8|raw8|jet|jetN (repeatable)");
     CLI::App* eval = app.add_subcommand("eval", "accuracy of a disparity map: bad-1, bad-2, density")->allow_extras();
     eval->footer("  --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...");
+    CLI::App* calib = app.add_subcommand("calibrate", "stereo calibration from chessboard pairs")->allow_extras();
+    calib->footer("  --list XML | --pair LEFT RIGHT ... [--board WxH] [--square S] [--alpha A] [--out FILE.yml] [--params FILE.bin]");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -112,6 +115,7 @@ int sc_main(int argc, char** argv) {
         return rc == 0 ? 0 : stereovp::kExitBadInput;
     }
     if (eval->parsed()) return stereovp::eval::run_eval_cli(eval->remaining());
+    if (calib->parsed()) return stereovp::calibrate::run_calibrate_cli(calib->remaining());
     try {
         return run_command(run);
     } catch (const stereovp::InputError& e) {

@@ -20,3 +20,7 @@ add_library(stereovp_calibration_block STATIC ${PROJECT_SOURCE_DIR}/sw/lib/stere
 target_include_directories(stereovp_calibration_block PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sw)
 target_compile_options(stereovp_calibration_block PRIVATE ${STEREOVP_WARNINGS})
 
+# `stereovp calibrate`: stereo calibration from chessboard pairs (OpenCV calib3d).
+stereovp_add_component(calibrate
+  SOURCES calibrate.cpp
+  DEPS stereovp_calibration_block opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
