@@ -26,7 +26,23 @@ nlohmann::json make_report(Platform& platform, const RunResult& r) {
     j["bus"] = platform.bus_report();
     j["streams"] = platform.stream_reports();
     j["pipeline"] = pipeline_report(platform.config(), j["components"]);
+    j["resources"] = resources_total(j["components"]);
     return j;
+}
+
+nlohmann::json resources_total(const nlohmann::json& components) {
+    nlohmann::json total = {{"bram18k", 0}, {"lut", 0}, {"ff", 0}, {"dsp", 0}, {"components", nlohmann::json::array()},
+                            {"missing", nlohmann::json::object()}};
+    for (const auto& [name, report] : components.items()) {
+        const auto r = report.find("resources");
+        if (r == report.end() || !r->is_object()) continue;
+        total["components"].push_back(name);
+        for (const char* kind : {"bram18k", "lut", "ff", "dsp"}) {
+            if (r->contains(kind)) total[kind] = total[kind].get<int64_t>() + r->at(kind).get<int64_t>();
+            else total["missing"][kind].push_back(name);
+        }
+    }
+    return total;
 }
 
 void write_json(const nlohmann::json& report, const std::string& path) {

@@ -11,6 +11,12 @@ namespace stereovp {
 /// The run's report (keys documented in the README, "report.json").
 nlohmann::json make_report(Platform& platform, const RunResult& result);
 
+/// The resource estimate of the whole PL: the sum over every component report
+/// with a `resources` entry (the HLS blocks) of bram18k, lut, ff and dsp,
+/// and the components summed; a block without a formula for a kind is listed
+/// under `missing.<kind>`.
+nlohmann::json resources_total(const nlohmann::json& component_reports);
+
 /// Writes `report` as indented JSON; throws InputError if the file cannot be written.
 void write_json(const nlohmann::json& report, const std::string& path);
 
