@@ -64,11 +64,13 @@ EvalResult evaluate(const cv::Mat& estimate, const cv::Mat& gt, const EvalOption
       const double err = std::abs(e[x] * opt.scale_estimate - g[x] * opt.scale_gt);
       r.bad1_count += err > 1.0;
       r.bad2_count += err > 2.0;
+      r.within10_count += err <= 10.0;
     }
   }
   r.bad1 = percent(r.bad1_count, r.valid_gt);
   r.bad2 = percent(r.bad2_count, r.valid_gt);
   r.density = percent(r.valid_estimate, r.valid_gt);
+  r.within10 = percent(r.within10_count, r.valid_gt);
   return r;
 }
 
@@ -79,10 +81,10 @@ cv::Mat resize_ground_truth(const cv::Mat& gt, cv::Size size) {
 }
 
 std::string format_result(const EvalResult& r) {
-  char buf[160];
+  char buf[200];
   std::snprintf(buf, sizeof buf,
-                "bad-1 %6.2f%%  bad-2 %6.2f%%  density %6.2f%%  (%lld valid-GT pixels)", r.bad1,
-                r.bad2, r.density, static_cast<long long>(r.valid_gt));
+                "bad-1 %6.2f%%  bad-2 %6.2f%%  density %6.2f%%  (%lld valid-GT pixels)  within-10 %6.2f%%",
+                r.bad1, r.bad2, r.density, static_cast<long long>(r.valid_gt), r.within10);
   return buf;
 }
 

@@ -30,9 +30,11 @@ struct EvalResult {
   std::int64_t valid_estimate = 0;  ///< of those, pixels with a valid estimate
   std::int64_t bad1_count = 0;      ///< invalid or off by more than 1 pixel
   std::int64_t bad2_count = 0;      ///< invalid or off by more than 2 pixels
+  std::int64_t within10_count = 0;  ///< valid and within 10 pixels (the thesis's accuracy metric)
   double bad1 = 0.0;                ///< percent
   double bad2 = 0.0;                ///< percent
   double density = 0.0;             ///< percent
+  double within10 = 0.0;            ///< percent
 };
 
 /// Single-channel estimate and GT of equal size, any of CV_8U, CV_16U, CV_16S,
@@ -44,7 +46,7 @@ EvalResult evaluate(const cv::Mat& estimate, const cv::Mat& gt, const EvalOption
 /// scale_gt = size.width / gt.cols.
 cv::Mat resize_ground_truth(const cv::Mat& gt, cv::Size size);
 
-/// One line: "bad-1 12.34%  bad-2 8.76%  density 91.20%  (N valid-GT pixels)".
+/// One line: "bad-1 12.34%  bad-2 8.76%  density 91.20%  (N valid-GT pixels)  within-10 95.10%".
 std::string format_result(const EvalResult& r);
 
 /// `eval --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...`:

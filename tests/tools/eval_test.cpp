@@ -47,6 +47,20 @@ TEST(Eval, HandMadeIntegerMaps) {
 //   GT px:                 10   10   10   20   -> errors 0, 1, -, 1
 // "more than t" is strict: an error of exactly 1 is not bad-1.
 // bad-1 = 1/4 = 25%, bad-2 = 25%, density 75%.
+// The thesis's metric: valid and at most 10 px off (inclusive), of valid-GT pixels.
+//   GT:  30 30 30 30 30      est: 30 40 41 20 (invalid 65)   errors 0, 10, 11, 10, invalid
+// within-10: 30, 40, 20 -> 3/5 = 60%
+TEST(Eval, WithinTenPixels) {
+  const cv::Mat gt = u8(1, 5, {30, 30, 30, 30, 30});
+  const cv::Mat est = u8(1, 5, {30, 40, 41, 20, 65});
+  EvalOptions opt;
+  opt.invalid_estimate = {65};
+  const EvalResult r = evaluate(est, gt, opt);
+  EXPECT_EQ(r.within10_count, 3);
+  EXPECT_DOUBLE_EQ(r.within10, 60.0);
+  EXPECT_NE(format_result(r).find("within-10  60.00%"), std::string::npos) << format_result(r);
+}
+
 TEST(Eval, ScalesAndNegativeInvalid) {
   cv::Mat gt = u8(1, 4, {20, 20, 20, 40});
   cv::Mat est(1, 4, CV_16S);
