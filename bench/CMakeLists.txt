@@ -28,3 +28,10 @@ target_compile_definitions(iss_bench PRIVATE STEREOVP_BIN="$<TARGET_FILE:stereov
   STEREOVP_FIRMWARE="${STEREOVP_FIRMWARE_DIR}" STEREOVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(iss_bench PRIVATE stereovp_cpu benchmark::benchmark nlohmann_json::nlohmann_json)
 add_dependencies(iss_bench stereovp stereovp_firmware)
+
+# The XfOpenCV block kernels at 1920x1080, 160 disparities, beside OpenCV (docs/PERFORMANCE.md).
+add_executable(xf_kernels_bench xf_kernels_bench.cpp)
+target_include_directories(xf_kernels_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(xf_kernels_bench PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(xf_kernels_bench PRIVATE stereovp_kernels stereovp_calibration_block benchmark::benchmark
+  opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
