@@ -27,6 +27,8 @@ def instance_macros(block, comp: Dict[str, Any]) -> List[Tuple[str, int, str]]:
         if spec["type"] in INT_TYPES or spec["type"] in QUANTITY_TYPES:
             unit = {"frequency": "Hz", "time": "ps", "size": "bytes", "transfer_rate": "T/s"}.get(spec["type"], "")
             macros.append((f"SOC_{inst}_{pname.upper()}", comp[pname], unit))
+        elif spec["type"] == "bool":
+            macros.append((f"SOC_{inst}_{pname.upper()}", int(comp[pname]), "0 or 1"))
     return macros
 
 

@@ -215,3 +215,17 @@ def test_cxx_model_headers_compute_what_the_validator_computes(cxx, tmp_path, ca
     got = json.loads(subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout)
     for (block, point), want, have in zip(cases, expected, got):
         assert have == want, f"{block.type} at {point or 'defaults'}"
+
+
+def test_soc_h_has_boolean_parameters_as_0_or_1(tmp_path):
+    cfg = tmp_path / "rect.yaml"
+    cfg.write_text("platform: {name: rect, description: t}\ncpu: {frequency: 1.2GHz}\n"
+                   "interconnect: {ports: {hp0: {data_width: 128, clock: 250MHz}}}\n"
+                   "components:\n  ddr: {type: ddr4, base: 0x0, size: 2GiB}\n"
+                   "  rectmap: {type: rectify_map, base: 0xA0000000, wide: true}\n"
+                   "  rectmap2: {type: rectify_map, base: 0xA0010000}\n")
+    r = run("-m", "gen", str(cfg), "-o", str(tmp_path / "out"))
+    assert r.returncode == 0, r.stderr
+    text = (tmp_path / "out" / "include" / "soc.h").read_text()
+    assert re.search(r"^#define SOC_RECTMAP_WIDE 1u ", text, re.M)
+    assert re.search(r"^#define SOC_RECTMAP2_WIDE 0u ", text, re.M)
