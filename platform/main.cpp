@@ -107,7 +107,8 @@ int sc_main(int argc, char** argv) {
     CLI::App* eval = app.add_subcommand("eval", "accuracy of a disparity map: bad-1, bad-2, density")->allow_extras();
     eval->footer("  --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...");
     CLI::App* calib = app.add_subcommand("calibrate", "stereo calibration from chessboard pairs")->allow_extras();
-    calib->footer("  --list XML | --pair LEFT RIGHT ... [--board WxH] [--square S] [--alpha A] [--out FILE.yml] [--params FILE.bin]");
+    calib->footer("  --list XML | --pair LEFT RIGHT ... [--board WxH] [--square S] [--alpha A] [--out FILE.yml] [--params FILE.bin]\n"
+                  "  --identity WxH --params FILE.bin\n  --check-rows LEFT RIGHT [--board WxH]");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

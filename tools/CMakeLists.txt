@@ -24,3 +24,9 @@ target_compile_options(stereovp_calibration_block PRIVATE ${STEREOVP_WARNINGS})
 stereovp_add_component(calibrate
   SOURCES calibrate.cpp
   DEPS stereovp_calibration_block opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+
+# Golden output of the thesis system on one pair (tests/integration/test_xf_stereo.py, bench).
+add_executable(stereovp-xf-reference xf_reference.cpp)
+target_include_directories(stereovp-xf-reference PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(stereovp-xf-reference PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(stereovp-xf-reference PRIVATE stereovp_kernels stereovp_calibration_block opencv_core opencv_imgcodecs)

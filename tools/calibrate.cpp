@@ -51,11 +51,12 @@ double parse_double(const std::string& opt, const std::string& v) {
   return d;
 }
 
-cv::Size parse_board(const std::string& v) {
+cv::Size parse_board(const std::string& v, const std::string& opt = "--board") {
   int w = 0, h = 0;
   char x = 0, extra = 0;
   if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 2 || h < 2)
-    throw std::invalid_argument("--board: '" + v + "' is not COLSxROWS of inner corners, e.g. 9x6");
+    throw std::invalid_argument(opt + ": '" + v + "' is not " +
+                                (opt == "--board" ? "COLSxROWS of inner corners, e.g. 9x6" : "WIDTHxHEIGHT"));
   return {w, h};
 }
 
@@ -130,6 +131,20 @@ stereo_calib_t calibration_block(const StereoCalibration& c) {
   return b;
 }
 
+stereo_calib_t identity_block(int width, int height) {
+  stereo_calib_t b{};
+  b.magic = STEREO_CALIB_MAGIC;
+  b.version = STEREO_CALIB_VERSION;
+  b.width = uint32_t(width);
+  b.height = uint32_t(height);
+  b.dist_coeffs = 5;
+  for (auto& cam : b.camera) {
+    for (int i = 0; i < 3; ++i) cam.k[4 * i] = cam.r[4 * i] = cam.p[5 * i] = 1.0;
+  }
+  for (int i = 0; i < 4; ++i) b.q[5 * i] = 1.0;
+  return b;
+}
+
 RowError row_error(const std::vector<std::vector<cv::Point2f>>& left, const std::vector<std::vector<cv::Point2f>>& right) {
   std::vector<double> e;
   for (std::size_t i = 0; i < left.size() && i < right.size(); ++i)
@@ -183,11 +198,31 @@ void write_storage(const StereoCalibration& c, const std::string& path) {
   fs << "R1" << c.rect[0] << "R2" << c.rect[1] << "P1" << c.proj[0] << "P2" << c.proj[1] << "Q" << c.Q;
 }
 
-void write_block(const StereoCalibration& c, const std::string& path) {
-  const stereo_calib_t b = calibration_block(c);
+void write_block(const stereo_calib_t& b, const std::string& path) {
   std::ofstream out(path, std::ios::binary);
   if (!out || !out.write(reinterpret_cast<const char*>(&b), sizeof b))
     throw std::invalid_argument("--params " + path + ": cannot write it");
+}
+
+int write_identity(cv::Size size, const std::string& params) {
+  if (params.empty()) throw std::invalid_argument("--identity needs --params FILE.bin");
+  write_block(identity_block(size.width, size.height), params);
+  std::printf("calibrate: identity calibration block for %dx%d written to %s\n", size.width, size.height,
+              params.c_str());
+  return 0;
+}
+
+int check_rows(const std::pair<std::string, std::string>& files, const Board& board) {
+  const cv::Mat l = read_grey(files.first), r = read_grey(files.second);
+  std::vector<cv::Point2f> cl, cr;
+  if (!find_corners(l, board, cl) || !find_corners(r, board, cr))
+    throw std::invalid_argument("the " + std::to_string(board.corners.width) + "x" +
+                                std::to_string(board.corners.height) + " board is not in both images");
+  const RowError e = row_error({cl}, {cr});
+  std::printf("calibrate: rows of %ld matched corners: |y_left - y_right| mean %.3f px, 95%% %.3f px, max %.3f px, "
+              "%.1f%% within 0.5 px\n",
+              e.corners, e.mean, e.p95, e.max, 100 * e.within_half);
+  return 0;
 }
 
 }  // namespace
@@ -198,9 +233,11 @@ int run_calibrate_cli(const std::vector<std::string>& args) {
     Board board;
     double alpha = 0;
     std::string out, params;
+    cv::Size identity;
+    std::pair<std::string, std::string> check;
     for (std::size_t i = 0; i < args.size(); ++i) {
       const std::string& a = args[i];
-      const std::size_t need = a == "--pair" ? 2 : 1;
+      const std::size_t need = a == "--pair" || a == "--check-rows" ? 2 : 1;
       if (i + need >= args.size()) throw std::invalid_argument(a + ": missing value");
       if (a == "--list") {
         const auto list = read_image_list(args[++i]);
@@ -218,13 +255,21 @@ int run_calibrate_cli(const std::vector<std::string>& args) {
         out = args[++i];
       } else if (a == "--params") {
         params = args[++i];
+      } else if (a == "--identity") {
+        identity = parse_board(args[++i], "--identity");
+      } else if (a == "--check-rows") {
+        check = {args[i + 1], args[i + 2]};
+        i += 2;
       } else {
         throw std::invalid_argument("unknown option '" + a + "'");
       }
     }
+    if (identity.area() > 0) return write_identity(identity, params);
+    if (!check.first.empty()) return check_rows(check, board);
     if (files.empty())
       throw std::invalid_argument("usage: calibrate --list XML | --pair LEFT RIGHT ... [--board WxH] [--square S] "
-                                  "[--alpha A] [--out FILE.yml] [--params FILE.bin]");
+                                  "[--alpha A] [--out FILE.yml] [--params FILE.bin]; calibrate --identity WxH "
+                                  "--params FILE.bin; calibrate --check-rows LEFT RIGHT [--board WxH]");
     std::vector<std::pair<cv::Mat, cv::Mat>> images;
     for (const auto& [l, r] : files) {
       cv::Mat left = read_grey(l);  // the left first: the message names the first bad file
@@ -232,7 +277,7 @@ int run_calibrate_cli(const std::vector<std::string>& args) {
     }
     const StereoCalibration c = calibrate(images, board, alpha);
     if (!out.empty()) write_storage(c, out);
-    if (!params.empty()) write_block(c, params);
+    if (!params.empty()) write_block(calibration_block(c), params);
     const RowError e = row_error(c);
     std::printf("calibrate: %d of %zu pairs show the %dx%d board in both views; %dx%d, RMS %.3f px\n", c.pairs,
                 files.size(), board.corners.width, board.corners.height, c.image.width, c.image.height, c.rms);

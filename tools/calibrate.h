@@ -45,6 +45,10 @@ StereoCalibration calibrate(const std::vector<std::pair<cv::Mat, cv::Mat>>& pair
 
 /// The firmware's calibration block of a calibration.
 stereo_calib_t calibration_block(const StereoCalibration& c);
+/// A block whose maps are the identity at width x height (K = I, no
+/// distortion, R = I, P = [I | 0]: every coordinate exact in Q12.20), for
+/// pairs that are rectified already (Middlebury's).
+stereo_calib_t identity_block(int width, int height);
 
 /// @brief |y_left - y_right| of matched corners after rectification, pixels.
 struct RowError {
@@ -64,8 +68,11 @@ int remap_window_rows(const StereoCalibration& c);
 
 /// `calibrate --list XML | --pair LEFT RIGHT ... [--board WxH] [--square S]
 /// [--alpha A] [--out FILE.yml] [--params FILE.bin]`: prints the pairs used,
-/// the RMS error, the rectified row error and the remap window. Returns 0,
-/// or 2 with a message on stderr.
+/// the RMS error, the rectified row error and the remap window;
+/// `calibrate --identity WxH --params FILE.bin`: writes identity_block();
+/// `calibrate --check-rows LEFT RIGHT [--board WxH]`: the row error of the
+/// board corners found in an already rectified pair (e.g. the VP's).
+/// Returns 0, or 2 with a message on stderr.
 int run_calibrate_cli(const std::vector<std::string>& args);
 
 }  // namespace stereovp::calibrate

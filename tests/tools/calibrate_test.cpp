@@ -117,6 +117,32 @@ TEST(Calibrate, WritesTheBlockTheFirmwareReads) {
   std::remove(bin.c_str());
 }
 
+TEST(Calibrate, TheIdentityBlockMapsEveryPixelOntoItself) {
+  const stereo_calib_t b = identity_block(97, 41);
+  ASSERT_TRUE(stereo_calib_valid(&b, 97, 41));
+  cv::Mat img(41, 97, CV_8U);
+  cv::randu(img, 0, 256);
+  for (int side = 0; side < 2; ++side)
+    EXPECT_EQ(cv::norm(rectify_like_the_vp(img, b, side, 2), img, cv::NORM_INF), 0.0) << "camera " << side;
+}
+
+TEST(Calibrate, ChecksTheRowsOfARectifiedPair) {
+  const StereoCalibration& c = chessboard();
+  const stereo_calib_t block = calibration_block(c);
+  const int win = remap_window_rows(c);
+  const std::string l = testing::TempDir() + "rows_l.png", r = testing::TempDir() + "rows_r.png";
+  cv::imwrite(l, rectify_like_the_vp(cv::imread(kData + "left05.jpg", cv::IMREAD_GRAYSCALE), block, 0, win));
+  cv::imwrite(r, rectify_like_the_vp(cv::imread(kData + "right05.jpg", cv::IMREAD_GRAYSCALE), block, 1, win));
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(run_calibrate_cli({"--check-rows", l, r}), 0);
+  EXPECT_NE(testing::internal::GetCapturedStdout().find("rows of 54 matched corners"), std::string::npos);
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run_calibrate_cli({"--check-rows", l, kData + "aloeL.jpg"}), 2);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("board is not in both images"), std::string::npos);
+  std::remove(l.c_str());
+  std::remove(r.c_str());
+}
+
 TEST(Calibrate, BadInputSaysWhatIsWrong) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(run_calibrate_cli({"--pair", "/nonexistent/l.png", "/nonexistent/r.png"}), 2);
@@ -128,6 +154,9 @@ TEST(Calibrate, BadInputSaysWhatIsWrong) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(run_calibrate_cli({"--pair", kData + "left01.jpg", kData + "left01.jpg", "--board", "7x7"}), 2);
   EXPECT_NE(testing::internal::GetCapturedStderr().find("needs at least 3"), std::string::npos);
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run_calibrate_cli({"--identity", "640x480"}), 2);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("--identity needs --params"), std::string::npos);
 }
 
 }  // namespace
