@@ -35,3 +35,9 @@ target_include_directories(xf_kernels_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(xf_kernels_bench PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(xf_kernels_bench PRIVATE stereovp_kernels stereovp_calibration_block benchmark::benchmark
   opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+
+# OpenCV's peer of the VP's matcher on the same pair: time, accuracy, agreement (bench/xf_speed.py, xf_aloe.py).
+add_executable(xf_peer xf_peer.cpp)
+target_include_directories(xf_peer PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(xf_peer PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(xf_peer PRIVATE stereovp_eval opencv_core opencv_imgcodecs opencv_calib3d)
