@@ -2,6 +2,8 @@
 stereovp_add_component(eval
   SOURCES eval.cpp
   DEPS opencv_core opencv_imgproc opencv_imgcodecs)
+# Linked into the dlopen'ed module stereovp_opencv as well.
+set_target_properties(stereovp_eval PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(stereovp-eval eval_main.cpp)
 target_link_libraries(stereovp-eval PRIVATE stereovp_eval)
@@ -24,6 +26,8 @@ target_compile_options(stereovp_calibration_block PRIVATE ${STEREOVP_WARNINGS})
 stereovp_add_component(calibrate
   SOURCES calibrate.cpp
   DEPS stereovp_calibration_block opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+# Both linked into the dlopen'ed module stereovp_opencv.
+set_target_properties(stereovp_calibrate stereovp_calibration_block PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Golden output of the thesis system on one pair (tests/integration/test_xf_stereo.py, bench).
 add_executable(stereovp-xf-reference xf_reference.cpp)
