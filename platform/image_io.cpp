@@ -16,7 +16,9 @@ namespace stereovp {
 
 namespace {
 
-const char* const kFormats = "png8, pgm8, raw8, jet, jetN (e.g. jet64)";
+const char* const kFormats = "png8, pgm8, raw8, jet, jetN (e.g. jet64), raw16, pgm16";
+
+int bytes_per_pixel(const std::string& format) { return format == "raw16" || format == "pgm16" ? 2 : 1; }
 
 // "jetN": N >= 1, the largest valid value; 0 for plain "jet"; -1 for anything else.
 int jet_range(const std::string& format) {
@@ -98,7 +100,8 @@ DumpSpec parse_dump(const std::string& text) {
     parse_size(text.substr(c1 + 1, c2 - c1 - 1), option, s.width, s.height);
     s.format = text.substr(c2 + 1, at - c2 - 1);
     s.file = text.substr(at + 1);
-    if (s.format != "png8" && s.format != "pgm8" && s.format != "raw8" && jet_range(s.format) < 0)
+    if (s.format != "png8" && s.format != "pgm8" && s.format != "raw8" && s.format != "raw16" &&
+        s.format != "pgm16" && jet_range(s.format) < 0)
         throw InputError(option + ": unknown format '" + s.format + "' (known: " + kFormats + ")");
     return s;
 }
@@ -130,6 +133,18 @@ std::pair<int, int> load_image(Platform& platform, const LoadSpec& spec) {
     std::vector<uint8_t> bytes(static_cast<std::size_t>(st.st_size));
     if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
         throw InputError("--load " + spec.file + ": cannot read the file as an image");
+    if (ends_with(spec.file, ".bin")) {
+        if (spec.width) throw InputError(option + ": a .bin file is stored as it is: no :WxH");
+        if (bytes.size() > target.limit)
+            throw InputError(option + ": " + spec.file + " (" + bytes_text(bytes.size()) + ") does not fit " +
+                             target.label);
+        try {
+            platform.debug_access(target.address, bytes.data(), bytes.size(), true);
+        } catch (const InputError& e) {
+            throw InputError("--load " + spec.file + ": " + e.what());
+        }
+        return {0, 0};
+    }
     GreyImage img = decode(spec.file, bytes, spec, option);
     if (spec.width && (img.width != spec.width || img.height != spec.height))
         img = opencv_module().resize(img, spec.width, spec.height);
@@ -149,7 +164,7 @@ void check_dump(const nlohmann::json& config, const DumpSpec& spec) {
     const std::string option = "--dump " + spec.target + ":" + std::to_string(spec.width) + "x" +
                                std::to_string(spec.height);
     const MemoryTarget target = resolve_target(config, spec.target, option);
-    const uint64_t bytes = uint64_t(spec.width) * uint64_t(spec.height);
+    const uint64_t bytes = uint64_t(spec.width) * uint64_t(spec.height) * bytes_per_pixel(spec.format);
     if (bytes > target.limit)
         throw InputError(option + ": " + bytes_text(bytes) + " is more than " + target.label + " holds");
     // The validator keeps buffers inside their memory: only the file can still fail, so try it now.
@@ -158,18 +173,28 @@ void check_dump(const nlohmann::json& config, const DumpSpec& spec) {
 
 void dump_image(Platform& platform, const DumpSpec& spec) {
     const MemoryTarget target = resolve_target(platform.config(), spec.target, "--dump " + spec.target);
-    GreyImage img{spec.width, spec.height, std::vector<uint8_t>(uint64_t(spec.width) * uint64_t(spec.height))};
+    const uint64_t pixels = uint64_t(spec.width) * uint64_t(spec.height);
+    GreyImage img{spec.width, spec.height, std::vector<uint8_t>(pixels * bytes_per_pixel(spec.format))};
     platform.debug_access(target.address, img.pixels.data(), img.pixels.size(), false);
     // Encoded by format, not by the file name's extension.
     std::vector<uint8_t> bytes;
-    if (spec.format == "raw8")
+    if (spec.format == "raw8" || spec.format == "raw16") {
         bytes = img.pixels;
-    else if (spec.format == "pgm8")
+    } else if (spec.format == "pgm16") {
+        const std::string header = "P5\n" + std::to_string(spec.width) + " " + std::to_string(spec.height) + "\n65535\n";
+        bytes.assign(header.begin(), header.end());
+        bytes.reserve(bytes.size() + img.pixels.size());
+        for (uint64_t i = 0; i < pixels; ++i) {  // memory: little-endian; PGM: most significant byte first
+            bytes.push_back(img.pixels[2 * i + 1]);
+            bytes.push_back(img.pixels[2 * i]);
+        }
+    } else if (spec.format == "pgm8") {
         bytes = encode_pgm(img);
-    else if (spec.format == "png8")
+    } else if (spec.format == "png8") {
         bytes = opencv_module().encode_png(img);
-    else
+    } else {
         bytes = opencv_module().encode_jet_png(img, jet_range(spec.format));
+    }
     std::ofstream out(spec.file, std::ios::binary);
     out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     if (!out) throw InputError("--dump " + spec.file + ": cannot write the file");

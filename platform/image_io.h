@@ -18,17 +18,23 @@ class Platform;
 /// `buffers:`. PGM (P5, maxval 255) and `.raw` files (8-bit,
 /// exactly W x H bytes, :WxH required) are read natively; PNG, JPG and
 /// anything else OpenCV reads, and resizing, go through the OpenCV module.
+/// A `.bin` file is data, not an image: its bytes are stored as they are (no
+/// :WxH), e.g. a calibration block from `stereovp calibrate --params`.
 struct LoadSpec {
     std::string file;
     std::string target;
     int width = 0, height = 0;  ///< 0: the file's own size
 };
 
-/// @brief --dump TARGET:WxH:FORMAT@FILE: W x H bytes read after the run.
-/// Formats: pgm8 and raw8 (natively), png8 (the bytes as 8-bit grey), jet
-/// (colour PNG: values scaled so the largest maps to 255, then
-/// cv::COLORMAP_JET), jetN (0..N scaled to the colour map, values above N
-/// black: jet64 shows a D = 64 disparity map with its invalid 65 in black).
+/// @brief --dump TARGET:WxH:FORMAT@FILE: W x H pixels read after the run.
+/// 8-bit formats (W x H bytes): pgm8 and raw8 (natively), png8 (the bytes as
+/// 8-bit grey), jet (colour PNG: values scaled so the largest maps to 255,
+/// then cv::COLORMAP_JET), jetN (0..N scaled to the colour map, values above
+/// N black: jet64 shows a D = 64 disparity map with its invalid 65 in black).
+/// 16-bit formats (W x H little-endian 16-bit words, e.g. StereoBM's Q12.4
+/// disparities), natively: raw16 (the words as they are in memory) and pgm16
+/// (P5, maxval 65535, big-endian as PGM has it; OpenCV and `stereovp eval`
+/// read it).
 struct DumpSpec {
     std::string target;
     int width = 0, height = 0;
@@ -50,7 +56,8 @@ struct MemoryTarget {
 MemoryTarget resolve_target(const nlohmann::json& config, const std::string& target, const std::string& option);
 
 /// Reads and converts the file (InputError: unreadable, larger than its
-/// buffer, outside one memory region). Returns the stored W x H.
+/// buffer, outside one memory region). Returns the stored W x H ({0, 0} for
+/// a .bin file).
 std::pair<int, int> load_image(Platform& platform, const LoadSpec& spec);
 /// Checks a dump's buffer, size and file before the run, so a bad one fails in a second.
 void check_dump(const nlohmann::json& config, const DumpSpec& spec);

@@ -60,6 +60,7 @@ struct RunArgs {
 // The streaming blocks take their size from registers (the firmware's
 // arguments), so an image of another size is legal; say which size to run.
 void warn_size_mismatch(const nlohmann::json& config, const std::string& file, std::pair<int, int> size) {
+    if (size.first == 0) return;  // a .bin file: data, not an image
     for (const auto& c : config.at("components")) {
         if (c.value("kind", "") != "hls") continue;
         const int w = c.at("max_width"), h = c.at("max_height");
@@ -147,10 +148,10 @@ int sc_main(int argc, char** argv) {
     cmd->add_option("--report", run.report, "write the run's report as JSON to FILE");
     cmd->add_option("--trace", run.trace, "write a Perfetto / Chrome trace-event timeline of bus and DMA activity to FILE");
     cmd->add_option("--load", run.loads,
-                    "before the run, store an image as 8-bit grey in a config buffer: FILE@BUFFER[:WxH] (repeatable)");
+                    "before the run, store an image as 8-bit grey in a config buffer: FILE@BUFFER[:WxH]; a .bin file as it is (repeatable)");
     cmd->add_option("--dump", run.dumps,
                     "after the run, write a config buffer as an image: BUFFER:WxH:FORMAT@FILE, "
-                    "FORMAT png8|pgm8|raw8|jet|jetN (repeatable)");
+                    "FORMAT png8|pgm8|raw8|jet|jetN (8-bit), raw16|pgm16 (16-bit) (repeatable)");
     cmd->footer("Arguments after -- go to the firmware's main(argc, argv) (semihosting SYS_GET_CMDLINE).");
     CLI::App* eval = app.add_subcommand("eval", "accuracy of a disparity map: bad-1, bad-2, density")->allow_extras();
     eval->footer("  --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...");

@@ -132,7 +132,7 @@ def test_640x480_accelerator_is_about_325_fps(stereovp, tmp_path):
     (["--load", "RAW@left"], "--load RAW@left: a .raw file needs its size, FILE@BUFFER:WxH"),
     (["--load", "RAW@left:96x63"], "--load RAW@left: RAW holds 6144 bytes, not the 96x63 = 6048 bytes of 8-bit raw pixels"),
     (["--dump", "disparity:96x64:tiff@x.tif"],
-     "--dump disparity:96x64:tiff@x.tif: unknown format 'tiff' (known: png8, pgm8, raw8, jet, jetN (e.g. jet64))"),
+     "--dump disparity:96x64:tiff@x.tif: unknown format 'tiff' (known: png8, pgm8, raw8, jet, jetN (e.g. jet64), raw16, pgm16)"),
     (["--dump", "disparity:96x64@x.png"], "expected BUFFER:WxH:FORMAT@FILE, e.g. disparity:640x480:png8@disparity.png"),
     (["--dump", "disparity:700x480:png8@x.png"],
      "--dump disparity:700x480: 336000 bytes is more than buffer disparity (307200 bytes) holds"),
