@@ -1,12 +1,14 @@
 // stereovp-xf-reference LEFT RIGHT CALIB OUTDIR [--algo bm|sgbm] [--ndisp N] [--window W]
 //     [--directions R] [--win-rows N] [--dist-coeffs N] [--pre-filter-cap C] [--min-disparity D]
 //     [--uniqueness U] [--texture T] [--p1 P] [--p2 P] [--max-width W] [--max-height H] [--repeat R]
+//     [--format png|pgm]
 //
 // The thesis system's frame-level kernels (models/kernels) on one image pair,
 // fed as sw/apps/xf_stereo feeds the blocks: the calibration block's words
 // (sw/lib, the firmware's own conversion), rectify_map, bilinear remap, then
 // StereoBM or SGBM. Writes OUTDIR/rect_left.png, rect_right.png and
-// disparity.png (StereoBM: 16-bit Q12.4; SGBM: 8-bit), the golden output the
+// disparity.png (StereoBM: 16-bit Q12.4; SGBM: 8-bit; --format pgm: the same
+// as .pgm, byte for byte what `stereovp run --dump ...:pgm8|pgm16` writes), the golden output the
 // VP's buffers must equal, and prints the wall time per frame of the remap
 // pair and the matcher (the "kernels alone" side of the speed comparison).
 // Defaults: the configs/zu9eg_xf_*_1080p.yaml blocks and xf_stereo's registers.
@@ -52,7 +54,7 @@ stereo_calib_t read_calibration(const std::string& path) {
 }
 
 template <typename T>
-void write_png(const Image<T>& img, const std::string& path) {
+void write_image(const Image<T>& img, const std::string& path) {
     cv::Mat m(img.height, img.width, sizeof(T) == 1 ? CV_8U : CV_16U);
     for (int y = 0; y < img.height; ++y) std::copy(img.row(y), img.row(y) + img.width, m.ptr<T>(y));
     if (!cv::imwrite(path, m)) fail("cannot write " + path);
@@ -76,15 +78,17 @@ int main(int argc, char** argv) {
                                       {"--dist-coeffs", 8}, {"--pre-filter-cap", 31}, {"--min-disparity", 0},
                                       {"--uniqueness", 15}, {"--texture", 10}, {"--p1", 20}, {"--p2", 40},
                                       {"--max-width", 1920}, {"--max-height", 1200}, {"--repeat", 1}};
-    std::string algo = "bm";
+    std::string algo = "bm", format = "png";
     for (int i = 5; i < argc; i += 2) {
         const std::string a = argv[i];
         if (i + 1 >= argc) fail(a + ": missing value");
         if (a == "--algo") algo = argv[i + 1];
+        else if (a == "--format") format = argv[i + 1];
         else if (opt.count(a)) opt[a] = std::atoi(argv[i + 1]);
         else fail("unknown option '" + a + "'");
     }
     if (algo != "bm" && algo != "sgbm") fail("--algo " + algo + ": expected bm or sgbm");
+    if (format != "png" && format != "pgm") fail("--format " + format + ": expected png or pgm");
     const Image8 left = read_grey(argv[1]), right = read_grey(argv[2]);
     const stereo_calib_t calib = read_calibration(argv[3]);
     const std::string out = argv[4];
@@ -117,10 +121,11 @@ int main(int argc, char** argv) {
             const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
             best_ms = std::min(best_ms, ms);
         }
-        write_png(rl, out + "/rect_left.png");
-        write_png(rr, out + "/rect_right.png");
-        if (algo == "bm") write_png(bm, out + "/disparity.png");
-        else write_png(sg, out + "/disparity.png");
+        const std::string ext = "." + format;
+        write_image(rl, out + "/rect_left" + ext);
+        write_image(rr, out + "/rect_right" + ext);
+        if (algo == "bm") write_image(bm, out + "/disparity" + ext);
+        else write_image(sg, out + "/disparity" + ext);
         std::printf("stereovp-xf-reference: %s %dx%d: %.2f ms per frame (remap pair and matcher)\n",
                     algo.c_str(), left.width, left.height, best_ms);
     } catch (const std::invalid_argument& e) {
