@@ -19,3 +19,8 @@ stereovp_firmware(dma_loopback_irq CONFIG zu9eg SOURCES dma_loopback/main.c DEFI
 stereovp_firmware(dma_contention CONFIG zu9eg_contention SOURCES dma_contention/main.c)
 
 stereovp_firmware(census_stereo CONFIG census_640x480 SOURCES census_stereo/main.c)
+
+# The thesis system, pipelined (sw/apps/xf_stereo/system.h maps the configs' instances to their roles):
+# the same code on the StereoBM and the SemiGlobalBM SoC.
+stereovp_firmware(xf_stereo_bm CONFIG zu9eg_xf_bm_1080p SOURCES xf_stereo/main.c ../lib/stereo_calibration.c)
+stereovp_firmware(xf_stereo_sgbm CONFIG zu9eg_xf_sgbm_1080p SOURCES xf_stereo/main.c ../lib/stereo_calibration.c)
