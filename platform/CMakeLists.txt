@@ -2,8 +2,9 @@
 # (STEREOVP_REGISTER_MODEL), so they are linked whole: nothing else refers to
 # those objects and a plain static link would drop them.
 set(_model_libraries stereovp_mem stereovp_periph stereovp_dma stereovp_accel)
-# The platform library has no OpenCV: image codecs, resizing and `eval` live in
-# the module stereovp_opencv, dlopen'ed on first use (opencv_module.h).
+# The platform library has no OpenCV: image codecs, resizing, `eval` and
+# `calibrate` live in the module stereovp_opencv, dlopen'ed on first use
+# (opencv_module.h).
 stereovp_add_component(platform
   SOURCES config.cpp config_cache.cpp process.cpp install_layout.cpp sha256.cpp units.cpp platform.cpp
     simulation.cpp process_clock.cpp report.cpp image_io.cpp pgm.cpp
@@ -18,7 +19,7 @@ target_compile_definitions(stereovp_platform PRIVATE STEREOVP_PYTHON="${STEREOVP
 add_library(stereovp_opencv MODULE opencv_codec.cpp)
 target_include_directories(stereovp_opencv PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(stereovp_opencv PRIVATE ${STEREOVP_WARNINGS})
-target_link_libraries(stereovp_opencv PRIVATE stereovp_eval opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(stereovp_opencv PRIVATE stereovp_eval stereovp_calibrate opencv_core opencv_imgproc opencv_imgcodecs)
 set_target_properties(stereovp_opencv PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/stereovp)
 
 # The validator package, copied whole so nothing stale survives a change in gen/.

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "platform/opencv_module.h"
+#include "tools/calibrate.h"
 #include "tools/eval.h"
 
 namespace stereovp {
@@ -56,6 +57,7 @@ public:
         return encode(colour);
     }
     int eval(const std::vector<std::string>& args) override { return eval::run_eval_cli(args); }
+    int calibrate(const std::vector<std::string>& args) override { return calibrate::run_calibrate_cli(args); }
 };
 
 }  // namespace

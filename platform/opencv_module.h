@@ -1,5 +1,5 @@
 // Everything that needs OpenCV (decoding and encoding compressed images,
-// resizing, `stereovp eval`) lives in a shared module loaded on first use,
+// resizing, `stereovp eval` and `calibrate`) lives in a shared module loaded on first use,
 // so a run without such images never loads OpenCV's dependency tree.
 #pragma once
 #include <cstdint>
@@ -25,6 +25,8 @@ public:
     virtual std::vector<uint8_t> encode_jet_png(const GreyImage& image, int max) = 0;
     /// `stereovp eval ARGS`: prints the metric; returns the exit status.
     virtual int eval(const std::vector<std::string>& args) = 0;
+    /// `stereovp calibrate ARGS` (tools/calibrate.h); returns the exit status.
+    virtual int calibrate(const std::vector<std::string>& args) = 0;
 };
 
 /// The exported factory's name and type.

@@ -56,7 +56,8 @@ Rates pixel_rates(const nlohmann::json& config, const std::vector<PipelineStage>
 }
 
 // The pipeline's fill: the sink's last pixel leaves this long after the bottleneck
-// has taken its last. Each block holds `lag` pixels of look-ahead (its window) and
+// has taken its last. Each block holds `lag` pixels of look-ahead (lag_rows lines and
+// lag_pixels, e.g. a k x k window's (k-1) x W + (k-1)/2) and
 // `depth` cycles: its look-ahead fills at the pace of the slowest stage before it
 // and drains at the pace of the slowest after it, whichever is faster, so only
 // the blocks beside a slow stage pay for it. Longest source-to-sink chain (a DAG).
@@ -94,8 +95,8 @@ double fill_seconds(const Graph& g, const nlohmann::json& components, const Rate
         if (auto it = g.next.find(b); it != g.next.end())
             for (const auto& n : it->second) best = std::max(best, fill(n));
         const auto& r = components.at(b);
-        const double clock = r.at("clock_hz").get<double>(), k = r.at("window").get<double>();
-        const double lag = (k - 1) * r.at("width").get<double>() + std::floor((k - 1) / 2);
+        const double clock = r.at("clock_hz").get<double>();
+        const double lag = r.at("lag_rows").get<double>() * r.at("width").get<double>() + r.at("lag_pixels").get<double>();
         return fill_memo[b] = lag * std::min(up(b), down(b)) + r.at("depth_cycles").get<double>() / clock + best;
     };
     double best = 0;

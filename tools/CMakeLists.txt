@@ -14,3 +14,23 @@ add_executable(stereovp-census-reference census_reference.cpp)
 target_include_directories(stereovp-census-reference PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(stereovp-census-reference PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(stereovp-census-reference PRIVATE stereovp_kernels opencv_core opencv_imgcodecs)
+
+# The calibration block's C conversions (sw/lib/stereo_calibration.c), the
+# firmware's own code, compiled for the host too so that tools and tests
+# convert exactly as the firmware does.
+add_library(stereovp_calibration_block STATIC ${PROJECT_SOURCE_DIR}/sw/lib/stereo_calibration.c)
+target_include_directories(stereovp_calibration_block PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sw)
+target_compile_options(stereovp_calibration_block PRIVATE ${STEREOVP_WARNINGS})
+
+# `stereovp calibrate`: stereo calibration from chessboard pairs (OpenCV calib3d).
+stereovp_add_component(calibrate
+  SOURCES calibrate.cpp
+  DEPS stereovp_calibration_block opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+# Both linked into the dlopen'ed module stereovp_opencv.
+set_target_properties(stereovp_calibrate stereovp_calibration_block PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Golden output of the thesis system on one pair (tests/integration/test_xf_stereo.py, bench).
+add_executable(stereovp-xf-reference xf_reference.cpp)
+target_include_directories(stereovp-xf-reference PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(stereovp-xf-reference PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(stereovp-xf-reference PRIVATE stereovp_kernels stereovp_calibration_block opencv_core opencv_imgcodecs)
