@@ -86,6 +86,8 @@ def run_xf(stereovp, tmp_path, config, calib, pair, extra=(), argv=(), frames=2)
     dumps = [f"rect_{side}{half}:{W}x{H}:pgm8@{tmp_path / f'rect_{side}{half}.pgm'}"
              for side in "lr" for half in "01"]
     dumps.append(f"disparity:{W}x{H}:{disparity_format}@{tmp_path / 'disparity.pgm'}")
+    if algo == "bm":
+        dumps.append(f"disparity:{W}x{H}:raw16@{tmp_path / 'disparity.raw'}")
     args = ["run", config, *(SMALL_BM if algo == "bm" else SMALL_SGBM), *extra]
     if calib:
         args += ["--load", f"{calib}@calib"]
@@ -145,6 +147,9 @@ def test_identity_calibration_finds_the_shift(stereovp, tmp_path, pair, config):
     want = reference(tmp_path, pair, calib, algo)
     got = assert_equals_reference(tmp_path, want, algo)
     assert read_pgm(tmp_path / "rect_l0.pgm")[3] == read_pgm(pair[0])[3], "identity maps must copy the image"
+    if algo == "bm":  # raw16: the words as in memory, little-endian; pgm16 stores them big-endian
+        raw = (tmp_path / "disparity.raw").read_bytes()
+        assert raw == bytes(b for i in range(0, len(got[3]), 2) for b in (got[3][i + 1], got[3][i]))
     d, one_px = values(got), 16 if algo == "bm" else 1  # StereoBM: Q12.4, sub-pixel
     # Away from the borders no matcher can fill: r rows top and bottom, NDISP - 1 + r columns on the
     # left (no full disparity range), 7 + r on the right (the right image's clamped last columns).
