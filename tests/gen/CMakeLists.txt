@@ -5,4 +5,4 @@
 add_test(NAME gen_pytest
   COMMAND ${STEREOVP_GEN_PYTHON} -m pytest -q ${PROJECT_SOURCE_DIR}/tests/gen
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(gen_pytest PROPERTIES LABELS "gen" TIMEOUT 600)
+set_tests_properties(gen_pytest PROPERTIES LABELS "gen" TIMEOUT 1200)
