@@ -23,6 +23,7 @@ BLOCKS_DIR = os.path.join(GEN_DIR, "blocks")
 HLS_FILE = os.path.join(GEN_DIR, "schema", "hls.yaml")
 
 ACCESS_MODES = ("rw", "ro", "wo", "w1c", "w1s", "tow", "rc")
+RESERVED_MODES = ("error", "raz_wi")
 KINDS = ("memory", "peripheral", "dma", "hls")
 C_NAME = re.compile(r"^[A-Z][A-Z0-9_]*$")
 TYPE_NAME = re.compile(r"^[a-z][a-z0-9_]*$")
@@ -91,6 +92,7 @@ class Window:
     registers: Tuple[Register, ...]
     memory: str = ""     # linker MEMORY region name for memories
     constants: Tuple[Tuple[str, int], ...] = ()
+    reserved: str = "error"  # offsets without a register: "error" (DECERR/SLVERR) or "raz_wi"
 
 
 @dataclass(frozen=True)
@@ -308,9 +310,13 @@ class _Loader:
             if regs and not C_NAME.match(str(prefix)):
                 self.err(wnode.loc, f"{path}.c_prefix", "a window with registers needs an UPPER_CASE c_prefix")
             consts = tuple((k, int(v)) for k, v in (self.node.plain().get("constants") or {}).items())
+            reserved = w.get("reserved", "error")
+            if reserved not in RESERVED_MODES:
+                self.err(wnode.loc, f"{path}.reserved",
+                         f"unknown reserved mode '{reserved}' (one of {', '.join(RESERVED_MODES)})")
             windows.append(Window(name=w.get("name", "regs"), base_param=base, size=size_value,
                                   c_prefix=str(prefix), registers=regs, memory=w.get("memory", ""),
-                                  constants=consts))
+                                  constants=consts, reserved=str(reserved)))
         return windows
 
     def _hls_window(self) -> Window:

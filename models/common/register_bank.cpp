@@ -5,7 +5,8 @@
 
 namespace stereovp {
 
-RegisterBank::RegisterBank(std::string name, const RegisterSpec* specs, std::size_t count) : name_(std::move(name)) {
+RegisterBank::RegisterBank(std::string name, const RegisterSpec* specs, std::size_t count, ReservedOffsets reserved)
+    : name_(std::move(name)), reserved_(reserved) {
     for (std::size_t i = 0; i < count; ++i) {
         for (uint32_t e = 0; e < specs[i].count; ++e) slots_.push_back({&specs[i], e, specs[i].reset});
     }
@@ -65,14 +66,32 @@ bool lanes(uint64_t offset, unsigned length, uint32_t& mask, unsigned& shift) {
     mask = (length == 4 ? 0xFFFFFFFFu : ((1u << (length * 8)) - 1)) << shift;
     return true;
 }
+
+bool double_word(uint64_t offset, unsigned length) { return length == 8 && offset % 8 == 0; }
 }  // namespace
 
 RegisterBank::Status RegisterBank::read(uint64_t offset, uint8_t* data, unsigned length) {
+    if (!double_word(offset, length)) return read_word(offset, data, length);
+    const Status low = read_word(offset, data, 4);
+    return low == Status::ok ? read_word(offset + 4, data + 4, 4) : low;
+}
+
+RegisterBank::Status RegisterBank::write(uint64_t offset, const uint8_t* data, unsigned length) {
+    if (!double_word(offset, length)) return write_word(offset, data, length);
+    const Status low = write_word(offset, data, 4);
+    return low == Status::ok ? write_word(offset + 4, data + 4, 4) : low;
+}
+
+RegisterBank::Status RegisterBank::read_word(uint64_t offset, uint8_t* data, unsigned length) {
     uint32_t mask;
     unsigned shift;
     if (!lanes(offset, length, mask, shift)) return Status::bad_size;
     Slot* s = find(offset);
-    if (!s) return Status::unmapped;
+    if (!s) {
+        if (reserved_ == ReservedOffsets::error) return Status::unmapped;
+        std::fill(data, data + length, uint8_t{0});
+        return Status::ok;
+    }
     for (auto& [spec, hook] : read_hooks_)
         if (spec == s->spec) hook(s->index);
     const uint32_t visible = s->value & ~s->spec->wo;
@@ -82,12 +101,12 @@ RegisterBank::Status RegisterBank::read(uint64_t offset, uint8_t* data, unsigned
     return Status::ok;
 }
 
-RegisterBank::Status RegisterBank::write(uint64_t offset, const uint8_t* data, unsigned length) {
+RegisterBank::Status RegisterBank::write_word(uint64_t offset, const uint8_t* data, unsigned length) {
     uint32_t mask;
     unsigned shift;
     if (!lanes(offset, length, mask, shift)) return Status::bad_size;
     Slot* s = find(offset);
-    if (!s) return Status::unmapped;
+    if (!s) return reserved_ == ReservedOffsets::error ? Status::unmapped : Status::ok;
     uint32_t raw = 0;
     for (unsigned i = 0; i < length; ++i) raw |= uint32_t{data[i]} << (8 * i);
     const uint32_t written = (raw << shift) & mask;

@@ -4,6 +4,11 @@
 
 namespace stereovp {
 
+/// @brief How a register window answers an offset where the catalog declares
+/// no register: an error response (AXI DECERR), or read-as-zero, write-ignored
+/// with an OKAY response (what GICv2 and PG021 specify for reserved offsets).
+enum class ReservedOffsets { error, raz_wi };
+
 /// @brief One 32-bit register as the block catalog (gen/blocks) declares it.
 ///
 /// The generator emits a table of these per block type; the masks say how each

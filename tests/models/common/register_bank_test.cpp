@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 namespace stereovp {
 namespace {
 
@@ -74,8 +76,43 @@ TEST(RegisterBank, Errors) {
     uint8_t d[8] = {};
     EXPECT_EQ(b.read(0x10, d, 4), RegisterBank::Status::unmapped);
     EXPECT_EQ(b.write(0x110, d, 4), RegisterBank::Status::unmapped) << "past the array";
-    EXPECT_EQ(b.read(0x00, d, 8), RegisterBank::Status::bad_size);
+    EXPECT_EQ(b.read(0x04, d, 8), RegisterBank::Status::bad_size) << "a doubleword must be 8-byte aligned";
     EXPECT_EQ(b.read(0x01, d, 2), RegisterBank::Status::bad_size) << "misaligned halfword";
+    EXPECT_EQ(b.read(0x00, d, 3), RegisterBank::Status::bad_size);
+    EXPECT_EQ(b.write(0x208, d, 8), RegisterBank::Status::unmapped) << "SET is at 0x208, nothing at 0x20C";
+}
+
+// A 64-bit store (the ZynqMP BSP writes RVBARADDR0L/H with one STR Xn) reaches
+// a 32-bit register slave as two word writes, low word first.
+TEST(RegisterBank, DoublewordIsTwoWordsLowFirst) {
+    RegisterBank b("t", kSpecs);
+    std::vector<uint32_t> order;
+    b.on_write(0x100, [&](uint32_t index, uint32_t, uint32_t) { order.push_back(index); });
+    const uint8_t d[8] = {0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08};
+    EXPECT_EQ(b.write(0x108, d, 8), RegisterBank::Status::ok);
+    EXPECT_EQ(b.get(0x100, 2), 0x04030201u);
+    EXPECT_EQ(b.get(0x100, 3), 0x08070605u);
+    ASSERT_EQ(order.size(), 2u);
+    EXPECT_EQ(order[0], 2u);
+    EXPECT_EQ(order[1], 3u);
+    uint8_t r[8] = {};
+    EXPECT_EQ(b.read(0x108, r, 8), RegisterBank::Status::ok);
+    EXPECT_EQ(std::vector<uint8_t>(r, r + 8), std::vector<uint8_t>(d, d + 8));
+}
+
+// Reserved offsets of a RAZ/WI window answer OKAY: reads give 0 (also over
+// stale buffer contents), writes change no register.
+TEST(RegisterBank, ReservedOffsetsRazWi) {
+    RegisterBank b("t", kSpecs, ReservedOffsets::raz_wi);
+    uint8_t d[4] = {0xAA, 0xBB, 0xCC, 0xDD};
+    EXPECT_EQ(b.read(0x10, d, 4), RegisterBank::Status::ok);
+    EXPECT_EQ(d[0] | d[1] | d[2] | d[3], 0);
+    const uint8_t ones[4] = {0xFF, 0xFF, 0xFF, 0xFF};
+    EXPECT_EQ(b.write(0x110, ones, 4), RegisterBank::Status::ok);
+    EXPECT_EQ(b.write(0x111, ones, 1), RegisterBank::Status::ok) << "byte lanes of a reserved word";
+    EXPECT_EQ(read32(b, 0x00), 0x12u);
+    for (uint32_t i = 0; i < 4; ++i) EXPECT_EQ(b.get(0x100, i), 0u);
+    EXPECT_EQ(b.read(0x12, d, 4), RegisterBank::Status::bad_size) << "sizes are still checked";
 }
 
 TEST(RegisterBank, HooksSeeOldAndWritten) {
