@@ -31,7 +31,7 @@ PARAM_SPEC_KEYS = {"type", "default", "required", "min", "max", "min_exclusive",
                    "odd", "pow2", "multiple_of", "description"}
 BLOCK_KEYS = {"type", "kind", "description", "params", "windows", "streams", "interrupts",
               "checks", "resources", "latency", "window_generator", "constants", "c_prefix",
-              "registers"}
+              "registers", "derived"}
 
 
 @dataclass(frozen=True)
@@ -126,6 +126,7 @@ class Block:
     formulas: Dict[str, str] = field(default_factory=dict)   # lut/ff/dsp
     latency: Any = 0
     window_generator: Optional[Dict[str, Any]] = None
+    derived: List[Tuple[str, str, str]] = field(default_factory=list)  # (NAME, expr, description)
 
     def stream(self, name: str) -> Optional[StreamPort]:
         return next((s for s in self.streams if s.name == name), None)
@@ -205,7 +206,8 @@ class _Loader:
         block = Block(type=type_name, kind=kind, description=self._str(node, "description") or "",
                       file=path, params=params, param_locs=param_locs,
                       windows=self._windows(is_hls, params), streams=self._streams(params),
-                      interrupts=self._interrupts(is_hls, params), checks=self._checks(params))
+                      interrupts=self._interrupts(is_hls, params), checks=self._checks(params),
+                      derived=self._derived(params))
         self._resources(block)
         return block
 
@@ -463,6 +465,23 @@ class _Loader:
                 continue
             checks.append({"key": c["key"], "expr": c["expr"], "message": str(c.get("message", c["expr"]))})
         return checks
+
+    def _derived(self, params: Dict[str, Any]) -> List[Tuple[str, str, str]]:
+        """Per-instance constants computed from the parameters (soc.h SOC_<INST>_<NAME>)."""
+        node = self.node.get("derived")
+        result = []
+        for i, dnode in enumerate(node.value if node else []):
+            d = dnode.plain()
+            name = d.get("name")
+            if not isinstance(name, str) or not C_NAME.match(name):
+                self.err(dnode.loc, f"derived[{i}].name", f"derived names are UPPER_CASE identifiers, got '{name}'")
+                continue
+            if name.lower() in params:
+                self.err(dnode.loc, f"derived[{i}].name", f"'{name}' would repeat the macro of parameter '{name.lower()}'")
+                continue
+            if self._expr_ok(d.get("expr"), params, dnode.loc, f"derived[{i}].expr"):
+                result.append((name, d["expr"], str(d.get("description", ""))))
+        return result
 
     def _resources(self, block: Block) -> None:
         node = self.node

@@ -1,4 +1,6 @@
 # Xilinx AXI DMA v7.1 (PG021) in direct register mode (no scatter-gather).
+# Register map and reset values: PG021 ch. 2 "Register Space" (direct register mode tables);
+# the offsets of the window without a register read 0 and ignore writes (OKAY).
 type: axi_dma
 kind: dma
 description: AXI DMA, direct register mode; MM2S reads memory into a stream, S2MM writes a stream to memory.
@@ -13,6 +15,8 @@ params:
   length_width: {type: int, default: 14, min: 8, max: 26, description: width of the buffer length register (c_sg_length_width)}
   irq_mm2s: {type: irq, required: true, description: mm2s_introut GIC ID}
   irq_s2mm: {type: irq, required: true, description: s2mm_introut GIC ID}
+derived:
+  - {name: LENGTH_MASK, expr: "(1 << length_width) - 1", description: "bits of MM2S_LENGTH / S2MM_LENGTH this instance implements (length_width); higher bits are dropped"}
 checks:
   - {key: stream_width, expr: "stream_width <= data_width", message: "stream width {stream_width} exceeds the memory-map data width {data_width} (PG021)"}
 interrupts:
@@ -26,9 +30,10 @@ windows:
     base: base
     size: 64KiB
     c_prefix: AXIDMA
+    reserved: raz_wi
     registers:
-      - {name: MM2S_DMACR, offset: 0x00, reset: 0x00010000, fields: &dmacr
-          [{name: RS, bits: 0}, {name: RESET, bits: 2}, {name: KEYHOLE, bits: 3}, {name: CYCLIC_BD_EN, bits: 4},
+      - {name: MM2S_DMACR, offset: 0x00, reset: 0x00010002, fields: &dmacr
+          [{name: RS, bits: 0}, {name: RES1, bits: 1, access: ro, description: "reserved, always reads 1"}, {name: RESET, bits: 2}, {name: KEYHOLE, bits: 3}, {name: CYCLIC_BD_EN, bits: 4},
            {name: IOC_IRQEN, bits: 12}, {name: DLY_IRQEN, bits: 13}, {name: ERR_IRQEN, bits: 14},
            {name: IRQTHRESHOLD, bits: "23:16"}, {name: IRQDELAY, bits: "31:24"}]}
       - {name: MM2S_DMASR, offset: 0x04, reset: 0x1, fields: &dmasr
@@ -39,8 +44,8 @@ windows:
            {name: IRQTHRESHOLDSTS, bits: "23:16", access: ro}, {name: IRQDELAYSTS, bits: "31:24", access: ro}]}
       - {name: MM2S_SA, offset: 0x18, description: source address (low 32 bits)}
       - {name: MM2S_SA_MSB, offset: 0x1C, description: source address (high 32 bits)}
-      - {name: MM2S_LENGTH, offset: 0x28, description: "bytes to transfer; writing starts the transfer", fields: &length [{name: LENGTH, bits: "25:0"}]}
-      - {name: S2MM_DMACR, offset: 0x30, reset: 0x00010000, fields: *dmacr}
+      - {name: MM2S_LENGTH, offset: 0x28, description: "bytes to transfer; writing a non-zero length with RS set starts the transfer; an instance keeps only its SOC_<INST>_LENGTH_MASK bits", fields: &length [{name: LENGTH, bits: "25:0"}]}
+      - {name: S2MM_DMACR, offset: 0x30, reset: 0x00010002, fields: *dmacr}
       - {name: S2MM_DMASR, offset: 0x34, reset: 0x1, fields: *dmasr}
       - {name: S2MM_DA, offset: 0x48, description: destination address (low 32 bits)}
       - {name: S2MM_DA_MSB, offset: 0x4C, description: destination address (high 32 bits)}

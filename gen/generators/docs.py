@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 from typing import Any, Dict, List, Optional
 
+from .. import expr
 from ..catalog import Register
 from ..resources import estimate
 from ..units import format_quantity
@@ -45,6 +46,9 @@ def param_rows(block, comp) -> List[Dict[str, str]]:
             "size", "frequency", "time", "transfer_rate") else (
             f"0x{value:X}" if spec["type"] == "address" else str(value))
         rows.append({"name": name, "value": shown, "description": spec.get("description", "")})
+    for name, text, description in block.derived:
+        value = int(expr.evaluate(text, comp))
+        rows.append({"name": f"{name} = {text}", "value": f"0x{value:X}", "description": description})
     return rows
 
 

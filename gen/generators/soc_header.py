@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from typing import Any, Dict, List, Optional, Tuple
 
+from .. import expr
 from ..values import INT_TYPES, QUANTITY_TYPES
 from .base import Generator, OutputDir
 
@@ -27,6 +28,8 @@ def instance_macros(block, comp: Dict[str, Any]) -> List[Tuple[str, int, str]]:
         if spec["type"] in INT_TYPES or spec["type"] in QUANTITY_TYPES:
             unit = {"frequency": "Hz", "time": "ps", "size": "bytes", "transfer_rate": "T/s"}.get(spec["type"], "")
             macros.append((f"SOC_{inst}_{pname.upper()}", comp[pname], unit))
+    for name, text, description in block.derived:
+        macros.append((f"SOC_{inst}_{name}", int(expr.evaluate(text, comp)), description))
     return macros
 
 

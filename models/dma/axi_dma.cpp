@@ -17,7 +17,7 @@ AxiDma::AxiDma(sc_core::sc_module_name name, const AxiDmaParams& params, BusMast
       target_socket("target_socket"),
       initiator_socket("initiator_socket"),
       params_(params),
-      regs_(this->name(), dma::registers),
+      regs_(this->name(), dma::registers, dma::reserved),
       mm2s_{"mm2s", false, dma::MM2S_DMACR::offset, dma::MM2S_DMASR::offset, dma::MM2S_SA::offset,
             dma::MM2S_SA_MSB::offset, dma::MM2S_LENGTH::offset, &mm2s_bus, &mm2s_irq},
       s2mm_{"s2mm", true, dma::S2MM_DMACR::offset, dma::S2MM_DMASR::offset, dma::S2MM_DA::offset,
@@ -60,24 +60,29 @@ void AxiDma::on_control_write(Channel& ch, uint32_t old) {
     }
     const bool was_running = old & cr_bits::RS::mask;
     if (running(ch) && !was_running) regs_.clear_bits(ch.sr, sr_bits::HALTED::mask);
-    // Stopping mid-transfer takes effect at the next burst boundary (the transfer thread sets Halted).
-    if (!running(ch) && was_running && !ch.busy) {
-        regs_.set_bits(ch.sr, sr_bits::HALTED::mask);
-        regs_.clear_bits(ch.sr, sr_bits::IDLE::mask);
-    }
+    if (!running(ch) && was_running) halt_when_idle(ch);
     update_irq(ch);
 }
 
-void AxiDma::on_length_write(Channel& ch) {
-    // PG021: LENGTH is written after RS; a write to a halted or busy channel is not a start.
-    if (!running(ch) || ch.busy || (regs_.get(ch.sr) & sr_bits::HALTED::mask)) return;
-    const uint64_t length = regs_.get(ch.length);
-    const uint64_t max_length = (uint64_t{1} << params_.length_width) - 1;
-    ch.started = sc_core::sc_time_stamp() + access_delay_;
-    if (length == 0 || length > max_length) {
-        finish(ch, sr_bits::DMAINTERR::mask);
+// Stopping mid-transfer takes effect at the next burst (MM2S) or packet (S2MM) boundary;
+// the transfer thread sets Halted then.
+void AxiDma::halt_when_idle(Channel& ch) {
+    if (ch.busy) {
+        ch.abort.notify(sc_core::SC_ZERO_TIME);  // an S2MM waiting for a packet stops waiting
         return;
     }
+    regs_.set_bits(ch.sr, sr_bits::HALTED::mask);
+    regs_.clear_bits(ch.sr, sr_bits::IDLE::mask);
+}
+
+void AxiDma::on_length_write(Channel& ch) {
+    // The register implements length_width bits; a wider value keeps its low bits.
+    const uint32_t length = regs_.get(ch.length) & static_cast<uint32_t>((uint64_t{1} << params_.length_width) - 1);
+    regs_.set(ch.length, length);
+    // PG021: LENGTH is written after RS; a write to a halted or busy channel is not a start,
+    // nor is a length of 0 (DMAIntErr is fixed at 0 in direct register mode).
+    if (!running(ch) || ch.busy || (regs_.get(ch.sr) & sr_bits::HALTED::mask) || length == 0) return;
+    ch.started = sc_core::sc_time_stamp() + access_delay_;
     regs_.clear_bits(ch.sr, sr_bits::IDLE::mask);
     ch.busy = true;
     ch.start_pending = true;
@@ -113,6 +118,13 @@ void AxiDma::finish(Channel& ch, uint32_t error_bit) {
         regs_.clear_bits(ch.cr, cr_bits::RS::mask);
         regs_.clear_bits(ch.sr, sr_bits::IDLE::mask);
         regs_.set_bits(ch.sr, error_bit | sr_bits::HALTED::mask | sr_bits::ERR_IRQ::mask);
+        // An error halts the whole engine: the other channel's RS clears too (it reports no error).
+        Channel& other = &ch == &mm2s_ ? s2mm_ : mm2s_;
+        if (running(other)) {
+            regs_.clear_bits(other.cr, cr_bits::RS::mask);
+            halt_when_idle(other);
+            update_irq(other);
+        }
     } else if (!running(ch)) {
         regs_.set_bits(ch.sr, sr_bits::HALTED::mask);  // stopped by RS=0 before the end
     } else {

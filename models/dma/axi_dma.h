@@ -34,11 +34,13 @@ struct AxiDmaParams {
 /// b_transport memcpy speed); time comes from the channel's BusMaster on the
 /// interconnect, which keeps up to `outstanding` bursts in flight. Bursts are
 /// at most max_burst beats and never cross a 4 KiB boundary (AXI rule).
-/// Errors halt the channel (RS=0, Halted=1) and set Err_Irq:
-/// DMAIntErr for LENGTH 0 or above the length register's range, and for an
-/// S2MM packet that does not fit the remaining buffer (it is not written);
-/// DMADecErr when an address is not decoded (the router's DECERR);
-/// DMASlvErr for any other error response.
+/// LENGTH keeps its low `length_width` bits; a length of 0 starts nothing.
+/// An error clears RS on both channels (the other halts at its next burst
+/// boundary, without an error bit) and sets Err_Irq and the cause on the
+/// failing one: DMAIntErr for an S2MM packet that does not fit the remaining
+/// buffer (it is not written); DMADecErr when an address is not decoded (the
+/// router's DECERR); DMASlvErr for any other error response. Offsets of the
+/// 64 KiB window without a register read 0 and ignore writes (PG021).
 class AxiDma : public sc_core::sc_module {
 public:
     SC_HAS_PROCESS(AxiDma);
@@ -93,6 +95,7 @@ private:
     void attach_channel_hooks(Channel& ch);
     void on_control_write(Channel& ch, uint32_t old);
     void on_length_write(Channel& ch);
+    void halt_when_idle(Channel& ch);
     void reset_engine();
     void update_irq(Channel& ch);
     void finish(Channel& ch, uint32_t error_bit);

@@ -134,17 +134,18 @@ void AxiDma::run_s2mm(uint64_t generation) {
     Channel& ch = s2mm_;
     const uint64_t base = channel_address(ch);
     const uint64_t capacity = regs_.get(ch.length);
-    auto cancelled = [&ch, generation] { return ch.generation != generation; };
+    // A reset abandons the transfer; RS = 0 (also from an MM2S error) ends it at a packet boundary.
+    auto cancelled = [this, &ch, generation] { return ch.generation != generation || !running(ch); };
     uint64_t received = 0;
     uint32_t error = 0;
     ch.transfer_bytes = 0;
     for (bool last = false; !last && !error && running(ch);) {
         StreamPacket packet;
-        if (!ch.stream) {
-            sc_core::wait(ch.abort);  // nothing will ever arrive; only a reset ends this
-            return;
+        if (!ch.stream || !ch.stream->read(packet, &ch.abort, cancelled)) {
+            if (!ch.stream) sc_core::wait(ch.abort);  // nothing will ever arrive
+            if (ch.generation != generation) return;
+            continue;
         }
-        if (!ch.stream->read(packet, &ch.abort, cancelled)) return;
         last = packet.last;
         if (received + packet.data.size() > capacity) {
             error = sr_bits::DMAINTERR::mask;  // the packet is longer than the buffer left

@@ -40,6 +40,7 @@ void start_mm2s(DmaBench& b, uint64_t sa, uint32_t length) {
 void run(const BenchParams& p, std::function<void(DmaBench&)> body) {
     DmaBench bench("bench", p, std::move(body));
     sc_core::sc_start();
+    EXPECT_TRUE(bench.finished) << "the test body ran to its end";
 }
 // Halted with exactly `error` (and Err_Irq), RS cleared, the channel's line up.
 void expect_halted_with(DmaBench& b, uint32_t cr_offset, uint32_t sr_offset, uint32_t error) {
@@ -53,7 +54,9 @@ void expect_halted_with(DmaBench& b, uint32_t cr_offset, uint32_t sr_offset, uin
 
 TEST(AxiDma, ResetValuesRunStopResetAndInterruptAcknowledge) {
     run({}, [](DmaBench& b) {
-        EXPECT_EQ(b.rd(r::MM2S_DMACR::offset), 0x00010000u) << "PG021 reset value";
+        // PG021 Register Space, MM2S_DMACR (00h): IRQThreshold = 1, bit 1 reserved and read as 1.
+        EXPECT_EQ(b.rd(r::MM2S_DMACR::offset), 0x00010002u) << "PG021 reset value";
+        EXPECT_EQ(b.rd(r::S2MM_DMACR::offset), 0x00010002u);
         EXPECT_EQ(b.rd(r::S2MM_DMASR::offset), sr::HALTED::mask);
         b.wr(r::S2MM_DMACR::offset, cr::RS::mask);
         EXPECT_FALSE(b.rd(r::S2MM_DMASR::offset) & sr::HALTED::mask) << "RS=1 leaves Halted";
@@ -76,8 +79,8 @@ TEST(AxiDma, ResetValuesRunStopResetAndInterruptAcknowledge) {
         EXPECT_TRUE(b.s2mm_irq) << "enabling with IOC_Irq pending raises the line";
 
         b.wr(r::MM2S_DMACR::offset, cr::RESET::mask);
-        EXPECT_EQ(b.rd(r::MM2S_DMACR::offset), 0x00010000u) << "Reset self-clears";
-        EXPECT_EQ(b.rd(r::S2MM_DMACR::offset), 0x00010000u) << "and resets both channels";
+        EXPECT_EQ(b.rd(r::MM2S_DMACR::offset), 0x00010002u) << "Reset self-clears";
+        EXPECT_EQ(b.rd(r::S2MM_DMACR::offset), 0x00010002u) << "and resets both channels";
         EXPECT_EQ(b.rd(r::S2MM_DMASR::offset), sr::HALTED::mask);
         EXPECT_EQ(b.rd(r::MM2S_SA::offset), 0u);
         EXPECT_FALSE(b.s2mm_irq);
@@ -137,42 +140,77 @@ TEST(AxiDma, DdrBoundCopyTakesReadPlusWriteBytesOverDdrBandwidth) {
     EXPECT_NEAR(copy_time(p, bytes).to_seconds(), expected, 0.02 * expected);
 }
 
-TEST(AxiDma, ZeroLengthIsAnInternalError) {
+// PG021 Register Space, MM2S_DMASR (04h): DMAIntErr "is always 0" in direct
+// register mode (no zero-length descriptor exists there); writing LENGTH = 0
+// with RS = 1 starts nothing and the channel still takes the next LENGTH.
+TEST(AxiDma, ZeroLengthStartsNothingAndRaisesNoError) {
     run({}, [](DmaBench& b) {
         fill(b, src, 64, 5);
+        start_s2mm(b, dst, 64);
         start_mm2s(b, src, 0);
-        expect_halted_with(b, r::MM2S_DMACR::offset, r::MM2S_DMASR::offset, sr::DMAINTERR::mask);
-        EXPECT_TRUE(b.mm2s_irq) << "Err_Irq with Err_IrqEn";
-        EXPECT_EQ(b.stream.packets(), 0u);
-        b.wr(r::MM2S_DMASR::offset, sr::ERR_IRQ::mask);
+        sc_core::wait(sc_time(5, sc_core::SC_US));
+        const uint32_t status = b.rd(r::MM2S_DMASR::offset);
+        EXPECT_EQ(status & (sr::DMAINTERR::mask | sr::ERR_IRQ::mask | sr::HALTED::mask | sr::IOC_IRQ::mask), 0u);
+        EXPECT_TRUE(b.rd(r::MM2S_DMACR::offset) & cr::RS::mask);
         EXPECT_FALSE(b.mm2s_irq);
+        EXPECT_EQ(b.stream.packets(), 0u);
+        b.wr(r::MM2S_LENGTH::offset, 64);
+        b.wait_until([&] { return b.s2mm_irq; });
+        EXPECT_EQ(std::memcmp(b.mem(src), b.mem(dst), 64), 0);
     });
 }
 
-TEST(AxiDma, LengthBeyondTheLengthRegisterWidthIsAnInternalError) {
+// PG021 Register Space, MM2S_LENGTH (28h) / S2MM_LENGTH (58h): the register is
+// c_sg_length_width bits wide, so a wider value keeps its low bits and raises no error.
+TEST(AxiDma, LengthWiderThanTheRegisterKeepsItsLowBits) {
     BenchParams p;
     p.dma.length_width = 14;
     run(p, [](DmaBench& b) {
-        std::memset(b.mem(dst), 0xEE, 1 << 15);
-        start_s2mm(b, dst, 1 << 14);
-        expect_halted_with(b, r::S2MM_DMACR::offset, r::S2MM_DMASR::offset, sr::DMAINTERR::mask);
-        EXPECT_EQ(*b.mem(dst), 0xEE) << "the halted S2MM wrote nothing";
-        b.wr(r::MM2S_DMACR::offset, cr::RESET::mask);  // PG021: errors are cleared by a reset
-        fill(b, src, (1 << 14) - 1, 2);
-        start_s2mm(b, dst, (1 << 14) - 1);  // the largest valid length runs
-        start_mm2s(b, src, (1 << 14) - 1);
-        b.wait_until([&] { return b.s2mm_irq; });
+        fill(b, src, 1024, 2);
+        std::memset(b.mem(dst), 0xEE, 1024);
+        const uint32_t wide = (1u << 14) | 100;  // 16484 bytes asked, 14 bits kept: 100
+        start_s2mm(b, dst, wide);
+        EXPECT_EQ(b.rd(r::S2MM_LENGTH::offset), 100u);
+        start_mm2s(b, src, wide);
+        EXPECT_EQ(b.rd(r::MM2S_LENGTH::offset), 100u);
+        b.wait_until([&] { return b.s2mm_irq && b.mm2s_irq; });
+        EXPECT_EQ(b.rd(r::S2MM_DMASR::offset) & (sr::DMAINTERR::mask | sr::ERR_IRQ::mask), 0u);
         EXPECT_TRUE(b.rd(r::S2MM_DMASR::offset) & sr::IOC_IRQ::mask);
-        EXPECT_EQ(std::memcmp(b.mem(src), b.mem(dst), (1 << 14) - 1), 0);
+        EXPECT_EQ(b.rd(r::S2MM_LENGTH::offset), 100u);
+        EXPECT_EQ(std::memcmp(b.mem(src), b.mem(dst), 100), 0);
+        EXPECT_EQ(*b.mem(dst + 100), 0xEE) << "not one byte more";
     });
 }
 
-TEST(AxiDma, UndecodedSourceIsADecodeError) {
+// PG021 Register Space, reserved offsets of the AXI4-Lite window: OKAY, read 0, writes ignored.
+TEST(AxiDma, ReservedOffsetsReadZeroWithOkay) {
     run({}, [](DmaBench& b) {
+        for (uint32_t offset : {0x08u, 0x10u, 0x2Cu, 0x5Cu, 0x60u, 0xFFFCu}) {
+            uint32_t v = 0xFFFFFFFF;
+            EXPECT_EQ(b.access(true, test::regs_base + offset, v), tlm::TLM_OK_RESPONSE) << std::hex << offset;
+            v = 0xFFFFFFFF;
+            EXPECT_EQ(b.access(false, test::regs_base + offset, v), tlm::TLM_OK_RESPONSE) << std::hex << offset;
+            EXPECT_EQ(v, 0u) << std::hex << offset;
+        }
+        EXPECT_EQ(b.rd(r::MM2S_DMACR::offset), 0x00010002u) << "no register changed";
+    });
+}
+
+// PG021 Register Space, DMASR error bits: an error halts the engine, so RS of
+// both channels clears; only the failing channel reports the error.
+TEST(AxiDma, UndecodedSourceIsADecodeErrorAndHaltsBothChannels) {
+    run({}, [](DmaBench& b) {
+        start_s2mm(b, dst, 4096);  // armed, waiting for a packet that never comes
         start_mm2s(b, 0x90000000, 4096);
         b.wait_until([&] { return b.mm2s_irq; });
         expect_halted_with(b, r::MM2S_DMACR::offset, r::MM2S_DMASR::offset, sr::DMADECERR::mask);
         EXPECT_EQ(b.stream.packets(), 0u);
+        b.wait_until([&] { return b.rd(r::S2MM_DMASR::offset) & sr::HALTED::mask; });
+        const uint32_t s2mm = b.rd(r::S2MM_DMASR::offset);
+        EXPECT_TRUE(s2mm & sr::HALTED::mask) << "S2MM halted too";
+        EXPECT_EQ(s2mm & (sr::DMAINTERR::mask | sr::DMASLVERR::mask | sr::DMADECERR::mask | sr::ERR_IRQ::mask), 0u);
+        EXPECT_FALSE(b.rd(r::S2MM_DMACR::offset) & cr::RS::mask);
+        EXPECT_FALSE(b.s2mm_irq);
     });
 }
 
@@ -194,6 +232,9 @@ TEST(AxiDma, SlaveErrorResponseIsASlaveError) {
         start_mm2s(b, src, 4096);
         b.wait_until([&] { return b.s2mm_irq; });
         expect_halted_with(b, r::S2MM_DMACR::offset, r::S2MM_DMASR::offset, sr::DMASLVERR::mask);
+        EXPECT_FALSE(b.rd(r::MM2S_DMACR::offset) & cr::RS::mask) << "the S2MM error stopped MM2S too";
+        b.wait_until([&] { return b.rd(r::MM2S_DMASR::offset) & sr::HALTED::mask; });
+        EXPECT_EQ(b.rd(r::MM2S_DMASR::offset) & sr::ERR_IRQ::mask, 0u);
     });
 }
 

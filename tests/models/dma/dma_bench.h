@@ -65,7 +65,10 @@ struct DmaBench : sc_core::sc_module {
         dma->s2mm_irq.connect([this](bool l) { s2mm_irq = l; irq_changed.notify(sc_core::SC_ZERO_TIME); });
         SC_THREAD(run);
     }
-    void run() { body_(*this); }
+    void run() {
+        body_(*this);
+        finished = true;
+    }
 
     uint32_t rd(uint32_t offset) {
         uint32_t v = 0;
@@ -90,6 +93,7 @@ struct DmaBench : sc_core::sc_module {
     std::unique_ptr<AxiDma> dma;
     tlm_utils::simple_initiator_socket<DmaBench> cpu{"cpu"};
     BenchParams params;
+    bool finished = false;  // the body ran to its end
     bool mm2s_irq = false;
     bool s2mm_irq = false;
     sc_core::sc_event irq_changed;
