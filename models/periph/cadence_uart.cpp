@@ -13,8 +13,8 @@ CadenceUart::CadenceUart(sc_core::sc_module_name name, Console& console)
     target_socket.register_transport_dbg(this, &CadenceUart::transport_dbg);
 
     regs_.on_write(uart::CR::offset, [this](uint32_t, uint32_t, uint32_t) {
-        // The FIFO resets complete at once, so their bits read back as 0.
-        regs_.clear_bits(uart::CR::offset, uart::CR::RXRST::mask | uart::CR::TXRST::mask);
+        // The FIFO resets and the timeout restart complete at once: their self-clearing bits read 0.
+        regs_.clear_bits(uart::CR::offset, uart::CR::RXRST::mask | uart::CR::TXRST::mask | uart::CR::RSTTO::mask);
     });
     regs_.on_write(uart::FIFO::offset, [this](uint32_t, uint32_t, uint32_t written) {
         if (!transmitter_enabled()) return;

@@ -62,5 +62,38 @@ TEST(CadenceUart, TransmitsWhenEnabledAndReportsStatus) {
     EXPECT_EQ(s.str(), "ok\n");
 }
 
+// Every register the XUartPs driver programs, with the reset values of UG1087
+// (UART module) and its access modes: 14 interrupt sources in IER/IDR/IMR,
+// self-clearing CR bits, the mode register's fields.
+TEST(CadenceUart, RegisterMapResetValuesAndInterruptMask) {
+    Console console(::testing::TempDir() + "uart_regs.txt");
+    CadenceUart u("uart", console);
+    Driver drv("drv");
+    drv.socket.bind(u.target_socket);
+    const std::pair<uint32_t, uint32_t> resets[] = {
+        {uart::CR::offset, 0x128}, {uart::MR::offset, 0},       {uart::IMR::offset, 0},
+        {uart::BAUDGEN::offset, 0x28B}, {uart::RXTOUT::offset, 0}, {uart::RXWM::offset, 0x20},
+        {uart::MODEMCR::offset, 0}, {uart::MODEMSR::offset, 0}, {uart::BAUDDIV::offset, 0xF},
+        {uart::FLOWDEL::offset, 0}, {uart::TXWM::offset, 0x20},  {uart::RXBS::offset, 0}};
+    for (const auto& [offset, value] : resets) EXPECT_EQ(drv.rd(offset), value) << std::hex << offset;
+
+    constexpr uint32_t all_sources = 0x3FFF;  // RXTRIG .. RBRK
+    drv.wr(uart::IER::offset, all_sources);
+    EXPECT_EQ(drv.rd(uart::IMR::offset), all_sources);
+    EXPECT_EQ(drv.rd(uart::IER::offset), 0u) << "write-only";
+    drv.wr(uart::IDR::offset, all_sources);
+    EXPECT_EQ(drv.rd(uart::IMR::offset), 0u);
+    drv.wr(uart::IMR::offset, all_sources);
+    EXPECT_EQ(drv.rd(uart::IMR::offset), 0u) << "read-only: only IER/IDR change the mask";
+
+    drv.wr(uart::CR::offset, uart::CR::RSTTO::mask | uart::CR::RXRST::mask | uart::CR::TXRST::mask |
+                                 uart::CR::TXEN::mask | uart::CR::RXEN::mask);
+    EXPECT_EQ(drv.rd(uart::CR::offset), uart::CR::TXEN::mask | uart::CR::RXEN::mask) << "RSTTO/RXRST/TXRST self-clear";
+    drv.wr(uart::MR::offset, 0x3FFF);
+    EXPECT_EQ(drv.rd(uart::MR::offset), 0x37FFu) << "MR bits 13:12 and 10:0, bit 11 reserved";
+    drv.wr(uart::MODEMSR::offset, 0x1FF);
+    EXPECT_EQ(drv.rd(uart::MODEMSR::offset), 0u) << "read-only, no modem lines";
+}
+
 }  // namespace
 }  // namespace stereovp
