@@ -59,6 +59,7 @@ public:
         for (unsigned id = 16; id < Gic400::num_interrupts; ++id)
             ctx.interrupt(id).connect([this, id](bool level) { gic_.set_input(id, level); });
         gic_.irq_out.connect([&ctx](bool level) { ctx.cpu_irq.set(level); });
+        gic_.fiq_out.connect([&ctx](bool level) { ctx.cpu_fiq.set(level); });
     }
     tlm::tlm_target_socket<32>* target(const std::string& region) override {
         if (region == "distributor") return &gic_.distributor_socket;

@@ -26,8 +26,9 @@ struct BuildContext {
     Router& router;
     Console& uart_console;
     sc_core::sc_time mmio_latency;
-    /// The GIC's output into the core (nIRQ).
+    /// The GIC's outputs into the core (nIRQ, nFIQ).
     InterruptLine cpu_irq;
+    InterruptLine cpu_fiq;
 
     /// Wire for interrupt ID `id` (SPI or PPI number as the GIC counts it).
     InterruptLine& interrupt(unsigned id) { return interrupts[id]; }

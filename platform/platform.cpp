@@ -14,6 +14,7 @@ CpuParams cpu_params(const nlohmann::json& cpu) {
     p.cpi = cpu.at("cpi").get<double>();
     p.quantum = config_time(cpu.at("quantum"));
     p.timer_frequency_hz = cpu.at("timer_frequency").get<uint64_t>();
+    p.start_el = cpu.at("start_el").get<unsigned>();
     return p;
 }
 }  // namespace
@@ -34,6 +35,7 @@ Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, 
     cpu_ = std::make_unique<ArmCpu>("cpu", cpu_params(cpu_cfg), address_map(), std::move(firmware));
     cpu_->initiator_socket.bind(router_->add_master("cpu"));
     context_->cpu_irq.connect([this](bool level) { cpu_->set_irq(level); });
+    context_->cpu_fiq.connect([this](bool level) { cpu_->set_fiq(level); });
     InterruptLine& timer_line = context_->interrupt(cpu_cfg.at("timer_irq").get<unsigned>());
     cpu_->timer.physical_irq.connect([&timer_line](bool level) { timer_line.set(level); });
 }

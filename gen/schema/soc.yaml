@@ -23,8 +23,9 @@ keys:
       cpi: {type: float, default: 1.0, min: 0, min_exclusive: true, max: 100, description: cycles per instruction}
       quantum: {type: time, default: 1us, min: 1ns, max: 1s, description: TLM quantum of the ISS}
       timer_frequency: {type: frequency, default: 100MHz, min: 1kHz, max: 1GHz, description: CNTFRQ_EL0 of the generic timer}
-      timer_irq: {type: int, default: 30, min: 16, max: 31, description: generic timer PPI (GIC ID 16..31)}
+      timer_irq: {type: int, default: 30, min: 25, max: 31, description: "generic timer PPI (the GIC-400 has PPIs 25..31; 30 is the non-secure physical timer)"}
       stack_top: {type: component, kind: memory, default: ddr, description: memory whose end is the initial stack}
+      start_el: {type: int, default: 1, min: 1, max: 3, description: "exception level at reset: 3 as a ZynqMP standalone application on the board, 1 as after a bootloader"}
   interconnect:
     type: struct
     default: {}

@@ -1,3 +1,4 @@
 stereovp_add_component(cpu
-  SOURCES elf_image.cpp semihosting.cpp generic_timer.cpp unicorn_util.cpp arm_cpu.cpp arm_cpu_events.cpp
+  SOURCES elf_image.cpp semihosting.cpp generic_timer.cpp unicorn_util.cpp arm_cpu.cpp arm_cpu_events.cpp arm_cpu_exceptions.cpp arm_cpu_memory.cpp
+    aarch64_mmu.cpp aarch64_insn.cpp
   DEPS PkgConfig::SystemC PkgConfig::Unicorn stereovp_common)

@@ -14,20 +14,19 @@ namespace stereovp {
 
 using sc_core::sc_time;
 
+using aarch64::kNoUntil;
+
 namespace {
 constexpr uint32_t kWfiEncoding = 0xD503207F;
-constexpr uint64_t kNoUntil = ~uint64_t{0};  // never a 4-byte aligned PC
-constexpr uint64_t kPstateI = 1u << 7;
 }  // namespace
 
 /// Semihosting sees guest memory and time through the CPU.
 class ArmCpu::SemihostingHost : public Semihosting::Host {
 public:
     explicit SemihostingHost(ArmCpu& cpu) : cpu_(cpu) {}
-    bool read_memory(uint64_t a, void* d, uint64_t n) override { return uc_mem_read(cpu_.uc_, a, d, n) == UC_ERR_OK; }
-    bool write_memory(uint64_t a, const void* d, uint64_t n) override {
-        return uc_mem_write(cpu_.uc_, a, d, n) == UC_ERR_OK;
-    }
+    // Semihosting passes virtual addresses: translated as the firmware's own load or store would be.
+    bool read_memory(uint64_t a, void* d, uint64_t n) override { return cpu_.read_virtual(a, d, n, MmuAccess::read); }
+    bool write_memory(uint64_t a, const void* d, uint64_t n) override { return cpu_.write_virtual(a, d, n); }
     uint64_t now_ps() override { return cpu_.now().value(); }
     void output(int fd, std::string_view text) override {
         if (fd == 2) {
@@ -97,6 +96,11 @@ void ArmCpu::set_irq(bool level) {
     if (level) irq_event_.notify(sc_core::SC_ZERO_TIME);
 }
 
+void ArmCpu::set_fiq(bool level) {
+    fiq_level_ = level;
+    if (level) irq_event_.notify(sc_core::SC_ZERO_TIME);
+}
+
 void ArmCpu::halt(CpuStop::Kind kind, int code, std::string message) {
     if (stop_.kind != CpuStop::Kind::none) return;
     stop_ = CpuStop{kind, code, std::move(message)};
@@ -106,10 +110,12 @@ void ArmCpu::halt(CpuStop::Kind kind, int code, std::string message) {
 void ArmCpu::run() {
     map_memory();
     load_firmware();
+    if (stop_.kind == CpuStop::Kind::none && params_.start_el != 1) change_exception_level(params_.start_el, firmware_.entry);
     if (stop_.kind == CpuStop::Kind::none) install_hooks();
     while (stop_.kind == CpuStop::Kind::none) {
-        if (irq_level_ && !(read_reg(uc_, UC_ARM64_REG_PSTATE) & kPstateI)) take_irq();
+        if ((irq_level_ || fiq_level_) && interrupt_unmasked()) take_interrupt();
         execute_slice();
+        take_pending_exception();
         if (stop_.kind != CpuStop::Kind::none) break;
         if (wfi_hit_) {
             wfi_hit_ = false;
@@ -249,7 +255,7 @@ void ArmCpu::account() {
 void ArmCpu::idle_until_interrupt() {
     in_wfi_ = true;
     qk_.sync();
-    while (!irq_level_ && stop_.kind == CpuStop::Kind::none && sc_core::sc_time_stamp() < time_limit_) {
+    while (!irq_level_ && !fiq_level_ && stop_.kind == CpuStop::Kind::none && sc_core::sc_time_stamp() < time_limit_) {
         if (time_limit_ == sc_core::sc_max_time())
             wait(irq_event_);
         else
@@ -259,13 +265,14 @@ void ArmCpu::idle_until_interrupt() {
 }
 
 bool ArmCpu::on_block(uint64_t address, uint32_t size) {
+    if (stepping_) return true;
     const uint64_t n = size / 4;
     // uc_emu_stop from a code hook that also moved the PC does not end the
     // run; the next block boundary does. A block that would overrun the slice
     // is left for the next slice, unless it is the slice's first.
-    // A pending IRQ is taken at the first block boundary after the firmware
+    // A pending interrupt is taken at the first block boundary after the firmware
     // unmasks it (MSR DAIFClr ends a block with its ISB).
-    const bool unmasked_irq = irq_level_ && !(read_reg(uc_, UC_ARM64_REG_PSTATE) & kPstateI);
+    const bool unmasked_irq = (irq_level_ || fiq_level_) && interrupt_unmasked();
     const bool stop = wfi_hit_ || stop_.kind != CpuStop::Kind::none || unmasked_irq ||
                       (icount_ + n > slice_limit_ && icount_ > slice_start_);
     if (stop) {

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,9 @@
 #include <tlm_utils/tlm_quantumkeeper.h>
 
 #include "models/common/console.h"
+#include "models/cpu/aarch64_insn.h"
+#include "models/cpu/aarch64_mmu.h"
+#include "models/cpu/arm_cpu_state.h"
 #include "models/cpu/elf_image.h"
 #include "models/cpu/generic_timer.h"
 #include "models/cpu/semihosting.h"
@@ -25,6 +29,7 @@ struct CpuParams {
     double cpi = 1.0;
     sc_core::sc_time quantum = sc_core::sc_time(1, sc_core::SC_US);
     uint64_t timer_frequency_hz = 100'000'000;
+    unsigned start_el = 1;  ///< exception level at reset: 1 (as after a bootloader), 2 or 3 (as on the board)
 };
 
 /// @brief One window of the physical address map the core can reach.
@@ -48,8 +53,14 @@ struct CpuStop {
 /// uc_mmio_map'ed and each access becomes a b_transport carrying the quantum
 /// keeper's local time. Time = instructions x CPI / frequency plus what the bus
 /// annotates. WFI idles the core in simulated time until an interrupt is
-/// pending; IRQ entry (ELR/SPSR/PSTATE, VBAR_EL1 + 0x280) is done here because
-/// Unicorn has no interrupt controller input.
+/// pending. Exception entry is done here (arm_cpu_exceptions.cpp), because
+/// Unicorn has no interrupt input and reports exceptions without taking them:
+/// IRQ/FIQ routed by SCR_EL3/HCR_EL2 and masked by PSTATE, synchronous
+/// exceptions with the ESR (and FAR for aborts) of the target EL, vectors at
+/// VBAR_ELx. The core starts at `start_el`; Unicorn's own MMU translates, and
+/// its translation, permission and alignment faults reach the firmware's
+/// vectors. Firmware code must be identity-mapped for the WFI / semihosting
+/// hooks, which sit on the ELF's addresses.
 class ArmCpu : public sc_core::sc_module {
 public:
     tlm_utils::simple_initiator_socket<ArmCpu> initiator_socket;
@@ -61,6 +72,8 @@ public:
 
     /// Level of the IRQ input (the GIC's nIRQ output, active high here).
     void set_irq(bool level);
+    /// Level of the FIQ input (the GIC's nFIQ output, active high here).
+    void set_fiq(bool level);
     /// Simulated time after which the core stops on its own (--max-time).
     void set_time_limit(const sc_core::sc_time& limit) { time_limit_ = limit; }
 
@@ -81,11 +94,39 @@ private:
     void install_hooks();
     void execute_slice();
     void idle_until_interrupt();
-    void take_irq();
     void account();
     uint64_t budget_instructions() const;
-    void enter_exception(uint64_t vector_offset, uint64_t return_address, uint64_t esr);
     void halt(CpuStop::Kind kind, int code, std::string message);
+
+    // Exception entry (arm_cpu_exceptions.cpp).
+    using Vector = aarch64::Vector;
+    uint64_t pstate() const;
+    unsigned current_el() const;
+    unsigned interrupt_target(bool fiq) const;
+    bool interrupt_deliverable(bool fiq) const;
+    bool interrupt_unmasked() const;
+    void take_interrupt();
+    bool take_exception(unsigned target, Vector kind, uint64_t return_address, uint64_t syndrome,
+                        std::optional<uint64_t> fault_address, const std::string& detail);
+    bool change_exception_level(unsigned target, uint64_t new_pc);
+    void raise_exception(unsigned target, Vector kind, uint64_t return_address, uint64_t syndrome,
+                         std::optional<uint64_t> fault_address, const std::string& detail);
+    void take_pending_exception();
+    void take_undefined(uint32_t insn, bool have_insn, uint64_t at);
+    unsigned fp_trap_el(unsigned el) const;
+    void take_abort(bool fetch, uint32_t insn, bool have_insn, uint64_t at);
+    bool classify_data_abort(const MemoryAccess& access, uint64_t& far, uint32_t& status, std::string& detail);
+
+    // Memory as the core sees it (arm_cpu_memory.cpp).
+    using PageVisitor = std::function<bool(uint64_t physical, uint64_t offset, uint64_t bytes)>;
+    TranslationRegime regime(unsigned el) const;
+    MmuResult translate(uint64_t va, MmuAccess access) const;
+    bool read_physical(uint64_t pa, void* data, uint64_t n) const;
+    bool write_physical(uint64_t pa, const void* data, uint64_t n);
+    bool for_each_page(uint64_t va, uint64_t n, MmuAccess access, const PageVisitor& visit);
+    bool read_virtual(uint64_t va, void* data, uint64_t n, MmuAccess access);
+    bool write_virtual(uint64_t va, const void* data, uint64_t n);
+    uint64_t general_register(unsigned n) const;
 
     // Unicorn callbacks (static trampolines live in arm_cpu.cpp).
     bool on_block(uint64_t address, uint32_t size);
@@ -120,7 +161,19 @@ private:
     uint64_t slice_limit_ = 0;    // stop the current slice when icount_ would pass this
     uint64_t slice_start_ = 0;
     std::optional<uint64_t> resume_pc_;  // block the slice stopped in front of
+    struct PendingException {
+        unsigned target;
+        Vector kind;
+        uint64_t return_address;
+        uint64_t syndrome;
+        std::optional<uint64_t> fault_address;
+        std::string detail;
+    };
+    std::optional<PendingException> pending_exception_;  // raised in a hook, taken between slices
     bool irq_level_ = false;
+    bool fiq_level_ = false;
+    bool vbar_written_[4] = {};  // a vector table is installed at that EL
+    bool stepping_ = false;      // one instruction of an EL change: hooks stay out
     bool in_wfi_ = false;
     bool wfi_hit_ = false;
     sc_core::sc_event irq_event_;

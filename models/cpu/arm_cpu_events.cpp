@@ -1,5 +1,5 @@
 // What the core does when Unicorn calls back: bus accesses, semihosting, WFI,
-// system registers, faults and exception entry.
+// system registers and unmapped accesses (exceptions: arm_cpu_exceptions.cpp).
 #include <unicorn/unicorn.h>
 
 #include <cinttypes>
@@ -11,29 +11,6 @@
 namespace stereovp {
 
 namespace {
-constexpr uint64_t kPstateDaif = 0xFu << 6;
-constexpr uint64_t kPstateSpSel = 1u << 0;
-constexpr uint64_t kPstateModeMask = 0xF;
-constexpr uint64_t kModeEl1h = 0x5;
-constexpr uint64_t kVectorSync = 0x000;
-constexpr uint64_t kVectorIrq = 0x080;
-constexpr uint64_t kVectorSpx = 0x200;  // "current EL with SPx" group
-constexpr uint64_t kEsrIl = 1u << 25;   // 32-bit instruction
-
-// QEMU's exception numbers as Unicorn passes them to UC_HOOK_INTR.
-enum : uint32_t { EXCP_UDEF = 1, EXCP_SWI = 2, EXCP_PREFETCH_ABORT = 3, EXCP_DATA_ABORT = 4, EXCP_BKPT = 7 };
-
-const char* exception_name(uint32_t intno) {
-    switch (intno) {
-    case EXCP_UDEF: return "undefined instruction";
-    case EXCP_SWI: return "SVC";
-    case EXCP_PREFETCH_ABORT: return "prefetch abort";
-    case EXCP_DATA_ABORT: return "data abort";
-    case EXCP_BKPT: return "breakpoint";
-    default: return "exception";
-    }
-}
-
 const char* response_name(tlm::tlm_response_status s) {
     switch (s) {
     case tlm::TLM_ADDRESS_ERROR_RESPONSE: return "decode error (no register at this offset)";
@@ -79,6 +56,7 @@ void ArmCpu::mmio_write(const AddressWindow& w, uint64_t offset, unsigned size, 
 }
 
 void ArmCpu::on_semihosting(uint64_t address) {
+    if (stepping_) return;
     account();
     const uint32_t op = static_cast<uint32_t>(read_reg(uc_, UC_ARM64_REG_X0));
     const uint64_t param = read_reg(uc_, UC_ARM64_REG_X1);
@@ -96,6 +74,7 @@ void ArmCpu::on_semihosting(uint64_t address) {
 }
 
 void ArmCpu::on_wfi(uint64_t address) {
+    if (stepping_) return;
     write_reg(uc_, UC_ARM64_REG_PC, address + 4);
     wfi_hit_ = true;
     uc_emu_stop(uc_);
@@ -116,49 +95,17 @@ bool ArmCpu::on_unmapped(int type, uint64_t address, int size, int64_t) {
     return false;
 }
 
-void ArmCpu::on_exception(uint32_t intno) {
-    const uint64_t at = pc();
-    uint32_t insn = 0;
-    // SVC reports the address after it; the others the faulting instruction.
-    const uint64_t insn_address = intno == EXCP_SWI ? at - 4 : at;
-    uc_mem_read(uc_, insn_address, &insn, 4);
-    const uint64_t imm16 = (insn >> 5) & 0xFFFF;
-    switch (intno) {
-    case EXCP_SWI: enter_exception(kVectorSync, at, (0x15ull << 26) | kEsrIl | imm16); return;
-    case EXCP_UDEF: enter_exception(kVectorSync, at, kEsrIl); return;
-    case EXCP_BKPT: enter_exception(kVectorSync, at, (0x3Cull << 26) | kEsrIl | imm16); return;
-    default: break;
-    }
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "%s (QEMU exception %u) at PC 0x%" PRIx64 ", instruction 0x%08x; FAR_EL1 0x%" PRIx64,
-                  exception_name(intno), intno, at, insn, read_reg(uc_, UC_ARM64_REG_FAR_EL1));
-    halt(CpuStop::Kind::fault, 0, buf);
-}
-
-void ArmCpu::enter_exception(uint64_t vector_offset, uint64_t return_address, uint64_t esr) {
-    const uint64_t pstate = read_reg(uc_, UC_ARM64_REG_PSTATE);
-    // From EL1 with SP_EL1 selected: the "current EL with SPx" vectors.
-    const uint64_t group = (pstate & kPstateSpSel) ? kVectorSpx : 0;
-    write_sysreg(uc_, 3, 0, 4, 0, 0, pstate);  // SPSR_EL1
-    write_reg(uc_, UC_ARM64_REG_ELR_EL1, return_address);
-    if (vector_offset == kVectorSync) write_reg(uc_, UC_ARM64_REG_ESR_EL1, esr);
-    write_reg(uc_, UC_ARM64_REG_PSTATE, (pstate & ~kPstateModeMask) | kModeEl1h | kPstateDaif);
-    write_reg(uc_, UC_ARM64_REG_PC, read_reg(uc_, UC_ARM64_REG_VBAR_EL1) + group + vector_offset);
-}
-
-void ArmCpu::take_irq() {
-    const uint64_t pstate = read_reg(uc_, UC_ARM64_REG_PSTATE);
-    if (!(pstate & kPstateSpSel)) {
-        halt(CpuStop::Kind::fault, 0, "IRQ taken while running on SP_EL0 (EL1t), which this model does not support");
-        return;
-    }
-    enter_exception(kVectorIrq, pc(), 0);
-}
-
 bool ArmCpu::on_sysreg(bool write, int reg, uint32_t op0, uint32_t op1, uint32_t crn, uint32_t crm, uint32_t op2) {
     const uint32_t key = sysreg(op0, op1, crn, crm, op2);
     account();
-    if (write) return timer.write(key, now(), read_reg(uc_, reg));
+    if (write) {
+        // Exception entry needs to know which ELs have a vector table; Unicorn still does the write.
+        for (unsigned el = 1; el < 4; ++el)
+            if (key == aarch64::kVbar[el].key()) vbar_written_[el] = true;
+        // CNTFRQ_EL0 is writable only at the highest EL; below it the write is ignored here.
+        if (key == GenericTimer::CNTFRQ_EL0 && current_el() != 3) return true;
+        return timer.write(key, now(), read_reg(uc_, reg));
+    }
     uint64_t value;
     if (!timer.read(key, now(), value)) return false;
     if (reg != UC_ARM64_REG_XZR) write_reg(uc_, reg, value);

@@ -4,9 +4,12 @@
 
 #include <unicorn/unicorn.h>
 
+#include "models/cpu/arm_cpu_state.h"
+
 namespace stereovp {
 
-/// Unicorn engine for a Cortex-A53 at EL1 in AArch64, as after a bootloader.
+/// Unicorn engine for a Cortex-A53 at EL1 in AArch64, as after a bootloader
+/// (ArmCpu moves it to another start EL).
 uc_engine* open_unicorn_a53();
 void close_unicorn(uc_engine* uc);
 
@@ -18,5 +21,11 @@ void write_reg(uc_engine* uc, int reg, uint64_t value);
 /// System registers Unicorn has no enum for (SPSR_EL1, SCR_EL3, ...).
 uint64_t read_sysreg(uc_engine* uc, uint32_t op0, uint32_t op1, uint32_t crn, uint32_t crm, uint32_t op2);
 void write_sysreg(uc_engine* uc, uint32_t op0, uint32_t op1, uint32_t crn, uint32_t crm, uint32_t op2, uint64_t value);
+inline uint64_t read_sysreg(uc_engine* uc, const aarch64::SysReg& r) {
+    return read_sysreg(uc, r.op0, r.op1, r.crn, r.crm, r.op2);
+}
+inline void write_sysreg(uc_engine* uc, const aarch64::SysReg& r, uint64_t value) {
+    write_sysreg(uc, r.op0, r.op1, r.crn, r.crm, r.op2, value);
+}
 
 }  // namespace stereovp
