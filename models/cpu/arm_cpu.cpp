@@ -55,6 +55,7 @@ struct UnicornCallbacks {
     }
     static void semihosting(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_semihosting(a); }
     static void wfi(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_wfi(a); }
+    static void fp_candidate(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_fp_candidate(a); }
     static bool unmapped(uc_engine*, uc_mem_type t, uint64_t a, int s, int64_t v, void* u) {
         return static_cast<ArmCpu*>(u)->on_unmapped(t, a, s, v);
     }
@@ -110,8 +111,8 @@ void ArmCpu::halt(CpuStop::Kind kind, int code, std::string message) {
 void ArmCpu::run() {
     map_memory();
     load_firmware();
-    if (stop_.kind == CpuStop::Kind::none && params_.start_el != 1) change_exception_level(params_.start_el, firmware_.entry);
     if (stop_.kind == CpuStop::Kind::none) install_hooks();
+    if (stop_.kind == CpuStop::Kind::none && params_.start_el != 1) change_exception_level(params_.start_el, firmware_.entry);
     while (stop_.kind == CpuStop::Kind::none) {
         if ((irq_level_ || fiq_level_) && interrupt_unmasked()) take_interrupt();
         execute_slice();
@@ -129,6 +130,9 @@ void ArmCpu::run() {
 }
 
 void ArmCpu::map_memory() {
+    check_uc(uc_mem_map(uc_, aarch64::kStepPage, aarch64::kStepPageSize, UC_PROT_READ | UC_PROT_EXEC), "map the EL step page");
+    const uint32_t eret = aarch64::kEretEncoding;
+    check_uc(uc_mem_write(uc_, aarch64::kStepPage, &eret, sizeof eret), "write the EL step");
     // Windows must not move once Unicorn holds pointers to them.
     ram_windows_.clear();
     mmio_windows_.clear();
@@ -211,6 +215,16 @@ void ArmCpu::install_hooks() {
     }
 }
 
+// Code translated before the hook existed would not call it: drop the firmware's translated code.
+void ArmCpu::install_fp_trap_hook() {
+    uc_hook h;
+    check_uc(uc_hook_add(uc_, &h, UC_HOOK_CODE, reinterpret_cast<void*>(&UnicornCallbacks::fp_candidate), this, 1, 0),
+             "FP trap hook");
+    for (const auto& seg : firmware_.segments)
+        if (seg.executable) uc_ctl_remove_cache(uc_, seg.address, seg.address + seg.memory_size);
+    fp_trap_hook_ = true;
+}
+
 uint64_t ArmCpu::budget_instructions() const {
     // Running past the quantum is exact while no other process has anything
     // scheduled: nobody could observe the difference.
@@ -265,7 +279,11 @@ void ArmCpu::idle_until_interrupt() {
 }
 
 bool ArmCpu::on_block(uint64_t address, uint32_t size) {
-    if (stepping_) return true;
+    if (stepping_) {
+        if (address == aarch64::kStepPage) return true;  // the ERET of an EL change
+        resume_pc_ = address;                            // the new EL's first block: not run yet
+        return false;
+    }
     const uint64_t n = size / 4;
     // uc_emu_stop from a code hook that also moved the PC does not end the
     // run; the next block boundary does. A block that would overrun the slice

@@ -112,8 +112,12 @@ private:
     void raise_exception(unsigned target, Vector kind, uint64_t return_address, uint64_t syndrome,
                          std::optional<uint64_t> fault_address, const std::string& detail);
     void take_pending_exception();
-    void take_undefined(uint32_t insn, bool have_insn, uint64_t at);
-    unsigned fp_trap_el(unsigned el) const;
+    void take_undefined(uint64_t at);
+
+    // FP/SIMD access traps, which Unicorn does not raise (arm_cpu_fp_traps.cpp).
+    void install_fp_trap_hook();
+    void refresh_fp_traps(uint32_t written_key, uint64_t written_value);
+    void on_fp_candidate(uint64_t address);
     void take_abort(bool fetch, uint32_t insn, bool have_insn, uint64_t at);
     bool classify_data_abort(const MemoryAccess& access, uint64_t& far, uint32_t& status, std::string& detail);
 
@@ -174,6 +178,9 @@ private:
     bool fiq_level_ = false;
     bool vbar_written_[4] = {};  // a vector table is installed at that EL
     bool stepping_ = false;      // one instruction of an EL change: hooks stay out
+    unsigned fp_trap_el_[4] = {};  // per current EL: where FP/SIMD instructions trap, 0 = nowhere
+    bool fp_trap_hook_ = false;    // the per-instruction check is installed
+    bool fp_control_written_[3] = {};  // CPACR_EL1, CPTR_EL2, CPTR_EL3 set by the firmware
     bool in_wfi_ = false;
     bool wfi_hit_ = false;
     sc_core::sc_event irq_event_;

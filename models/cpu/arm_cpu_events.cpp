@@ -102,6 +102,8 @@ bool ArmCpu::on_sysreg(bool write, int reg, uint32_t op0, uint32_t op1, uint32_t
         // Exception entry needs to know which ELs have a vector table; Unicorn still does the write.
         for (unsigned el = 1; el < 4; ++el)
             if (key == aarch64::kVbar[el].key()) vbar_written_[el] = true;
+        for (const aarch64::SysReg& r : {aarch64::CPACR_EL1, aarch64::CPTR_EL2, aarch64::CPTR_EL3, aarch64::SCR_EL3})
+            if (key == r.key()) refresh_fp_traps(key, read_reg(uc_, reg));
         // CNTFRQ_EL0 is writable only at the highest EL; below it the write is ignored here.
         if (key == GenericTimer::CNTFRQ_EL0 && current_el() != 3) return true;
         return timer.write(key, now(), read_reg(uc_, reg));

@@ -28,18 +28,13 @@ enum : uint32_t {
 };
 // ESR_ELx.EC (Arm ARM D13.2.37).
 enum : uint64_t {
-    EC_UNKNOWN = 0x00, EC_FP_ACCESS = 0x07, EC_ILLEGAL_STATE = 0x0E, EC_SVC = 0x15, EC_HVC = 0x16, EC_SMC = 0x17,
+    EC_UNKNOWN = 0x00, EC_ILLEGAL_STATE = 0x0E, EC_SVC = 0x15, EC_HVC = 0x16, EC_SMC = 0x17,
     EC_IABT_LOWER = 0x20, EC_IABT_SAME = 0x21, EC_DABT_LOWER = 0x24, EC_DABT_SAME = 0x25, EC_BRK = 0x3C
 };
-constexpr uint64_t kEsrIl = 1u << 25;             // 32-bit instruction
-constexpr uint64_t kFpTrapIss = 0x1E00000;        // CV = 1, COND = 0b1110 (from AArch64)
 constexpr uint32_t kAlignmentFault = 0x21;        // DFSC
-constexpr uint64_t kCptrTfp = 1u << 10;           // CPTR_EL2 / CPTR_EL3.TFP
 constexpr uint64_t kSctlrA = 1u << 1;             // alignment check
 constexpr uint64_t kVectorLowerAarch64 = 0x400;
 constexpr uint64_t kVectorCurrentSpx = 0x200;
-
-uint64_t esr(uint64_t ec, uint64_t iss) { return (ec << 26) | kEsrIl | iss; }
 
 std::string hex(uint64_t v) {
     char b[24];
@@ -143,40 +138,35 @@ bool ArmCpu::take_exception(unsigned target, Vector kind, uint64_t return_addres
 // the core itself changes EL, so an EL change from here runs one ERET on the
 // core: with PSTATE.EL already the target, SPSR_ELtarget naming ELtarget and
 // ELR the new PC, it is a legal same-level return that re-derives the flags
-// and leaves the core at `pc`. The ERET is placed over the current
-// instruction (physical write, which also drops cached translations of it) and
-// the original word is put back after the one step.
+// and leaves the core at `new_pc`. The ERET sits in the VP's own page outside
+// every config window (kStepPage, mapped by map_memory); the old EL fetches it
+// with its MMU briefly off, so no firmware code or translation is touched.
 bool ArmCpu::change_exception_level(unsigned target, uint64_t new_pc) {
-    const uint64_t ps = pstate();
-    const unsigned el = exception_level(ps);
-    const uint64_t here = pc();
-    const MmuResult where = translate(here, MmuAccess::fetch);
-    uint32_t saved = 0;
-    if (where.fault != MmuResult::Fault::none || !read_physical(where.physical, &saved, 4)) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "cannot change from EL%u to EL%u at PC 0x%" PRIx64 ": the PC is not in RAM",
-                      el, target, here);
-        halt(CpuStop::Kind::fault, 0, buf);
-        return false;
-    }
-    const uint32_t eret = kEretEncoding;
+    const unsigned el = current_el();
+    const uint64_t old_sctlr = read_sysreg(uc_, sctlr(el));
     const uint64_t old_elr = read_reg(uc_, UC_ARM64_REG_ELR_EL0 + el);
     const uint64_t step_pstate = kPstateDaif | (uint64_t{target} << 2) | kPstateSpSel;
-    check_uc(uc_mem_write(uc_, where.physical, &eret, 4), "write the EL change step");
+    write_sysreg(uc_, sctlr(el), old_sctlr & ~uint64_t{1});
     write_reg(uc_, UC_ARM64_REG_PSTATE, step_pstate);
     write_sysreg(uc_, spsr(target), step_pstate);
     write_reg(uc_, UC_ARM64_REG_ELR_EL0 + el, new_pc);  // the cached flags still name the old EL
     write_reg(uc_, UC_ARM64_REG_ELR_EL0 + target, new_pc);
     write_reg(uc_, UC_ARM64_REG_SP, read_reg(uc_, UC_ARM64_REG_SP_EL0 + target));
+    // The block hook ends the run in front of the first block after the ERET (a
+    // step count would make Unicorn drop its whole translation cache later).
     stepping_ = true;
-    const uc_err e = uc_emu_start(uc_, here, kNoUntil, 0, 1);
+    resume_pc_.reset();
+    const uc_err e = uc_emu_start(uc_, kStepPage, kNoUntil, 0, 0);
     stepping_ = false;
-    check_uc(uc_mem_write(uc_, where.physical, &saved, 4), "restore the instruction under the EL change step");
+    const bool arrived = resume_pc_ && *resume_pc_ == new_pc;
+    resume_pc_.reset();
+    write_reg(uc_, UC_ARM64_REG_PC, new_pc);
+    write_sysreg(uc_, sctlr(el), old_sctlr);
     if (el != target) write_reg(uc_, UC_ARM64_REG_ELR_EL0 + el, old_elr);
-    if (e != UC_ERR_OK || current_el() != target || pc() != new_pc) {
+    if (e != UC_ERR_OK || current_el() != target || !arrived) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, "Unicorn did not change from EL%u to EL%u at PC 0x%" PRIx64 " (%s)", el, target,
-                      here, uc_strerror(e));
+        std::snprintf(buf, sizeof buf, "Unicorn did not change from EL%u to EL%u for PC 0x%" PRIx64 " (%s)", el, target,
+                      new_pc, uc_strerror(e));
         halt(CpuStop::Kind::fault, 0, buf);
         return false;
     }
@@ -214,7 +204,7 @@ void ArmCpu::on_exception(uint32_t intno) {
     case EXCP_HVC: raise_exception(std::max(2u, el), Vector::sync, at, esr(EC_HVC, imm16), std::nullopt, ""); return;
     case EXCP_SMC: raise_exception(3, Vector::sync, at, esr(EC_SMC, imm16), std::nullopt, ""); return;
     case EXCP_BKPT: raise_exception(to_el, Vector::sync, at, esr(EC_BRK, imm16), std::nullopt, ""); return;
-    case EXCP_UDEF: take_undefined(insn, have_insn, at); return;
+    case EXCP_UDEF: take_undefined(at); return;
     case EXCP_PREFETCH_ABORT:
     case EXCP_DATA_ABORT: take_abort(intno == EXCP_PREFETCH_ABORT, insn, have_insn, at); return;
     default: break;
@@ -225,32 +215,13 @@ void ArmCpu::on_exception(uint32_t intno) {
     halt(CpuStop::Kind::fault, 0, buf);
 }
 
-// Unicorn folds FP/SIMD access traps, illegal execution state and undefined
-// instructions into one exception number; the ESR tells them apart again.
-void ArmCpu::take_undefined(uint32_t insn, bool have_insn, uint64_t at) {
+// Unicorn folds illegal execution state and undefined instructions into one
+// exception number; the ESR tells them apart again. (FP/SIMD traps never come
+// this way: Unicorn does not raise them, arm_cpu_fp_traps.cpp does.)
+void ArmCpu::take_undefined(uint64_t at) {
     const unsigned el = current_el();
-    if (pstate() & kPstateIl) {
-        raise_exception(el == 0 ? 1 : el, Vector::sync, at, esr(EC_ILLEGAL_STATE, 0), std::nullopt, "");
-        return;
-    }
-    const unsigned fp_el = have_insn && is_fp_simd(insn) ? fp_trap_el(el) : 0;
-    if (fp_el) {
-        raise_exception(fp_el, Vector::sync, at, esr(EC_FP_ACCESS, kFpTrapIss), std::nullopt, "");
-        return;
-    }
-    raise_exception(el == 0 ? 1 : el, Vector::sync, at, esr(EC_UNKNOWN, 0), std::nullopt, "");
-}
-
-// The EL an FP/SIMD instruction at `el` traps to, or 0 (Arm ARM D1.11.x:
-// CPACR_EL1.FPEN, then CPTR_EL2.TFP in Non-secure state, then CPTR_EL3.TFP).
-unsigned ArmCpu::fp_trap_el(unsigned el) const {
-    if (el <= 1) {
-        const uint64_t fpen = (read_sysreg(uc_, CPACR_EL1) >> 20) & 3;
-        if (fpen == 0 || fpen == 2 || (fpen == 1 && el == 0)) return 1;
-    }
-    if (el <= 2 && (read_sysreg(uc_, SCR_EL3) & kScrNs) && (read_sysreg(uc_, CPTR_EL2) & kCptrTfp)) return 2;
-    if (read_sysreg(uc_, CPTR_EL3) & kCptrTfp) return 3;
-    return 0;
+    const uint64_t ec = (pstate() & kPstateIl) ? EC_ILLEGAL_STATE : EC_UNKNOWN;
+    raise_exception(el == 0 ? 1 : el, Vector::sync, at, esr(ec, 0), std::nullopt, "");
 }
 
 void ArmCpu::take_abort(bool fetch, uint32_t insn, bool have_insn, uint64_t at) {

@@ -22,10 +22,17 @@ inline constexpr uint64_t kHcrImo = 1u << 4;
 inline constexpr uint64_t kHcrTge = uint64_t{1} << 27;
 
 inline constexpr uint32_t kEretEncoding = 0xD69F03E0;
+/// The VP's own page holding an ERET for EL changes: the top of the A53's
+/// 40-bit physical space (an MMU-off fetch above it is an address size fault).
+inline constexpr uint64_t kStepPage = 0x000000FFFFFFF000ull;
+inline constexpr uint64_t kStepPageSize = 0x1000;
 inline constexpr uint64_t kNoUntil = ~uint64_t{0};  // never a 4-byte aligned PC
 
 /// Offsets of the exception kinds within a vector group (Arm ARM D1.10.2).
 enum class Vector : uint64_t { sync = 0x000, irq = 0x080, fiq = 0x100, serror = 0x180 };
+
+/// ESR_ELx of a synchronous exception from a 32-bit instruction (IL = 1).
+inline uint64_t esr(uint64_t ec, uint64_t iss) { return (ec << 26) | (uint64_t{1} << 25) | iss; }
 
 inline unsigned exception_level(uint64_t pstate) { return static_cast<unsigned>((pstate >> 2) & 3); }
 

@@ -19,6 +19,8 @@ stereovp_firmware(compute_loop CONFIG zu9eg SOURCES compute_loop/main.c
 stereovp_firmware(undefined_instruction CONFIG zu9eg SOURCES undefined_instruction/main.c)
 stereovp_firmware(semihost_calls CONFIG zu9eg SOURCES semihost_calls/main.c)
 stereovp_firmware(timer_irq CONFIG zu9eg SOURCES timer_irq/main.c)
+# Runs at EL3 (stereovp run ... --set cpu.start_el=3): MMU, caches, IRQs and faults at EL3.
+stereovp_firmware(el3_boot CONFIG zu9eg SOURCES el3_boot/main.c EL 3)
 
 stereovp_firmware(dma_loopback_poll CONFIG zu9eg SOURCES dma_loopback/main.c
   DEFINES DMA_LOOPBACK_IRQ=0 DMA_LOOPBACK_BYTES=${STEREOVP_DMA_LOOPBACK_BYTES}u

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include "bsp/bsp.h"
+#include "bsp/bsp_el.h"
 #include "bsp/exception_frame.h"
 
 #define ESR_EC_SHIFT 26
@@ -52,8 +53,17 @@ static void print_reg(const char *name, uint64_t value)
     bsp_console_puts("\n");
 }
 
-void bsp_exception_handler(unsigned kind, const struct bsp_exception_frame *frame)
+__attribute__((weak)) int bsp_exception_hook(unsigned kind, struct bsp_exception_frame *frame)
 {
+    (void)kind;
+    (void)frame;
+    return 0;
+}
+
+void bsp_exception_handler(unsigned kind, struct bsp_exception_frame *frame)
+{
+    if (bsp_exception_hook(kind, frame))
+        return;
     unsigned ec = (unsigned)(frame->esr >> ESR_EC_SHIFT) & ESR_EC_MASK;
 
     bsp_console_puts("\n*** unexpected exception: ");
@@ -63,11 +73,11 @@ void bsp_exception_handler(unsigned kind, const struct bsp_exception_frame *fram
     bsp_console_puts(": ");
     bsp_console_puts(exception_class_name(ec));
     bsp_console_puts("\n");
-    print_reg("ESR_EL1  = ", frame->esr);
+    print_reg("ESR_" BSP_EL_NAME "  = ", frame->esr);
     print_reg("ISS      = ", frame->esr & ESR_ISS_MASK);
-    print_reg("ELR_EL1  = ", frame->elr);
-    print_reg("FAR_EL1  = ", frame->far);
-    print_reg("SPSR_EL1 = ", frame->spsr);
+    print_reg("ELR_" BSP_EL_NAME "  = ", frame->elr);
+    print_reg("FAR_" BSP_EL_NAME "  = ", frame->far);
+    print_reg("SPSR_" BSP_EL_NAME " = ", frame->spsr);
     print_reg("SP       = ", frame->sp);
     print_reg("LR (x30) = ", frame->x[30]);
     _Exit(BSP_EXIT_EXCEPTION);

@@ -22,9 +22,14 @@ _Static_assert(sizeof(struct bsp_exception_frame) == BSP_EXC_FRAME_SIZE, "frame 
 _Static_assert(__builtin_offsetof(struct bsp_exception_frame, elr) == BSP_EXC_FRAME_ELR, "elr");
 _Static_assert(__builtin_offsetof(struct bsp_exception_frame, esr) == BSP_EXC_FRAME_ESR, "esr");
 
-/* kind = index of the vector entry (0..15), see bsp/vectors.S. */
-void bsp_exception_handler(unsigned kind, const struct bsp_exception_frame *frame)
-    __attribute__((noreturn));
+/* kind = index of the vector entry (0..15), see bsp/vectors.S. Returns only
+ * when bsp_exception_hook() handled the exception. */
+void bsp_exception_handler(unsigned kind, struct bsp_exception_frame *frame);
+
+/* An application's handler for exceptions the BSP would report as fatal:
+ * return non-zero if handled, after moving frame->elr past the cause if it
+ * should not run again. The BSP's default handles nothing. */
+int bsp_exception_hook(unsigned kind, struct bsp_exception_frame *frame);
 #endif
 
 #endif

@@ -1,6 +1,6 @@
 /*
- * AArch64 EL1 exception vector table (VBAR_EL1, 2 KiB aligned, 16 entries of
- * 0x80 bytes).
+ * AArch64 exception vector table of the BSP's EL (VBAR_EL1 or VBAR_EL3, see
+ * bsp_el.h; 2 KiB aligned, 16 entries of 0x80 bytes).
  *
  *  - IRQ from the current EL with SP_ELx (VBAR + 0x280), the only one the
  *    firmware runs with: saves the caller-saved integer and FP/SIMD registers
@@ -8,9 +8,13 @@
  *    restores and ERETs. Handlers run with interrupts masked (no nesting).
  *  - Every other entry (synchronous, FIQ, SError, and anything from SP_EL0 or
  *    a lower EL) saves the full integer context in a struct
- *    bsp_exception_frame and calls bsp_exception_handler(kind, frame),
- *    which reports the syndrome and exits; it does not return.
+ *    bsp_exception_frame and calls bsp_exception_handler(kind, frame).
+ *    That reports the syndrome and exits, unless the application's
+ *    bsp_exception_hook() handled the exception: then the context is
+ *    restored (with the frame's ELR, which the hook may move on) and the
+ *    code ERETs.
  */
+#include "bsp/bsp_el.h"
 #include "bsp/exception_frame.h"
 
     .macro vector_unexpected kind
@@ -71,16 +75,35 @@ bsp_exception_entry:
     stp     x28, x29, [sp, #224]
     add     x1, sp, #BSP_EXC_FRAME_SIZE
     stp     x30, x1, [sp, #240]             /* x30, sp before the exception */
-    mrs     x1, elr_el1
-    mrs     x2, spsr_el1
+    mrs     x1, BSP_REG(elr)
+    mrs     x2, BSP_REG(spsr)
     stp     x1, x2, [sp, #BSP_EXC_FRAME_ELR]
-    mrs     x1, esr_el1
-    mrs     x2, far_el1
+    mrs     x1, BSP_REG(esr)
+    mrs     x2, BSP_REG(far)
     stp     x1, x2, [sp, #BSP_EXC_FRAME_ESR]
     mov     x1, sp
-    bl      bsp_exception_handler
-1:  wfi                                     /* not reached */
-    b       1b
+    bl      bsp_exception_handler           /* returns only if the hook handled it */
+    ldp     x1, x2, [sp, #BSP_EXC_FRAME_ELR]
+    msr     BSP_REG(elr), x1
+    msr     BSP_REG(spsr), x2
+    ldp     x0, x1, [sp, #0]
+    ldp     x2, x3, [sp, #16]
+    ldp     x4, x5, [sp, #32]
+    ldp     x6, x7, [sp, #48]
+    ldp     x8, x9, [sp, #64]
+    ldp     x10, x11, [sp, #80]
+    ldp     x12, x13, [sp, #96]
+    ldp     x14, x15, [sp, #112]
+    ldp     x16, x17, [sp, #128]
+    ldp     x18, x19, [sp, #144]
+    ldp     x20, x21, [sp, #160]
+    ldp     x22, x23, [sp, #176]
+    ldp     x24, x25, [sp, #192]
+    ldp     x26, x27, [sp, #208]
+    ldp     x28, x29, [sp, #224]
+    ldr     x30, [sp, #240]
+    add     sp, sp, #BSP_EXC_FRAME_SIZE
+    eret
     .size bsp_exception_entry, . - bsp_exception_entry
 
 #define IRQ_FRAME_SIZE  576                 /* 20 x-regs, ELR/SPSR, FPCR/FPSR, 24 q-regs */
@@ -99,8 +122,8 @@ bsp_irq_entry:
     stp     x14, x15, [sp, #112]
     stp     x16, x17, [sp, #128]
     stp     x18, x30, [sp, #144]
-    mrs     x0, elr_el1
-    mrs     x1, spsr_el1
+    mrs     x0, BSP_REG(elr)
+    mrs     x1, BSP_REG(spsr)
     stp     x0, x1, [sp, #160]
     mrs     x0, fpcr
     mrs     x1, fpsr
@@ -138,8 +161,8 @@ bsp_irq_entry:
     msr     fpcr, x0
     msr     fpsr, x1
     ldp     x0, x1, [sp, #160]
-    msr     elr_el1, x0
-    msr     spsr_el1, x1
+    msr     BSP_REG(elr), x0
+    msr     BSP_REG(spsr), x1
     ldp     x0, x1, [sp, #0]
     ldp     x2, x3, [sp, #16]
     ldp     x4, x5, [sp, #32]

@@ -1,8 +1,9 @@
 # Firmware build helpers (used inside the cross-compiling sw/ project).
 #
-#   stereovp_firmware(NAME CONFIG <config> SOURCES <src>... [DEFINES <def>...])
+#   stereovp_firmware(NAME CONFIG <config> SOURCES <src>... [DEFINES <def>...] [EL 1|3])
 #
-# builds ${CMAKE_BINARY_DIR}/apps/NAME.elf for SoC config <config>: compiled
+# builds ${CMAKE_BINARY_DIR}/apps/NAME.elf for SoC config <config>, with the
+# BSP running the application at EL 1 (default) or 3 (bsp/bsp_el.h): compiled
 # against ${STEREOVP_GEN_DIR}/<config>/include/soc.h and linked with
 # bsp/stereovp.ld, which INCLUDEs soc_memory.ld from the same directory.
 # A firmware whose config has not been generated is skipped with a message
@@ -35,9 +36,13 @@ function(stereovp_firmware_config_available config out_var)
   set(${out_var} ${_ok} PARENT_SCOPE)
 endfunction()
 
-# Object library stereovp_bsp_<config>: BSP and drivers, compiled once per config.
-function(stereovp_firmware_bsp config)
+# Object library stereovp_bsp_<config>[_el3]: BSP and drivers, compiled once per config and EL.
+function(stereovp_firmware_bsp config el target_var)
   set(target stereovp_bsp_${config})
+  if(NOT el EQUAL 1)
+    string(APPEND target "_el${el}")
+  endif()
+  set(${target_var} ${target} PARENT_SCOPE)
   if(TARGET ${target})
     return()
   endif()
@@ -47,11 +52,18 @@ function(stereovp_firmware_bsp config)
     "${STEREOVP_FW_SW_DIR}"
     "${STEREOVP_GEN_DIR}/${config}/include")
   target_compile_options(${target} PRIVATE ${STEREOVP_FW_WARNINGS})
+  target_compile_definitions(${target} PRIVATE BSP_EL=${el})
   target_compile_features(${target} PUBLIC c_std_11)
 endfunction()
 
 function(stereovp_firmware name)
-  cmake_parse_arguments(ARG "" "CONFIG" "SOURCES;DEFINES" ${ARGN})
+  cmake_parse_arguments(ARG "" "CONFIG;EL" "SOURCES;DEFINES" ${ARGN})
+  if(NOT ARG_EL)
+    set(ARG_EL 1)
+  endif()
+  if(NOT ARG_EL MATCHES "^[13]$")
+    message(FATAL_ERROR "stereovp_firmware(${name}): EL must be 1 or 3, got '${ARG_EL}'")
+  endif()
   if(NOT ARG_CONFIG OR NOT ARG_SOURCES)
     message(FATAL_ERROR "stereovp_firmware(${name}): CONFIG and SOURCES are required")
   endif()
@@ -60,13 +72,13 @@ function(stereovp_firmware name)
     message(STATUS "firmware ${name}: skipped, no generated headers for config '${ARG_CONFIG}' in ${STEREOVP_GEN_DIR}")
     return()
   endif()
-  stereovp_firmware_bsp(${ARG_CONFIG})
+  stereovp_firmware_bsp(${ARG_CONFIG} ${ARG_EL} _bsp)
 
   set(_include "${STEREOVP_GEN_DIR}/${ARG_CONFIG}/include")
   set(_script "${STEREOVP_FW_SW_DIR}/bsp/stereovp.ld")
-  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:stereovp_bsp_${ARG_CONFIG}>)
+  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:${_bsp}>)
   target_include_directories(${name} PRIVATE "${STEREOVP_FW_SW_DIR}" "${_include}")
-  target_compile_definitions(${name} PRIVATE ${ARG_DEFINES})
+  target_compile_definitions(${name} PRIVATE ${ARG_DEFINES} BSP_EL=${ARG_EL})
   target_compile_options(${name} PRIVATE ${STEREOVP_FW_WARNINGS})
   target_compile_features(${name} PRIVATE c_std_11)
   target_link_options(${name} PRIVATE

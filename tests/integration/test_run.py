@@ -105,3 +105,30 @@ def test_same_inputs_same_report(stereovp):
         r.report["cpu"].pop("mips")
     assert a.out == b.out
     assert a.report == b.report
+
+
+def test_el3_boot_mmu_interrupts_and_faults_at_el3(stereovp):
+    # cpu.start_el = 3: the core leaves reset at EL3, as a ZynqMP standalone
+    # application does; the app builds tables, turns on the MMU and caches,
+    # takes an SGI and the timer at EL3 and checks two faults' ESR/FAR against
+    # the Arm ARM encodings (data abort, same EL: translation level 2 on a
+    # load, permission level 2 with WnR on a store).
+    r = stereovp("run", DEFAULT, "--set", "cpu.start_el=3", firmware="el3_boot")
+    assert r.rc == 0, r.out + r.err
+    assert "el3_boot: PASS" in r.out
+    assert "ESR_EL3 0x96000006 FAR_EL3 0x20000000" in r.out
+    assert "ESR_EL3 0x9600004e FAR_EL3 0x20200040" in r.out
+    assert "FAILED" not in r.out
+
+
+def test_el3_firmware_started_at_el1_says_so(stereovp):
+    r = stereovp("run", DEFAULT, firmware="el3_boot")
+    assert r.rc == 135, "BSP_EXIT_WRONG_EL"
+    assert "BSP built for EL3 entered below EL3" in r.out
+
+
+def test_el1_firmware_boots_from_el3_too(stereovp):
+    # The default BSP drops from EL3 to EL1 itself, as it would after a reset at EL3.
+    r = stereovp("run", DEFAULT, "--set", "cpu.start_el=3", firmware="timer_irq")
+    assert r.rc == 0, r.out + r.err
+    assert "timer_irq: PASS" in r.out

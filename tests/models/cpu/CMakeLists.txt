@@ -1,3 +1,6 @@
 stereovp_add_gtest(elf_image_test SOURCES elf_image_test.cpp DEPS stereovp_cpu LABELS unit)
 stereovp_add_gtest(semihosting_test SOURCES semihosting_test.cpp DEPS stereovp_cpu LABELS unit)
 stereovp_add_gtest(arm_cpu_test SOURCES arm_cpu_test.cpp DEPS stereovp_cpu stereovp_bus stereovp_mem LABELS unit SYSTEMC)
+stereovp_add_gtest(arm_cpu_el_test SOURCES arm_cpu_el_test.cpp DEPS stereovp_cpu stereovp_bus stereovp_mem LABELS unit SYSTEMC)
+stereovp_add_gtest(aarch64_mmu_test SOURCES aarch64_mmu_test.cpp DEPS stereovp_aarch64 LABELS unit)
+stereovp_add_gtest(aarch64_insn_test SOURCES aarch64_insn_test.cpp DEPS stereovp_aarch64 LABELS unit)
