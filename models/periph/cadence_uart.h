@@ -1,4 +1,7 @@
 #pragma once
+#include <cstdint>
+#include <deque>
+
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/simple_target_socket.h>
@@ -13,7 +16,9 @@ namespace stereovp {
 ///
 /// Transmission is instantaneous: a byte written to FIFO while the
 /// transmitter is enabled goes to the console at once, so TXFULL never sets
-/// and TXEMPTY is always set. There is no receive input: RXEMPTY stays set.
+/// and TXEMPTY is always set. There is no receive input; in local loopback
+/// (MR.CHMODE = 2) transmitted bytes go into the 64-byte receive FIFO instead
+/// of the console, with RXTRIG (RXWM), RXFULL, RXEMPTY and overflow status.
 class CadenceUart : public sc_core::sc_module {
 public:
     tlm_utils::simple_target_socket<CadenceUart> target_socket;
@@ -26,12 +31,15 @@ public:
 private:
     void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
     unsigned transport_dbg(tlm::tlm_generic_payload& trans);
-    bool transmitter_enabled() const;
+    bool enabled(uint32_t enable, uint32_t disable) const;
+    void transmit(uint8_t c);
+    uint32_t status() const;
     void update_irq();
 
     RegisterBank regs_;
     Console& console_;
     uint64_t tx_bytes_ = 0;
+    std::deque<uint8_t> rx_fifo_;
 };
 
 }  // namespace stereovp

@@ -95,5 +95,36 @@ TEST(CadenceUart, RegisterMapResetValuesAndInterruptMask) {
     EXPECT_EQ(drv.rd(uart::MODEMSR::offset), 0u) << "read-only, no modem lines";
 }
 
+// UG1085 UART "local loopback" mode (MR.CHMODE = 2), which XUartPs_SelfTest
+// and the polled example use: transmitted bytes reach the receive FIFO, not
+// the line; RXEMPTY/RXTRIG follow the FIFO level and the RXWM trigger.
+TEST(CadenceUart, LocalLoopbackFillsTheReceiveFifo) {
+    const std::string path = ::testing::TempDir() + "uart_loop.txt";
+    Console console(path);
+    CadenceUart u("uart", console);
+    Driver drv("drv");
+    drv.socket.bind(u.target_socket);
+    drv.wr(uart::CR::offset, uart::CR::TXEN::mask | uart::CR::RXEN::mask);
+    drv.wr(uart::MR::offset, 2u << uart::MR::CHMODE::shift);
+    drv.wr(uart::RXWM::offset, 3);
+    drv.wr(uart::IER::offset, uart::IER::RXTRIG::mask);
+    EXPECT_TRUE(drv.rd(uart::SR::offset) & uart::SR::RXEMPTY::mask);
+    for (char c : std::string("abc")) drv.wr(uart::FIFO::offset, static_cast<uint8_t>(c));
+    EXPECT_EQ(u.bytes_transmitted(), 0u) << "nothing on the line";
+    const uint32_t sr = drv.rd(uart::SR::offset);
+    EXPECT_FALSE(sr & uart::SR::RXEMPTY::mask);
+    EXPECT_TRUE(sr & uart::SR::RXTRIG::mask) << "3 bytes reach the trigger level 3";
+    EXPECT_TRUE(u.irq.level());
+    EXPECT_EQ(drv.rd(uart::FIFO::offset), uint32_t{'a'});
+    EXPECT_EQ(drv.rd(uart::FIFO::offset), uint32_t{'b'});
+    EXPECT_EQ(drv.rd(uart::FIFO::offset), uint32_t{'c'});
+    EXPECT_TRUE(drv.rd(uart::SR::offset) & uart::SR::RXEMPTY::mask);
+    drv.wr(uart::ISR::offset, uart::ISR::RXTRIG::mask);
+    EXPECT_FALSE(u.irq.level()) << "the latched trigger is cleared, the level is below it";
+    drv.wr(uart::MR::offset, 0);
+    drv.wr(uart::FIFO::offset, 'z');
+    EXPECT_EQ(u.bytes_transmitted(), 1u) << "normal mode: back on the line";
+}
+
 }  // namespace
 }  // namespace stereovp
