@@ -102,9 +102,11 @@ def register_ops(model):
             ops.append(("wr", off, data, strb, None, OKAY))
             ops.append(("rd", off, None, None, el.read(), OKAY))
         ops.append(("rd", off, None, None, el.read(), OKAY))       # rc bits now clear
+    # An offset without a register: SLVERR, or OKAY where the catalog declares the window RAZ/WI.
     gap = unmapped_offset(model)
-    ops.append(("wr", gap, 0xFFFFFFFF, 0xF, None, SLVERR))
-    ops.append(("rd", gap, None, None, 0, SLVERR))
+    resp = OKAY if model["window"].reserved == "raz_wi" else SLVERR
+    ops.append(("wr", gap, 0xFFFFFFFF, 0xF, None, resp))
+    ops.append(("rd", gap, None, None, 0, resp))
     return ops
 
 
