@@ -114,7 +114,12 @@ void ArmCpu::run() {
     if (stop_.kind == CpuStop::Kind::none) install_hooks();
     if (stop_.kind == CpuStop::Kind::none && params_.start_el != 1) change_exception_level(params_.start_el, firmware_.entry);
     while (stop_.kind == CpuStop::Kind::none) {
-        if ((irq_level_ || fiq_level_) && interrupt_unmasked()) take_interrupt();
+        if ((irq_level_ || fiq_level_) && interrupt_unmasked()) {
+            // The core runs ahead of the rest of the SoC: bring SystemC up to its time first, so an
+            // interrupt the firmware has just cleared (a timer's IMASK, a device's status) is not taken.
+            qk_.sync();
+            if ((irq_level_ || fiq_level_) && interrupt_unmasked()) take_interrupt();
+        }
         execute_slice();
         take_pending_exception();
         if (stop_.kind != CpuStop::Kind::none) break;
@@ -217,12 +222,18 @@ void ArmCpu::install_hooks() {
 
 // Code translated before the hook existed would not call it: drop the firmware's translated code.
 void ArmCpu::install_fp_trap_hook() {
-    uc_hook h;
-    check_uc(uc_hook_add(uc_, &h, UC_HOOK_CODE, reinterpret_cast<void*>(&UnicornCallbacks::fp_candidate), this, 1, 0),
+    check_uc(uc_hook_add(uc_, &fp_trap_hook_handle_, UC_HOOK_CODE,
+                         reinterpret_cast<void*>(&UnicornCallbacks::fp_candidate), this, 1, 0),
              "FP trap hook");
     for (const auto& seg : firmware_.segments)
         if (seg.executable) uc_ctl_remove_cache(uc_, seg.address, seg.address + seg.memory_size);
     fp_trap_hook_ = true;
+}
+
+// Unicorn drops the code translated with the hook itself.
+void ArmCpu::remove_fp_trap_hook() {
+    check_uc(uc_hook_del(uc_, fp_trap_hook_handle_), "remove the FP trap hook");
+    fp_trap_hook_ = false;
 }
 
 uint64_t ArmCpu::budget_instructions() const {

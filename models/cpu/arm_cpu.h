@@ -12,6 +12,7 @@
 #include <tlm_utils/tlm_quantumkeeper.h>
 
 #include "models/common/console.h"
+#include "models/cpu/a53_impdef_registers.h"
 #include "models/cpu/aarch64_insn.h"
 #include "models/cpu/aarch64_mmu.h"
 #include "models/cpu/arm_cpu_state.h"
@@ -116,6 +117,7 @@ private:
 
     // FP/SIMD access traps, which Unicorn does not raise (arm_cpu_fp_traps.cpp).
     void install_fp_trap_hook();
+    void remove_fp_trap_hook();
     void refresh_fp_traps(uint32_t written_key, uint64_t written_value);
     void on_fp_candidate(uint64_t address);
     void take_abort(bool fetch, uint32_t insn, bool have_insn, uint64_t at);
@@ -142,6 +144,7 @@ private:
     bool on_unmapped(int type, uint64_t address, int size, int64_t value);
     void on_exception(uint32_t intno);
     bool on_sysreg(bool write, int reg, uint32_t op0, uint32_t op1, uint32_t crn, uint32_t crm, uint32_t op2);
+    bool step_over_unknown_sysreg();
 
     CpuParams params_;
     std::vector<AddressWindow> address_map_;
@@ -155,6 +158,7 @@ private:
     uc_struct* uc_ = nullptr;
     tlm_utils::tlm_quantumkeeper qk_;
     Semihosting semihosting_;
+    A53ImpdefRegisters impdef_;
     std::unique_ptr<Semihosting::Host> semihosting_host_;
     Console semihosting_console_;
 
@@ -180,6 +184,7 @@ private:
     bool stepping_ = false;      // one instruction of an EL change: hooks stay out
     unsigned fp_trap_el_[4] = {};  // per current EL: where FP/SIMD instructions trap, 0 = nowhere
     bool fp_trap_hook_ = false;    // the per-instruction check is installed
+    std::size_t fp_trap_hook_handle_ = 0;
     bool fp_control_written_[3] = {};  // CPACR_EL1, CPTR_EL2, CPTR_EL3 set by the firmware
     bool in_wfi_ = false;
     bool wfi_hit_ = false;

@@ -95,6 +95,13 @@ bool ArmCpu::on_unmapped(int type, uint64_t address, int size, int64_t) {
     return false;
 }
 
+// For a register Unicorn does not know, its "skip" path leaves the PC on the
+// instruction; moving it on here also ends the slice, which resumes after it.
+bool ArmCpu::step_over_unknown_sysreg() {
+    write_reg(uc_, UC_ARM64_REG_PC, pc() + 4);
+    return true;
+}
+
 bool ArmCpu::on_sysreg(bool write, int reg, uint32_t op0, uint32_t op1, uint32_t crn, uint32_t crm, uint32_t op2) {
     const uint32_t key = sysreg(op0, op1, crn, crm, op2);
     account();
@@ -106,10 +113,15 @@ bool ArmCpu::on_sysreg(bool write, int reg, uint32_t op0, uint32_t op1, uint32_t
             if (key == r.key()) refresh_fp_traps(key, read_reg(uc_, reg));
         // CNTFRQ_EL0 is writable only at the highest EL; below it the write is ignored here.
         if (key == GenericTimer::CNTFRQ_EL0 && current_el() != 3) return true;
-        return timer.write(key, now(), read_reg(uc_, reg));
+        const uint64_t value = read_reg(uc_, reg);
+        if (timer.write(key, now(), value)) return true;
+        return current_el() > 0 && impdef_.write(key, value) && step_over_unknown_sysreg();
     }
     uint64_t value;
-    if (!timer.read(key, now(), value)) return false;
+    if (!timer.read(key, now(), value)) {
+        if (current_el() == 0 || !impdef_.read(key, value)) return false;
+        step_over_unknown_sysreg();
+    }
     if (reg != UC_ARM64_REG_XZR) write_reg(uc_, reg, value);
     return true;
 }

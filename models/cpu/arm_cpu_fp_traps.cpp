@@ -1,9 +1,10 @@
 // FP/SIMD access traps (CPACR_EL1.FPEN, CPTR_EL2.TFP, CPTR_EL3.TFP). Unicorn
 // executes FP/SIMD instructions whatever these say, and firmware relies on the
 // trap, e.g. the ZynqMP standalone BSP's lazy FP context save at EL3. So once
-// firmware configures a trap anywhere, every instruction passes a check here
-// first (a per-instruction hook, which costs speed only in that firmware), and
-// an FP/SIMD one under a trap enters the target EL's vector with EC 0x07.
+// firmware configures a trap anywhere, and as long as one is configured, every
+// instruction passes a check here first (a per-instruction hook, which costs
+// speed only then), and an FP/SIMD one under a trap enters the target EL's
+// vector with EC 0x07.
 // A control counts once the firmware has written it: until then FP/SIMD is
 // usable, as Unicorn's core leaves reset (the architecture's reset CPACR_EL1
 // would trap at EL1; firmware that never enables FP/SIMD is not caught here).
@@ -52,6 +53,7 @@ void ArmCpu::refresh_fp_traps(uint32_t written_key, uint64_t written_value) {
         any |= fp_trap_el_[el] != 0;
     }
     if (any && !fp_trap_hook_) install_fp_trap_hook();
+    if (!any && fp_trap_hook_) remove_fp_trap_hook();
 }
 
 void ArmCpu::on_fp_candidate(uint64_t address) {

@@ -237,5 +237,21 @@ TEST(ArmCpuEl, FpAccessTrappedByCptrEl3) {
     EXPECT_EQ(soc.result(2), kCode + 5 * 4) << "ELR_EL3 = the fmov";
 }
 
+// Cortex-A53 TRM (DDI 0500J) 4.3.64 CPUACTLR_EL1 resets to 0x00000000090CA000
+// and 4.3.65 CPUECTLR_EL1 to 0; the ZynqMP standalone BSP sets CPUECTLR_EL1.SMPEN
+// (bit 6) at EL3. Both are readable and writable at EL1 and above; after each
+// MRS/MSR execution continues with the next instruction.
+TEST(ArmCpuEl, A53ImplementationDefinedRegistersExist) {
+    constexpr Sys kCpuactlr{3, 1, 15, 2, 0}, kCpuectlr{3, 1, 15, 2, 1};
+    std::vector<uint32_t> p = {movz(9, kResults),  mrs(kCpuactlr, 2), str_x(2, 9, 0), movz(1, 1u << 6),
+                               msr(kCpuectlr, 1), mrs(kCpuectlr, 3), str_x(3, 9, 8)};
+    exit_with(p, 4);
+    Soc soc(image(p), 3);
+    soc.run();
+    EXPECT_EQ(soc.exit_code(), 4);
+    EXPECT_EQ(soc.result(0), 0x090CA000u) << "CPUACTLR_EL1 reset value";
+    EXPECT_EQ(soc.result(1), 1u << 6) << "CPUECTLR_EL1.SMPEN written and read back";
+}
+
 }  // namespace
 }  // namespace stereovp
