@@ -3,7 +3,7 @@
 # written against this file would also make sense on the board.
 platform:
   name: zu9eg
-  description: Cortex-A53 host, DDR4, OCM, UART0, GIC-400, one AXI DMA in the PL
+  description: Cortex-A53 host, DDR4, OCM, UART0, GIC-400, APU and system counter control, one AXI DMA in the PL
 
 cpu:
   type: cortex-a53
@@ -59,6 +59,12 @@ components:
     length_width: 26
     irq_mm2s: 121
     irq_s2mm: 122
+  apu:                    # APU control: RVBAR, PWRCTL (the standalone BSP's EL3 start-up)
+    type: zynqmp_apu
+    base: 0xFD5C0000
+  scntrs:                 # system counter control (the standalone BSP checks it is enabled)
+    type: zynqmp_iou_scntrs
+    base: 0xFF260000
 
 streams:
   # MM2S of dma0 looped back into its S2MM (the dma_loopback firmware).

@@ -58,6 +58,8 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/blocks/mean_filter.yaml
   ${_gen_src}/blocks/median_filter.yaml
   ${_gen_src}/blocks/sram.yaml
+  ${_gen_src}/blocks/zynqmp_apu.yaml
+  ${_gen_src}/blocks/zynqmp_iou_scntrs.yaml
   ${_gen_src}/templates/cxx_regs.h.j2
   ${_gen_src}/templates/soc.h.j2
   ${_gen_src}/templates/soc_memory.ld.j2
@@ -76,7 +78,8 @@ set(STEREOVP_GEN_DEPENDS
 set(_cxx_dir ${CMAKE_BINARY_DIR}/gen/cxx)
 set(_cxx_headers)
 foreach(_ns axi_dma cadence_uart census_transform gic400_cpu_interface gic400_distributor
-            hamming_correlation lr_check mean_filter median_filter)
+            hamming_correlation lr_check mean_filter median_filter zynqmp_apu
+            zynqmp_iou_scntrs)
   list(APPEND _cxx_headers ${_cxx_dir}/stereovp/regs/${_ns}.h)
 endforeach()
 

@@ -5,8 +5,11 @@
 #include "models/mem/memory.h"
 #include "models/periph/cadence_uart.h"
 #include "models/periph/gic400.h"
+#include "models/periph/plain_registers.h"
+#include "models/periph/zynqmp_apu.h"
 #include "platform/config.h"
 #include "platform/model_registry.h"
+#include "stereovp/regs/zynqmp_iou_scntrs.h"
 
 namespace stereovp {
 
@@ -71,6 +74,27 @@ private:
     Gic400 gic_;
 };
 
+class ApuComponent : public Component {
+public:
+    ApuComponent(const nlohmann::json& cfg, BuildContext&) : apu_(cfg.at("name").get<std::string>().c_str()) {}
+    tlm::tlm_target_socket<32>* target(const std::string&) override { return &apu_.target_socket; }
+
+private:
+    ZynqmpApu apu_;
+};
+
+// A block whose registers are only stored (see its catalog entry).
+class PlainRegistersComponent : public Component {
+public:
+    template <std::size_t N>
+    PlainRegistersComponent(const nlohmann::json& cfg, const RegisterSpec (&specs)[N], ReservedOffsets reserved)
+        : regs_(cfg.at("name").get<std::string>().c_str(), specs, reserved) {}
+    tlm::tlm_target_socket<32>* target(const std::string&) override { return &regs_.target_socket; }
+
+private:
+    PlainRegisters regs_;
+};
+
 class DmaComponent : public Component {
 public:
     DmaComponent(const nlohmann::json& cfg, BuildContext& ctx)
@@ -115,6 +139,13 @@ void register_builtin_models(ModelRegistry& registry) {
     });
     registry.add("gic400", [](const nlohmann::json& cfg, BuildContext& ctx) {
         return std::make_unique<GicComponent>(cfg, ctx);
+    });
+    registry.add("zynqmp_apu", [](const nlohmann::json& cfg, BuildContext& ctx) {
+        return std::make_unique<ApuComponent>(cfg, ctx);
+    });
+    registry.add("zynqmp_iou_scntrs", [](const nlohmann::json& cfg, BuildContext&) {
+        return std::make_unique<PlainRegistersComponent>(cfg, regs::zynqmp_iou_scntrs::registers,
+                                                         regs::zynqmp_iou_scntrs::reserved);
     });
     registry.add("axi_dma", [](const nlohmann::json& cfg, BuildContext& ctx) {
         return std::make_unique<DmaComponent>(cfg, ctx);

@@ -20,7 +20,8 @@ def reg(block, name, window=0):
 def test_shipped_catalog_types(catalog):
     assert {b.type for b in catalog} == {
         "ddr4", "sram", "cadence_uart", "gic400", "axi_dma", "mean_filter",
-        "census_transform", "hamming_correlation", "lr_check", "median_filter"}
+        "census_transform", "hamming_correlation", "lr_check", "median_filter",
+        "zynqmp_apu", "zynqmp_iou_scntrs"}
 
 
 def test_uart_registers(catalog):
@@ -28,8 +29,10 @@ def test_uart_registers(catalog):
     cr = reg(uart, "CR")
     assert (cr.offset, cr.reset) == (0x00, 0x128)
     assert reg(uart, "BAUDGEN").reset == 0x28B and reg(uart, "TXWM").offset == 0x44
-    assert reg(uart, "ISR").spec_masks()["w1c"] == 0x3F
-    assert reg(uart, "IER").spec_masks()["wo"] == 0x3F
+    # UG1087: 14 interrupt sources, RXTRIG (bit 0) .. RBRK (bit 13).
+    assert reg(uart, "ISR").spec_masks()["w1c"] == 0x3FFF
+    assert reg(uart, "IER").spec_masks()["wo"] == 0x3FFF
+    assert uart.register_windows()[0].reserved == "error"
 
 
 def test_gic_two_windows(catalog):
@@ -40,6 +43,9 @@ def test_gic_two_windows(catalog):
     assert (prio.offset, prio.count, prio.stride) == (0x400, 48, 4)
     assert reg(gic, "ISENABLER").spec_masks()["w1s"] == 0xFFFFFFFF
     assert reg(gic, "IIDR").reset == 0x0200143B
+    # IHI 0048B 4.1.2: reserved offsets and unimplemented IDs are RAZ/WI in both windows.
+    assert [w.reserved for w in gic.register_windows()] == ["raz_wi", "raz_wi"]
+    assert reg(gic, "TYPER").reset == 0xFC05
 
 
 def test_hls_layout(catalog):
@@ -58,6 +64,10 @@ def test_dma_registers(catalog):
     sr = reg(dma, "S2MM_DMASR")
     assert sr.offset == 0x34 and sr.spec_masks()["w1c"] == 0x7000
     assert reg(dma, "S2MM_LENGTH").offset == 0x58
+    # PG021: DMACR resets to 0x00010002 (bit 1 reads as 1), reserved offsets read 0 with OKAY.
+    assert reg(dma, "MM2S_DMACR").reset == 0x00010002 and reg(dma, "MM2S_DMACR").mask("ro") == 0x2
+    assert dma.register_windows()[0].reserved == "raz_wi"
+    assert dma.derived == [("LENGTH_MASK", "(1 << length_width) - 1", dma.derived[0][2])]
 
 
 @pytest.mark.parametrize("rows,depth,bits,expected", [

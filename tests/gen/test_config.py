@@ -38,7 +38,7 @@ def test_default_config_resolves_units():
     assert cfg["interconnect"]["ports"]["hp0"]["clock"] == 250000000
     assert comp(cfg, "dma0")["base"] == 0xA0000000
     assert comp(cfg, "dma0")["irqs"] == {"mm2s": 121, "s2mm": 122, "_loc": "configs/zu9eg.yaml:52:5"}
-    assert [c["name"] for c in cfg["components"]] == ["ddr", "ocm", "uart0", "gic", "dma0"]
+    assert [c["name"] for c in cfg["components"]] == ["ddr", "ocm", "uart0", "gic", "dma0", "apu", "scntrs"]
 
 
 def test_default_config_locations_and_regions():

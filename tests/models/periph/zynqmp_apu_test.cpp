@@ -1,0 +1,61 @@
+// ZynqMP APU control registers against UG1087 (module APU): reset values, the
+// IEN/IDS mask pair, the 64-bit RVBAR store of the standalone BSP's boot.S, and
+// offsets without a register reading 0 with OKAY.
+#include "models/periph/zynqmp_apu.h"
+
+#include <gtest/gtest.h>
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include "stereovp/regs/zynqmp_apu.h"
+#include "tests/support/register_io.h"
+
+namespace stereovp {
+namespace {
+
+namespace apu = regs::zynqmp_apu;
+
+struct Driver : sc_core::sc_module {
+    tlm_utils::simple_initiator_socket<Driver> socket{"socket"};
+    explicit Driver(sc_core::sc_module_name n) : sc_module(n) {}
+    uint32_t rd(uint64_t a) {
+        uint32_t v = 0;
+        EXPECT_EQ(test::register_access(socket, false, a, v), tlm::TLM_OK_RESPONSE);
+        return v;
+    }
+    void wr(uint64_t a, uint32_t v) { EXPECT_EQ(test::register_access(socket, true, a, v), tlm::TLM_OK_RESPONSE); }
+    void wr64(uint64_t a, uint64_t v) {
+        tlm::tlm_generic_payload t;
+        sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+        t.set_command(tlm::TLM_WRITE_COMMAND);
+        t.set_address(a);
+        t.set_data_ptr(reinterpret_cast<unsigned char*>(&v));
+        t.set_data_length(8);
+        t.set_streaming_width(8);
+        socket->b_transport(t, delay);
+        EXPECT_EQ(t.get_response_status(), tlm::TLM_OK_RESPONSE);
+    }
+};
+
+TEST(ZynqmpApu, ResetValuesMaskAndRvbar) {
+    ZynqmpApu a("apu");
+    Driver drv("drv");
+    drv.socket.bind(a.target_socket);
+    EXPECT_EQ(drv.rd(apu::RVBARADDR0L::offset), 0xFFFF0000u) << "UG1087 reset value";
+    EXPECT_EQ(drv.rd(apu::RVBARADDR0H::offset), 0u);
+    EXPECT_EQ(drv.rd(apu::CONFIG_0::offset), 0xF0Fu);
+    EXPECT_EQ(drv.rd(apu::PWRCTL::offset), 0u) << "cold reset: no power-down request";
+    EXPECT_EQ(drv.rd(apu::IMR::offset), 1u) << "masked at reset";
+    drv.wr(apu::IEN::offset, 1);
+    EXPECT_EQ(drv.rd(apu::IMR::offset), 0u) << "IEN unmasks";
+    drv.wr(apu::IDS::offset, 1);
+    EXPECT_EQ(drv.rd(apu::IMR::offset), 1u) << "IDS masks";
+    // boot.S: one 64-bit store of the vector base into RVBARADDR0L/H; bits [1:0] of L are reserved.
+    drv.wr64(apu::RVBARADDR0L::offset, 0x0000008012345677ull);
+    EXPECT_EQ(drv.rd(apu::RVBARADDR0L::offset), 0x12345674u);
+    EXPECT_EQ(drv.rd(apu::RVBARADDR0H::offset), 0x80u);
+    drv.wr(0x94, 0xFFFFFFFF);  // PWRSTAT, not modelled: RAZ/WI
+    EXPECT_EQ(drv.rd(0x94), 0u);
+}
+
+}  // namespace
+}  // namespace stereovp
