@@ -14,8 +14,8 @@
 #include "models/stream/axi_stream.h"
 #include "models/common/console.h"
 #include "models/cpu/arm_cpu.h"
-#include "platform/component.h"
-#include "platform/model_registry.h"
+#include "models/common/component.h"
+#include "models/common/model_registry.h"
 
 namespace stereovp {
 
@@ -23,6 +23,8 @@ namespace stereovp {
 struct PlatformOptions {
     std::string uart_out;  ///< file for UART output; empty = stdout
     bool trace = false;    ///< record a bus/DMA timeline for write_trace()
+    /// The firmware's argv (SYS_GET_CMDLINE): its path, then the arguments after `--`.
+    std::vector<std::string> firmware_argv;
 };
 
 /// @brief The elaborated SoC: every component the config names, the

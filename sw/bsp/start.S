@@ -7,7 +7,8 @@
  * IRQ and FIQ routed to EL3 (SCR_EL3) and EL1 in AArch64; entered lower it
  * exits with BSP_EXIT_WRONG_EL through semihosting. Then: FP/SIMD on, SP
  * from the linker script, BSS cleared, TLS pointer set (picolibc keeps errno
- * in TLS), VBAR_ELx installed, constructors, main, exit(main's return value).
+ * in TLS), VBAR_ELx installed, constructors, then main(argc, argv) from the
+ * semihosting command line (bsp/args.c) and exit(main's return value).
  */
 #include "bsp/bsp_el.h"
 
@@ -123,9 +124,7 @@ _start:
 
     bl      bsp_init
     bl      __libc_init_array
-    mov     x0, #0                          /* argc */
-    mov     x1, #0                          /* argv */
-    bl      main
+    bl      bsp_start_main                  /* main(argc, argv) */
     bl      exit                            /* atexit, destructors, then _exit */
 
 .Lpark:

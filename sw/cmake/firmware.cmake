@@ -15,6 +15,8 @@ get_filename_component(STEREOVP_FW_SW_DIR "${CMAKE_CURRENT_LIST_DIR}" DIRECTORY)
 set(STEREOVP_FW_BSP_SOURCES
     bsp/start.S
     bsp/vectors.S
+    bsp/args.c
+    bsp/command_line.c
     bsp/console.c
     bsp/exception.c
     bsp/exit.c
@@ -22,7 +24,8 @@ set(STEREOVP_FW_BSP_SOURCES
     drivers/gic/gic.c
     drivers/timer/timer.c
     drivers/axidma/axidma.c
-    drivers/hls/hls.c)
+    drivers/hls/hls.c
+    lib/options.c)
 
 # True if the generated headers for `config` are available.
 function(stereovp_firmware_config_available config out_var)

@@ -1,8 +1,9 @@
 #pragma once
-#include "tests/support/register_io.h"
 // A DMA test bench: router, 16 MiB DDR at 0, an error slave, the DMA's registers
 // at regs_base, the interconnect with one HP port, and the DMA looped back
-// MM2S -> stream -> S2MM. The test body runs in a thread as the CPU would.
+// MM2S -> stream -> S2MM. The test body runs in a thread as the CPU would; both
+// initiators (the CPU's register accesses, the DMA's data) pass a TLM protocol
+// checker, the DMA's checking the data against the memory too.
 #include <cstring>
 #include <functional>
 
@@ -15,6 +16,9 @@
 #include "models/dma/axi_dma.h"
 #include "models/mem/memory.h"
 #include "models/stream/axi_stream.h"
+#include "tests/support/register_io.h"
+#include "tests/support/sc_bench.h"
+#include "tests/support/tlm_protocol_checker.h"
 
 namespace stereovp::test {
 
@@ -31,8 +35,16 @@ struct ErrorSlave : sc_core::sc_module {
     void b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time&) { t.set_response_status(tlm::TLM_GENERIC_ERROR_RESPONSE); }
 };
 
+inline model::axi_dma::Params bench_dma_params() {
+    model::axi_dma::Params p;
+    p.data_width = 64;
+    p.max_burst = 256;
+    p.length_width = 26;
+    return p;
+}
+
 struct BenchParams {
-    AxiDmaParams dma{64, 256, 26};
+    model::axi_dma::Params dma = bench_dma_params();
     MasterParams master{64, 250'000'000, 4};
     PortParams port{128, 250'000'000, 1, 0};
     TargetParams ddr{2400e6 * 8 * 0.8, sc_core::sc_time(60, sc_core::SC_NS), Arbitration::round_robin};
@@ -47,7 +59,7 @@ struct DmaBench : sc_core::sc_module {
           ddr("ddr", ddr_size, sc_core::SC_ZERO_TIME),
           error_slave("error_slave"),
           bus(router, sc_core::sc_time(10, sc_core::SC_US)),
-          stream("loop", p.dma.data_width_bits, p.stream_depth),
+          stream("loop", p.dma.data_width, p.stream_depth),
           params(p),
           body_(std::move(body)) {
         router.add_target("ddr.mem", 0, ddr_size).bind(ddr.target_socket);
@@ -57,8 +69,10 @@ struct DmaBench : sc_core::sc_module {
         dma = std::make_unique<AxiDma>("dma", p.dma, bus.add_master("dma.mm2s", "hp0", p.master),
                                        bus.add_master("dma.s2mm", "hp0", p.master));
         router.add_target("dma.regs", regs_base, 0x10000).bind(dma->target_socket);
-        dma->initiator_socket.bind(router.add_master("dma"));
-        cpu.bind(router.add_master("cpu"));
+        dma->initiator_socket.bind(dma_checker.target_socket);
+        dma_checker.initiator_socket.bind(router.add_master("dma"));
+        cpu.bind(cpu_checker.target_socket);
+        cpu_checker.initiator_socket.bind(router.add_master("cpu"));
         dma->connect_mm2s(&stream);
         dma->connect_s2mm(&stream);
         dma->mm2s_irq.connect([this](bool l) { mm2s_irq = l; irq_changed.notify(sc_core::SC_ZERO_TIME); });
@@ -66,8 +80,7 @@ struct DmaBench : sc_core::sc_module {
         SC_THREAD(run);
     }
     void run() {
-        body_(*this);
-        finished = true;
+        completion.run([this] { body_(*this); });
     }
 
     uint32_t rd(uint32_t offset) {
@@ -92,8 +105,10 @@ struct DmaBench : sc_core::sc_module {
     AxiStreamChannel stream;
     std::unique_ptr<AxiDma> dma;
     tlm_utils::simple_initiator_socket<DmaBench> cpu{"cpu"};
+    TlmProtocolChecker cpu_checker{"cpu_checker"};
+    TlmProtocolChecker dma_checker{"dma_checker", {true, true}};
+    BenchBody completion{"dma test body"};
     BenchParams params;
-    bool finished = false;  // the body ran to its end
     bool mm2s_irq = false;
     bool s2mm_irq = false;
     sc_core::sc_event irq_changed;

@@ -1,13 +1,20 @@
 #pragma once
 // A GIC-400 driven through its registers from a test initiator, as the
-// firmware's driver would, with the nIRQ and nFIQ outputs observed.
+// firmware's driver would, with the nIRQ and nFIQ outputs observed. The
+// driver's traffic passes a TLM protocol checker per socket; the test body
+// runs in the bench's thread, after the driver's usual set-up, and the test
+// fails if it did not run to its end.
 #include <gtest/gtest.h>
 #include <tlm_utils/simple_initiator_socket.h>
+
+#include <functional>
 
 #include "models/periph/gic400.h"
 #include "stereovp/regs/gic400_cpu_interface.h"
 #include "stereovp/regs/gic400_distributor.h"
 #include "tests/support/register_io.h"
+#include "tests/support/sc_bench.h"
+#include "tests/support/tlm_protocol_checker.h"
 
 namespace stereovp::test {
 
@@ -34,22 +41,41 @@ struct Driver : sc_core::sc_module {
     void target_cpu0(unsigned id) { wr_d(gicd::ITARGETSR::offset + id, 1, 1); }
 };
 
-struct GicBench {
-    GicBench() : gic("gic"), drv("drv") {
-        drv.dist.bind(gic.distributor_socket);
-        drv.cpu.bind(gic.cpu_interface_socket);
+struct GicBench : sc_core::sc_module {
+    SC_HAS_PROCESS(GicBench);
+    GicBench(sc_core::sc_module_name n, std::function<void(GicBench&)> body)
+        : sc_module(n), gic("gic"), drv("drv"), body_(std::move(body)) {
+        drv.dist.bind(dist_checker.target_socket);
+        dist_checker.initiator_socket.bind(gic.distributor_socket);
+        drv.cpu.bind(cpu_checker.target_socket);
+        cpu_checker.initiator_socket.bind(gic.cpu_interface_socket);
         gic.irq_out.connect([this](bool l) { irq = l; });
         gic.fiq_out.connect([this](bool l) { fiq = l; });
-        drv.wr_d(gicd::CTLR::offset, 3);
-        drv.wr_c(gicc::CTLR::offset, 3);
-        drv.wr_c(gicc::PMR::offset, 0xFF);
-        drv.wr_c(gicc::BPR::offset, 0);
+        SC_THREAD(run);
+    }
+    void run() {
+        completion.run([this] {
+            drv.wr_d(gicd::CTLR::offset, 3);
+            drv.wr_c(gicc::CTLR::offset, 3);
+            drv.wr_c(gicc::PMR::offset, 0xFF);
+            drv.wr_c(gicc::BPR::offset, 0);
+            body_(*this);
+        });
     }
     Gic400 gic;
     Driver drv;
+    TlmProtocolChecker dist_checker{"dist_checker"}, cpu_checker{"cpu_checker"};
+    BenchBody completion{"gic driver"};
     bool irq = false;
     bool fiq = false;
+
+private:
+    std::function<void(GicBench&)> body_;
 };
 
-}  // namespace stereovp::test
+inline void run_gic(std::function<void(GicBench&)> body) {
+    GicBench bench("bench", std::move(body));
+    run_bench();
+}
 
+}  // namespace stereovp::test
