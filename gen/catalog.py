@@ -23,6 +23,7 @@ BLOCKS_DIR = os.path.join(GEN_DIR, "blocks")
 HLS_FILE = os.path.join(GEN_DIR, "schema", "hls.yaml")
 
 ACCESS_MODES = ("rw", "ro", "wo", "w1c", "w1s", "tow", "rc")
+RESERVED_MODES = ("error", "raz_wi")
 KINDS = ("memory", "peripheral", "dma", "hls")
 C_NAME = re.compile(r"^[A-Z][A-Z0-9_]*$")
 TYPE_NAME = re.compile(r"^[a-z][a-z0-9_]*$")
@@ -30,7 +31,7 @@ PARAM_SPEC_KEYS = {"type", "default", "required", "min", "max", "min_exclusive",
                    "odd", "pow2", "multiple_of", "description"}
 BLOCK_KEYS = {"type", "kind", "description", "params", "windows", "streams", "interrupts",
               "checks", "resources", "latency", "window_generator", "constants", "c_prefix",
-              "registers"}
+              "registers", "derived"}
 
 
 @dataclass(frozen=True)
@@ -92,6 +93,7 @@ class Window:
     registers: Tuple[Register, ...]
     memory: str = ""     # linker MEMORY region name for memories
     constants: Tuple[Tuple[str, int], ...] = ()
+    reserved: str = "error"  # offsets without a register: "error" (DECERR/SLVERR) or "raz_wi"
 
 
 @dataclass(frozen=True)
@@ -130,6 +132,7 @@ class Block:
     formulas: Dict[str, str] = field(default_factory=dict)   # lut/ff/dsp
     latency: Any = 0
     window_generator: Optional[Dict[str, Any]] = None
+    derived: List[Tuple[str, str, str]] = field(default_factory=list)  # (NAME, expr, description)
 
     def stream(self, name: str) -> Optional[StreamPort]:
         return next((s for s in self.streams if s.name == name), None)
@@ -223,7 +226,8 @@ class _Loader:
         block = Block(type=type_name, kind=kind, description=self._str(node, "description") or "",
                       file=path, params=params, param_locs=param_locs,
                       windows=self._windows(is_hls, params), streams=self._streams(params),
-                      interrupts=self._interrupts(is_hls, params), checks=self._checks(params))
+                      interrupts=self._interrupts(is_hls, params), checks=self._checks(params),
+                      derived=self._derived(params))
         self._resources(block)
         if is_hls:
             self._latency_param(block)
@@ -359,9 +363,13 @@ class _Loader:
             if regs and not C_NAME.match(str(prefix)):
                 self.err(wnode.loc, f"{path}.c_prefix", "a window with registers needs an UPPER_CASE c_prefix")
             consts = tuple((k, int(v)) for k, v in (self.node.plain().get("constants") or {}).items())
+            reserved = w.get("reserved", "error")
+            if reserved not in RESERVED_MODES:
+                self.err(wnode.loc, f"{path}.reserved",
+                         f"unknown reserved mode '{reserved}' (one of {', '.join(RESERVED_MODES)})")
             windows.append(Window(name=w.get("name", "regs"), base_param=base, size=size_value,
                                   c_prefix=str(prefix), registers=regs, memory=w.get("memory", ""),
-                                  constants=consts))
+                                  constants=consts, reserved=str(reserved)))
         return windows
 
     def _hls_window(self) -> Window:
@@ -528,6 +536,23 @@ class _Loader:
                 continue
             checks.append({"key": c["key"], "expr": c["expr"], "message": str(c.get("message", c["expr"]))})
         return checks
+
+    def _derived(self, params: Dict[str, Any]) -> List[Tuple[str, str, str]]:
+        """Per-instance constants computed from the parameters (soc.h SOC_<INST>_<NAME>)."""
+        node = self.node.get("derived")
+        result = []
+        for i, dnode in enumerate(node.value if node else []):
+            d = dnode.plain()
+            name = d.get("name")
+            if not isinstance(name, str) or not C_NAME.match(name):
+                self.err(dnode.loc, f"derived[{i}].name", f"derived names are UPPER_CASE identifiers, got '{name}'")
+                continue
+            if name.lower() in params:
+                self.err(dnode.loc, f"derived[{i}].name", f"'{name}' would repeat the macro of parameter '{name.lower()}'")
+                continue
+            if self._expr_ok(d.get("expr"), params, dnode.loc, f"derived[{i}].expr"):
+                result.append((name, d["expr"], str(d.get("description", ""))))
+        return result
 
     def _resources(self, block: Block) -> None:
         node = self.node

@@ -15,20 +15,19 @@ namespace stereovp {
 
 using sc_core::sc_time;
 
+using aarch64::kNoUntil;
+
 namespace {
 constexpr uint32_t kWfiEncoding = 0xD503207F;
-constexpr uint64_t kNoUntil = ~uint64_t{0};  // never a 4-byte aligned PC
-constexpr uint64_t kPstateI = 1u << 7;
 }  // namespace
 
 /// Semihosting sees guest memory and time through the CPU.
 class ArmCpu::SemihostingHost : public Semihosting::Host {
 public:
     explicit SemihostingHost(ArmCpu& cpu) : cpu_(cpu) {}
-    bool read_memory(uint64_t a, void* d, uint64_t n) override { return uc_mem_read(cpu_.uc_, a, d, n) == UC_ERR_OK; }
-    bool write_memory(uint64_t a, const void* d, uint64_t n) override {
-        return uc_mem_write(cpu_.uc_, a, d, n) == UC_ERR_OK;
-    }
+    // Semihosting passes virtual addresses: translated as the firmware's own load or store would be.
+    bool read_memory(uint64_t a, void* d, uint64_t n) override { return cpu_.read_virtual(a, d, n, MmuAccess::read); }
+    bool write_memory(uint64_t a, const void* d, uint64_t n) override { return cpu_.write_virtual(a, d, n); }
     uint64_t now_ps() override { return cpu_.now().value(); }
     void output(int fd, std::string_view text) override {
         if (fd == 2) {
@@ -57,6 +56,7 @@ struct UnicornCallbacks {
     }
     static void semihosting(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_semihosting(a); }
     static void wfi(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_wfi(a); }
+    static void fp_candidate(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_fp_candidate(a); }
     static bool unmapped(uc_engine*, uc_mem_type t, uint64_t a, int s, int64_t v, void* u) {
         return static_cast<ArmCpu*>(u)->on_unmapped(t, a, s, v);
     }
@@ -98,6 +98,11 @@ void ArmCpu::set_irq(bool level) {
     if (level) irq_event_.notify(sc_core::SC_ZERO_TIME);
 }
 
+void ArmCpu::set_fiq(bool level) {
+    fiq_level_ = level;
+    if (level) irq_event_.notify(sc_core::SC_ZERO_TIME);
+}
+
 void ArmCpu::halt(CpuStop::Kind kind, int code, std::string message) {
     if (stop_.kind != CpuStop::Kind::none) return;
     stop_ = CpuStop{kind, code, std::move(message)};
@@ -108,9 +113,16 @@ void ArmCpu::run() {
     map_memory();
     load_firmware();
     if (stop_.kind == CpuStop::Kind::none) install_hooks();
+    if (stop_.kind == CpuStop::Kind::none && params_.start_el != 1) change_exception_level(params_.start_el, firmware_.entry);
     while (stop_.kind == CpuStop::Kind::none) {
-        if (irq_level_ && !(read_reg(uc_, UC_ARM64_REG_PSTATE) & kPstateI)) take_irq();
+        if ((irq_level_ || fiq_level_) && interrupt_unmasked()) {
+            // The core runs ahead of the rest of the SoC: bring SystemC up to its time first, so an
+            // interrupt the firmware has just cleared (a timer's IMASK, a device's status) is not taken.
+            qk_.sync();
+            if ((irq_level_ || fiq_level_) && interrupt_unmasked()) take_interrupt();
+        }
         execute_slice();
+        take_pending_exception();
         if (stop_.kind != CpuStop::Kind::none) break;
         if (wfi_hit_) {
             wfi_hit_ = false;
@@ -124,6 +136,9 @@ void ArmCpu::run() {
 }
 
 void ArmCpu::map_memory() {
+    check_uc(uc_mem_map(uc_, aarch64::kStepPage, aarch64::kStepPageSize, UC_PROT_READ | UC_PROT_EXEC), "map the EL step page");
+    const uint32_t eret = aarch64::kEretEncoding;
+    check_uc(uc_mem_write(uc_, aarch64::kStepPage, &eret, sizeof eret), "write the EL step");
     // Windows must not move once Unicorn holds pointers to them.
     ram_windows_.clear();
     mmio_windows_.clear();
@@ -206,6 +221,22 @@ void ArmCpu::install_hooks() {
     }
 }
 
+// Code translated before the hook existed would not call it: drop the firmware's translated code.
+void ArmCpu::install_fp_trap_hook() {
+    check_uc(uc_hook_add(uc_, &fp_trap_hook_handle_, UC_HOOK_CODE,
+                         reinterpret_cast<void*>(&UnicornCallbacks::fp_candidate), this, 1, 0),
+             "FP trap hook");
+    for (const auto& seg : firmware_.segments)
+        if (seg.executable) uc_ctl_remove_cache(uc_, seg.address, seg.address + seg.memory_size);
+    fp_trap_hook_ = true;
+}
+
+// Unicorn drops the code translated with the hook itself.
+void ArmCpu::remove_fp_trap_hook() {
+    check_uc(uc_hook_del(uc_, fp_trap_hook_handle_), "remove the FP trap hook");
+    fp_trap_hook_ = false;
+}
+
 uint64_t ArmCpu::budget_instructions() const {
     // Running past the quantum is exact while no other process has anything
     // scheduled: nobody could observe the difference.
@@ -263,7 +294,7 @@ void ArmCpu::idle_until_interrupt() {
     const sc_time idle_from = sc_core::sc_time_stamp();
     if (trace_ && idle_from > running_since_)
         trace_->span(trace_track_, "cpu", "running", running_since_, idle_from - running_since_, {{"pc", pc()}});
-    while (!irq_level_ && stop_.kind == CpuStop::Kind::none && sc_core::sc_time_stamp() < time_limit_) {
+    while (!irq_level_ && !fiq_level_ && stop_.kind == CpuStop::Kind::none && sc_core::sc_time_stamp() < time_limit_) {
         if (time_limit_ == sc_core::sc_max_time())
             wait(irq_event_);
         else
@@ -276,13 +307,18 @@ void ArmCpu::idle_until_interrupt() {
 }
 
 bool ArmCpu::on_block(uint64_t address, uint32_t size) {
+    if (stepping_) {
+        if (address == aarch64::kStepPage) return true;  // the ERET of an EL change
+        resume_pc_ = address;                            // the new EL's first block: not run yet
+        return false;
+    }
     const uint64_t n = size / 4;
     // uc_emu_stop from a code hook that also moved the PC does not end the
     // run; the next block boundary does. A block that would overrun the slice
     // is left for the next slice, unless it is the slice's first.
-    // A pending IRQ is taken at the first block boundary after the firmware
+    // A pending interrupt is taken at the first block boundary after the firmware
     // unmasks it (MSR DAIFClr ends a block with its ISB).
-    const bool unmasked_irq = irq_level_ && !(read_reg(uc_, UC_ARM64_REG_PSTATE) & kPstateI);
+    const bool unmasked_irq = (irq_level_ || fiq_level_) && interrupt_unmasked();
     const bool stop = wfi_hit_ || stop_.kind != CpuStop::Kind::none || unmasked_irq ||
                       (icount_ + n > slice_limit_ && icount_ > slice_start_);
     if (stop) {

@@ -11,6 +11,8 @@ stereovp_firmware(undefined_instruction CONFIG zu9eg SOURCES undefined_instructi
 stereovp_firmware(semihost_calls CONFIG zu9eg SOURCES semihost_calls/main.c)
 stereovp_firmware(print_args CONFIG zu9eg SOURCES print_args/main.c)
 stereovp_firmware(timer_irq CONFIG zu9eg SOURCES timer_irq/main.c)
+# Runs at EL3 (stereovp run ... --set cpu.start_el=3): MMU, caches, IRQs and faults at EL3.
+stereovp_firmware(el3_boot CONFIG zu9eg SOURCES el3_boot/main.c EL 3)
 
 # Polling and interrupt-driven: the same loopback, different waiting code.
 stereovp_firmware(dma_loopback_poll CONFIG zu9eg SOURCES dma_loopback/main.c DEFINES DMA_LOOPBACK_IRQ=0)
