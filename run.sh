@@ -12,6 +12,7 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   gcc-aarch64-linux-gnu picolibc-aarch64-linux-gnu
   python3 python3-yaml python3-jinja2 python3-pytest
+  python3-matplotlib python3-dask python3-distributed
   verilator iverilog yosys
 )
 

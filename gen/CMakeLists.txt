@@ -80,6 +80,24 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/templates/resources.md.j2
   CACHE INTERNAL "inputs of the stereovp generator")
 
+# `stereovp sweep` / `stereovp plot` (gen/sweep): packaged with the validator,
+# not inputs of the generator.
+set(STEREOVP_SWEEP_SOURCES
+  ${_gen_src}/sweep/__init__.py
+  ${_gen_src}/sweep/__main__.py
+  ${_gen_src}/sweep/design.py
+  ${_gen_src}/sweep/keys.py
+  ${_gen_src}/sweep/parquet.py
+  ${_gen_src}/sweep/plot.py
+  ${_gen_src}/sweep/point.py
+  ${_gen_src}/sweep/progress.py
+  ${_gen_src}/sweep/rows.py
+  ${_gen_src}/sweep/runner.py
+  ${_gen_src}/sweep/spec.py
+  ${_gen_src}/sweep/table.py
+  ${_gen_src}/sweep/values.py
+  CACHE INTERNAL "the sweep and plot tools")
+
 # The C++ headers of every catalog type: stereovp/regs/<window>.h (registers)
 # and stereovp/model/<type>.h (parameters, ports, latency, resources). Their
 # names follow from the catalog, so the stamp stands for them; headers whose

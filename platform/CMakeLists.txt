@@ -7,7 +7,7 @@ set(_model_libraries stereovp_mem stereovp_periph stereovp_dma stereovp_accel)
 stereovp_add_component(platform
   SOURCES config.cpp config_cache.cpp process.cpp install_layout.cpp sha256.cpp units.cpp platform.cpp
     simulation.cpp process_clock.cpp report.cpp image_io.cpp pgm.cpp
-    opencv_module.cpp output_file.cpp pipeline_report.cpp pipeline_stages.cpp
+    opencv_module.cpp output_file.cpp pipeline_report.cpp pipeline_stages.cpp python_tool.cpp
   DEPS PkgConfig::SystemC nlohmann_json::nlohmann_json stereovp_cpu stereovp_bus stereovp_stream stereovp_common
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,${_model_libraries}>" ${CMAKE_DL_LIBS})
 target_compile_definitions(stereovp_platform PRIVATE STEREOVP_PYTHON="${STEREOVP_GEN_PYTHON}")
@@ -29,7 +29,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/gen -DDST=${_python_dir}/gen
           -P ${PROJECT_SOURCE_DIR}/cmake/copy_python_package.cmake
   COMMAND ${CMAKE_COMMAND} -E touch ${_python_dir}/gen/.copied
-  DEPENDS ${STEREOVP_GEN_DEPENDS} ${PROJECT_SOURCE_DIR}/cmake/copy_python_package.cmake
+  DEPENDS ${STEREOVP_GEN_DEPENDS} ${STEREOVP_SWEEP_SOURCES} ${PROJECT_SOURCE_DIR}/cmake/copy_python_package.cmake
   COMMENT "Packaging the config validator into share/stereovp/python"
   VERBATIM)
 add_custom_target(stereovp_python_package DEPENDS ${_python_dir}/gen/.copied)

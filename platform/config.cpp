@@ -42,18 +42,8 @@ void check_catalog_hash(const nlohmann::json& config, const std::string& path) {
                      "with this build's validator");
 }
 
-std::string validator_dir(const char* home) {
-    const std::string dir = home ? std::string(home) : install_path("share/stereovp/python");
-    struct stat st;
-    if (stat((dir + "/gen/config/__init__.py").c_str(), &st) != 0)
-        throw SetupError("the config validator is missing: no " + dir + "/gen/config " +
-                         (home ? "(STEREOVP_HOME should name a directory holding the gen package)"
-                               : "(reinstall stereovp, or set STEREOVP_HOME to a stereovp source tree)"));
-    return dir;
-}
-
 // python3 -m gen.config, in the user's directory so its messages name the file as typed.
-std::string run_validator(const std::string& path, const std::vector<std::string>& overrides, const char* home) {
+std::string run_validator(const std::string& path, const std::vector<std::string>& overrides) {
     std::vector<std::string> args = {"-m", "gen.config", path};
     for (const auto& o : overrides) {
         args.push_back("--set");
@@ -61,7 +51,7 @@ std::string run_validator(const std::string& path, const std::vector<std::string
     }
     ProcessResult r;
     try {
-        r = run_process(STEREOVP_PYTHON, args, {"PYTHONPATH=" + validator_dir(home)});
+        r = run_process(STEREOVP_PYTHON, args, {"PYTHONPATH=" + python_package_dir()});
     } catch (const SetupError&) {
         throw;
     } catch (const std::runtime_error& e) {
@@ -88,6 +78,17 @@ nlohmann::json parse_validator_output(const std::string& text) {
 
 }  // namespace
 
+std::string python_package_dir() {
+    const char* home = std::getenv("STEREOVP_HOME");
+    const std::string dir = home ? std::string(home) : install_path("share/stereovp/python");
+    struct stat st;
+    if (stat((dir + "/gen/config/__init__.py").c_str(), &st) != 0)
+        throw SetupError("the config validator is missing: no " + dir + "/gen/config " +
+                         (home ? "(STEREOVP_HOME should name a directory holding the gen package)"
+                               : "(reinstall stereovp, or set STEREOVP_HOME to a stereovp source tree)"));
+    return dir;
+}
+
 nlohmann::json load_config(const std::string& path, const std::vector<std::string>& overrides) {
     std::string bytes;
     const bool readable = read_file(path, bytes);
@@ -111,7 +112,7 @@ nlohmann::json load_config(const std::string& path, const std::vector<std::strin
             if (!j.is_discarded() && j.value("_catalog_hash", std::string()) == kCatalogHash) return j;
         }
     }
-    const std::string text = run_validator(path, overrides, home);
+    const std::string text = run_validator(path, overrides);
     nlohmann::json config = parse_validator_output(text);
     check_catalog_hash(config, path);
     if (cacheable) cache_store(key, text);

@@ -35,6 +35,10 @@ public:
 /// messages, or naming both hashes on a mismatch.
 nlohmann::json load_config(const std::string& path, const std::vector<std::string>& overrides);
 
+/// The directory holding the gen package: $STEREOVP_HOME if set, else
+/// <prefix>/share/stereovp/python. Throws SetupError if it has no validator.
+std::string python_package_dir();
+
 /// A resolved time value (integer picoseconds) as an sc_time.
 inline sc_core::sc_time config_time(const nlohmann::json& ps) {
     return sc_core::sc_time::from_value(ps.get<uint64_t>());

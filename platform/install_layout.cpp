@@ -6,10 +6,14 @@
 
 namespace stereovp {
 
-std::string executable_dir() {
+std::string executable_path() {
     char buf[PATH_MAX];
     if (!realpath("/proc/self/exe", buf)) throw std::runtime_error("cannot resolve /proc/self/exe");
-    std::string path = buf;
+    return buf;
+}
+
+std::string executable_dir() {
+    const std::string path = executable_path();
     return path.substr(0, path.rfind('/'));
 }
 

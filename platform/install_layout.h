@@ -9,6 +9,9 @@
 
 namespace stereovp {
 
+/// The running executable (/proc/self/exe, symlinks resolved).
+std::string executable_path();
+
 /// Directory of the running executable (/proc/self/exe, symlinks resolved).
 std::string executable_dir();
 

@@ -17,6 +17,7 @@
 #include "platform/output_file.h"
 #include "platform/platform.h"
 #include "platform/process_clock.h"
+#include "platform/python_tool.h"
 #include "platform/report.h"
 #include "platform/simulation.h"
 #include "platform/units.h"
@@ -166,6 +167,13 @@ int sc_main(int argc, char** argv) {
     cmd->footer("Arguments after -- go to the firmware's main(argc, argv) (semihosting SYS_GET_CMDLINE).");
     CLI::App* eval = app.add_subcommand("eval", "accuracy of a disparity map: bad-1, bad-2, density")->allow_extras();
     eval->footer("  --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...");
+    // Written in Python (gen/sweep): every argument, --help too, goes to it.
+    std::vector<CLI::App*> tools;
+    for (const auto& [name, about] : {std::pair{"sweep", "run a design-space sweep: SPEC -o DIR [-j N] [--dask S]"},
+                                      {"plot", "Pareto fronts and sensitivity of a sweep: DIR"}}) {
+        tools.push_back(app.add_subcommand(name, about)->prefix_command()->set_help_flag());
+        tools.back()->allow_extras();
+    }
     // Everything after the first `--` is the firmware's, untouched by CLI11.
     int own = argc;
     for (int i = 1; i < argc; ++i)
@@ -183,6 +191,13 @@ int sc_main(int argc, char** argv) {
     }
     try {
         if (eval->parsed()) return stereovp::opencv_module().eval(eval->remaining());
+        for (CLI::App* tool : tools) {
+            if (!tool->parsed()) continue;
+            std::vector<std::string> args = {tool->get_name()};
+            const auto rest = tool->remaining();
+            args.insert(args.end(), rest.begin(), rest.end());
+            stereovp::exec_python_tool("gen.sweep", args);
+        }
         return run_command(run);
     } catch (const stereovp::InputError& e) {
         std::fprintf(stderr, "%s\n", e.what());

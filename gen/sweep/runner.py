@@ -1,0 +1,155 @@
+"""Running a sweep: validate every point, run the new ones, write the table.
+
+DIR/points/<id>/ holds each finished point (result.json, the report, the
+run's last stderr lines); <id> hashes what the run depends on (design.point_id),
+so an interrupted or extended sweep reruns nothing it has.  Points run on
+local worker threads (each drives one stereovp process) or on a Dask
+distributed cluster; either way run_point does the work and this process
+writes the files, so both give the same table.
+"""
+from __future__ import annotations
+
+import concurrent.futures
+import json
+import os
+import sys
+from typing import Any, Callable, Dict, Iterator, List, Optional, Tuple
+
+from .. import catalog as catalog_mod
+from ..catalog_hash import catalog_hash
+from ..config import load_config
+from ..errors import GenError
+from . import design as design_mod
+from . import table
+from .point import run_point
+from .progress import Progress
+from .rows import row
+from .spec import Spec, load_spec
+
+
+class SetupError(Exception):
+    """Something missing around the sweep (exit 1), not bad input."""
+
+
+def run(spec_path: str, out_dir: str, workers: int, scheduler: Optional[str],
+        extra: List[str]) -> int:
+    spec = load_spec(spec_path)
+    cat = catalog_mod.load()
+    design = design_mod.build(spec, cat)
+    binary = os.environ.get("STEREOVP_BIN", "")
+    if not os.access(binary, os.X_OK):
+        raise SetupError("STEREOVP_BIN does not name the stereovp executable: run this as `stereovp sweep`")
+    points_dir = os.path.join(out_dir, "points")
+    os.makedirs(points_dir, exist_ok=True)
+    count, note = design_mod.describe(spec, design)
+    print(f"stereovp sweep: {count} points ({spec.design}){'; ' + note if note else ''}", file=sys.stderr)
+    rows: Dict[int, Dict[str, Any]] = {}
+    resumed = 0
+    jobs: List[Tuple[design_mod.Point, Dict[str, Any]]] = []
+    for point in design.points:
+        done = _finished(points_dir, point)
+        if done is not None:
+            rows[point.index] = done
+            resumed += 1
+            continue
+        job_or_row = _prepare(spec, point, cat, binary, extra)
+        if "config" in job_or_row:
+            jobs.append((point, job_or_row))
+        else:
+            rows[point.index] = _store(points_dir, point, job_or_row, None)
+    progress = Progress(total=len(design.points), done=len(rows), resumed=resumed,
+                        failed=sum(r["status"] != "ok" for r in rows.values()))
+    runner = _dask_results if scheduler else _local_results
+    for point, result in runner(jobs, workers, scheduler):
+        r = row(point, result["exit_status"], result["report"], _failure(result))
+        rows[point.index] = _store(points_dir, point, r, result)
+        progress.advance(r["status"] != "ok")
+    progress.finish()
+    ordered = [rows[p.index] for p in design.points]
+    for path in table.write(out_dir, ordered):
+        print(f"stereovp sweep: wrote {path}", file=sys.stderr)
+    return 0
+
+
+def _prepare(spec: Spec, point: design_mod.Point, cat: Any, binary: str, extra: List[str]) -> Dict[str, Any]:
+    """The point's job, or its row when the validator (or its expressions) reject it."""
+    if point.error:
+        return row(point, None, None, point.error)
+    try:
+        resolved = load_config(spec.base, point.sets, catalog=cat)
+    except GenError as exc:
+        return row(point, None, None, "; ".join(str(d) for d in exc.diagnostics))
+    resolved["_catalog_hash"] = catalog_hash()
+    return {"bin": binary, "firmware": spec.firmware, "args": spec.args, "max_time": spec.max_time,
+            "config": json.dumps(resolved), "extra": extra}
+
+
+def _failure(result: Dict[str, Any]) -> str:
+    """The line of the run's stderr that says what went wrong."""
+    if result["exit_status"] == 0:
+        return ""
+    lines = result["stderr"].splitlines()
+    marked = [l for l in lines if "error" in l or l.startswith("stereovp:")]
+    return (marked or lines or [f"exit status {result['exit_status']}"])[-1]
+
+
+def _finished(points_dir: str, point: design_mod.Point) -> Optional[Dict[str, Any]]:
+    path = os.path.join(points_dir, point.id, "result.json")
+    try:
+        with open(path, encoding="utf-8") as fh:
+            return json.load(fh)["row"]
+    except (OSError, ValueError, KeyError):
+        return None
+
+
+def _store(points_dir: str, point: design_mod.Point, r: Dict[str, Any],
+           result: Optional[Dict[str, Any]]) -> Dict[str, Any]:
+    """Writes the point's files; result.json last (renamed into place): its presence means done."""
+    d = os.path.join(points_dir, point.id)
+    os.makedirs(d, exist_ok=True)
+    if result is not None:
+        if result["report"] is not None:
+            _write_json(os.path.join(d, "report.json"), result["report"])
+        with open(os.path.join(d, "stderr.txt"), "w", encoding="utf-8") as fh:
+            fh.write(result["stderr"] + "\n")
+    done = {"row": r, "sets": point.sets}
+    if result is not None:
+        done.update(wall_s=result["wall_s"], ran_in_pid=result["pid"])
+    _write_json(os.path.join(d, "result.json"), done)
+    return r
+
+
+def _write_json(path: str, data: Any) -> None:
+    with open(path + ".tmp", "w", encoding="utf-8") as fh:
+        json.dump(data, fh, indent=1, sort_keys=True)
+    os.replace(path + ".tmp", path)
+
+
+Results = Iterator[Tuple[design_mod.Point, Dict[str, Any]]]
+
+
+def _local_results(jobs: List[Tuple[design_mod.Point, Dict[str, Any]]], workers: int, _: Any) -> Results:
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
+        futures = {pool.submit(run_point, job): point for point, job in jobs}
+        for future in concurrent.futures.as_completed(futures):
+            yield futures[future], future.result()
+
+
+def _dask_results(jobs: List[Tuple[design_mod.Point, Dict[str, Any]]], _: int, scheduler: str) -> Results:
+    try:
+        import cloudpickle
+        from distributed import Client, as_completed
+    except ImportError as exc:
+        raise SetupError(f"--dask needs dask.distributed (apt-get install python3-distributed): {exc}") from None
+    from . import point as point_module
+    # Workers need only the binary and the firmware at the same paths, not this package.
+    cloudpickle.register_pickle_by_value(point_module)
+    try:
+        client = Client(scheduler, timeout=30)
+    except (OSError, TimeoutError) as exc:
+        raise SetupError(f"--dask {scheduler}: cannot reach the scheduler: {exc}") from None
+    with client:
+        futures = client.map(run_point, [job for _, job in jobs], pure=False)
+        owner = {f.key: point for f, (point, _) in zip(futures, jobs)}
+        for future in as_completed(futures):
+            yield owner[future.key], future.result()
