@@ -171,8 +171,10 @@ int sc_main(int argc, char** argv) {
     std::vector<CLI::App*> tools;
     for (const auto& [name, about] : {std::pair{"sweep", "run a design-space sweep: SPEC -o DIR [-j N] [--dask S]"},
                                       {"plot", "Pareto fronts and sensitivity of a sweep: DIR"}}) {
-        tools.push_back(app.add_subcommand(name, about)->prefix_command()->set_help_flag());
-        tools.back()->allow_extras();
+        CLI::App* tool = app.add_subcommand(name, about);
+        tool->prefix_command();
+        tool->set_help_flag();
+        tools.push_back(tool);
     }
     // Everything after the first `--` is the firmware's, untouched by CLI11.
     int own = argc;

@@ -15,6 +15,7 @@ from typing import Any, Dict, List, Sequence, Tuple
 
 from ..errors import Diagnostic, GenError, Loc
 from .table import read_csv
+from .values import as_number
 
 # name, x column, x label, y column, y label, y higher is better
 FRONTS = (
@@ -92,7 +93,7 @@ def _sensitivity(pyplot: Any, rows: List[Dict[str, Any]], out: str) -> str:
         groups: Dict[Any, List[float]] = {}
         for r in rows:
             groups.setdefault(r.get(p), []).append(float(r["fps_measured"]))
-        keys = sorted(groups, key=lambda v: (isinstance(v, str), v if not isinstance(v, str) else 0, str(v)))
+        keys = sorted(groups, key=_order)
         means = [sum(groups[k]) / len(groups[k]) for k in keys]
         positions = list(range(len(keys)))
         for pos, k in zip(positions, keys):
@@ -110,6 +111,12 @@ def _sensitivity(pyplot: Any, rows: List[Dict[str, Any]], out: str) -> str:
     table = _html_table(["parameter", "spread of mean fps", "values"],
                         [[n, f"{e:.1f}", c] for n, e, c in effects])
     return "<h2>Sensitivity (mean measured fps per value)</h2>\n<img src=\"sensitivity.png\">\n" + table
+
+
+def _order(value: Any) -> Tuple[int, float, str]:
+    """Numbers (units too: 150MHz) by value, then the rest by name."""
+    number = as_number(value)
+    return (0, float(number), "") if number is not None else (1, 0.0, str(value))
 
 
 def _html_table(header: List[str], rows: List[List[Any]]) -> str:

@@ -13,6 +13,7 @@ import concurrent.futures
 import json
 import os
 import sys
+import time
 from typing import Any, Callable, Dict, Iterator, List, Optional, Tuple
 
 from .. import catalog as catalog_mod
@@ -33,6 +34,8 @@ class SetupError(Exception):
 
 def run(spec_path: str, out_dir: str, workers: int, scheduler: Optional[str],
         extra: List[str]) -> int:
+    started = time.monotonic()
+    timing = {"validate_s": 0.0, "store_s": 0.0}
     spec = load_spec(spec_path)
     cat = catalog_mod.load()
     design = design_mod.build(spec, cat)
@@ -52,7 +55,9 @@ def run(spec_path: str, out_dir: str, workers: int, scheduler: Optional[str],
             rows[point.index] = done
             resumed += 1
             continue
+        t0 = time.monotonic()
         job_or_row = _prepare(spec, point, cat, binary, extra)
+        timing["validate_s"] += time.monotonic() - t0
         if "config" in job_or_row:
             jobs.append((point, job_or_row))
         else:
@@ -61,12 +66,19 @@ def run(spec_path: str, out_dir: str, workers: int, scheduler: Optional[str],
                         failed=sum(r["status"] != "ok" for r in rows.values()))
     runner = _dask_results if scheduler else _local_results
     for point, result in runner(jobs, workers, scheduler):
+        t0 = time.monotonic()
         r = row(point, result["exit_status"], result["report"], _failure(result))
         rows[point.index] = _store(points_dir, point, r, result)
+        timing["store_s"] += time.monotonic() - t0
         progress.advance(r["status"] != "ok")
     progress.finish()
     ordered = [rows[p.index] for p in design.points]
-    for path in table.write(out_dir, ordered):
+    t0 = time.monotonic()
+    paths = table.write(out_dir, ordered)
+    timing.update(table_s=time.monotonic() - t0, wall_s=time.monotonic() - started, ran=len(jobs))
+    # Wall-clock figures (bench/sweep_speed.py), kept out of the deterministic table.
+    _write_json(os.path.join(out_dir, "timing.json"), timing)
+    for path in paths:
         print(f"stereovp sweep: wrote {path}", file=sys.stderr)
     return 0
 
@@ -121,7 +133,7 @@ def _store(points_dir: str, point: design_mod.Point, r: Dict[str, Any],
 
 def _write_json(path: str, data: Any) -> None:
     with open(path + ".tmp", "w", encoding="utf-8") as fh:
-        json.dump(data, fh, indent=1, sort_keys=True)
+        json.dump(data, fh, indent=1)
     os.replace(path + ".tmp", path)
 
 

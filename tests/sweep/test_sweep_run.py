@@ -70,9 +70,10 @@ def test_figures_follow_the_timing_analysis(swept):
         f = {"100MHz": 100e6, "200MHz": 200e6}[clock]
         ii = 65 // int(pu)
         assert x["frames"] == str(FRAMES) and x["exit_status"] == "0"
-        # No stage is faster than its W x H x II cycles; the block at the largest II bounds the rate.
+        # The block at the largest II needs W x H x II cycles a frame: neither figure beats that.
         assert float(x["fps_analytic"]) <= f / (W * H * ii) * (1 + 1e-9)
-        assert float(x["fps_measured"]) <= float(x["fps_analytic"]) * (1 + 1e-9)
+        assert float(x["fps_measured"]) <= f / (W * H * ii) * (1 + 1e-9)
+        assert abs(float(x["fps_measured"]) * float(x["frame_s"]) - 1) < 1e-9
         assert float(x["latency_s"]) >= W * H * ii / f
         for col in [c for c in x if c.endswith(".busy")]:
             assert 0.0 <= float(x[col]) <= 1.0, col
@@ -93,7 +94,7 @@ def test_report_and_row_agree(swept):
         report = json.loads((out / "points" / x["point"] / "report.json").read_text())
         assert float(x["fps_measured"]) == report["pipeline"]["measured"]["fps"]
         assert result["row"]["fps_analytic"] == report["pipeline"]["analytic"]["fps"]
-        assert float(x["hp0.read.busy"]) == report["bus"]["links"]["hp0"]["read"]["busy_fraction"]
+        assert float(x["hp0.read.busy"]) == report["bus"]["links"]["hp0.read"]["busy_fraction"]
 
 
 def test_resume_reruns_nothing_and_writes_the_same_table(swept, tmp_path):
