@@ -67,7 +67,8 @@ def main():
     ap.add_argument("--points", type=int, default=40)
     ap.add_argument("-j", type=int, default=os.cpu_count() or 1)
     a = ap.parse_args()
-    vp, elf = Path(a.build) / "platform/stereovp", Path(a.build) / "sw/apps/census_stereo.elf"
+    build = Path(a.build).resolve()
+    vp, elf = build / "platform/stereovp", build / "sw/apps/census_stereo.elf"
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
         wall, results, reports, timing = sweep(vp, elf, a.points, a.j, tmp)

@@ -44,7 +44,7 @@ class Progress:
             self.stream.write("\n")
         elapsed = time.monotonic() - self.start
         ran = self.done - self.ran_before
-        print(f"stereovp sweep: ran {ran} points in {elapsed:.1f} s, {self.failed} of {self.total} "
+        print(f"stereovp sweep: {ran} new points in {elapsed:.1f} s, {self.failed} of {self.total} "
               f"not ok (failed or invalid)", file=self.stream)
 
 

@@ -13,6 +13,7 @@ import concurrent.futures
 import json
 import os
 import sys
+import threading
 import time
 from typing import Any, Callable, Dict, Iterator, List, Optional, Tuple
 
@@ -47,27 +48,30 @@ def run(spec_path: str, out_dir: str, workers: int, scheduler: Optional[str],
     count, note = design_mod.describe(spec, design)
     print(f"stereovp sweep: {count} points ({spec.design}){'; ' + note if note else ''}", file=sys.stderr)
     rows: Dict[int, Dict[str, Any]] = {}
-    resumed = 0
-    jobs: List[Tuple[design_mod.Point, Dict[str, Any]]] = []
+    todo = []
     for point in design.points:
         done = _finished(points_dir, point)
-        if done is not None:
+        if done is None:
+            todo.append(point)
+        else:
             rows[point.index] = done
-            resumed += 1
-            continue
+    progress = Progress(total=len(design.points), done=len(rows), resumed=len(rows),
+                        failed=sum(r["status"] != "ok" for r in rows.values()))
+    lock = threading.Lock()
+
+    def prepare(point: design_mod.Point) -> Dict[str, Any]:
         t0 = time.monotonic()
         job_or_row = _prepare(spec, point, cat, binary, extra)
-        timing["validate_s"] += time.monotonic() - t0
-        if "config" in job_or_row:
-            jobs.append((point, job_or_row))
-        else:
-            rows[point.index] = _store(points_dir, point, job_or_row, None)
-    progress = Progress(total=len(design.points), done=len(rows), resumed=resumed,
-                        failed=sum(r["status"] != "ok" for r in rows.values()))
-    runner = _dask_results if scheduler else _local_results
-    for point, result in runner(jobs, workers, scheduler):
+        with lock:
+            timing["validate_s"] += time.monotonic() - t0
+        return job_or_row
+
+    outcomes = _dask_results(todo, prepare, scheduler) if scheduler else _local_results(todo, prepare, workers)
+    for point, outcome in outcomes:
         t0 = time.monotonic()
-        r = row(point, result["exit_status"], result["report"], _failure(result))
+        result = None if "row" in outcome else outcome
+        r = outcome["row"] if result is None else row(point, result["exit_status"], result["report"],
+                                                       _failure(result))
         rows[point.index] = _store(points_dir, point, r, result)
         timing["store_s"] += time.monotonic() - t0
         progress.advance(r["status"] != "ok")
@@ -75,7 +79,7 @@ def run(spec_path: str, out_dir: str, workers: int, scheduler: Optional[str],
     ordered = [rows[p.index] for p in design.points]
     t0 = time.monotonic()
     paths = table.write(out_dir, ordered)
-    timing.update(table_s=time.monotonic() - t0, wall_s=time.monotonic() - started, ran=len(jobs))
+    timing.update(table_s=time.monotonic() - t0, wall_s=time.monotonic() - started, points=len(todo))
     # Wall-clock figures (bench/sweep_speed.py), kept out of the deterministic table.
     _write_json(os.path.join(out_dir, "timing.json"), timing)
     for path in paths:
@@ -84,7 +88,7 @@ def run(spec_path: str, out_dir: str, workers: int, scheduler: Optional[str],
 
 
 def _prepare(spec: Spec, point: design_mod.Point, cat: Any, binary: str, extra: List[str]) -> Dict[str, Any]:
-    """The point's job, or its row when the validator (or its expressions) reject it."""
+    """The point's job (has "config"), or its row when the validator (or its expressions) reject it."""
     if point.error:
         return row(point, None, None, point.error)
     try:
@@ -137,17 +141,23 @@ def _write_json(path: str, data: Any) -> None:
     os.replace(path + ".tmp", path)
 
 
-Results = Iterator[Tuple[design_mod.Point, Dict[str, Any]]]
+Outcomes = Iterator[Tuple[design_mod.Point, Dict[str, Any]]]
+Prepare = Callable[[design_mod.Point], Dict[str, Any]]
 
 
-def _local_results(jobs: List[Tuple[design_mod.Point, Dict[str, Any]]], workers: int, _: Any) -> Results:
+def _local_results(points: List[design_mod.Point], prepare: Prepare, workers: int) -> Outcomes:
+    """Validation runs in the workers too, beside the other points' runs."""
+    def work(point: design_mod.Point) -> Dict[str, Any]:
+        job = prepare(point)
+        return run_point(job) if "config" in job else {"row": job}
+
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
-        futures = {pool.submit(run_point, job): point for point, job in jobs}
+        futures = {pool.submit(work, point): point for point in points}
         for future in concurrent.futures.as_completed(futures):
             yield futures[future], future.result()
 
 
-def _dask_results(jobs: List[Tuple[design_mod.Point, Dict[str, Any]]], _: int, scheduler: str) -> Results:
+def _dask_results(points: List[design_mod.Point], prepare: Prepare, scheduler: str) -> Outcomes:
     try:
         import cloudpickle
         from distributed import Client, as_completed
@@ -160,6 +170,13 @@ def _dask_results(jobs: List[Tuple[design_mod.Point, Dict[str, Any]]], _: int, s
         client = Client(scheduler, timeout=30)
     except (OSError, TimeoutError) as exc:
         raise SetupError(f"--dask {scheduler}: cannot reach the scheduler: {exc}") from None
+    jobs = []
+    for point in points:
+        job = prepare(point)
+        if "config" in job:
+            jobs.append((point, job))
+        else:
+            yield point, {"row": job}
     with client:
         futures = client.map(run_point, [job for _, job in jobs], pure=False)
         owner = {f.key: point for f, (point, _) in zip(futures, jobs)}

@@ -103,7 +103,7 @@ def test_resume_reruns_nothing_and_writes_the_same_table(swept, tmp_path):
     r = stereovp("sweep", spec, "-o", out)
     assert r.returncode == 0, r.stderr
     assert "5 points already done (resumed)" in r.stderr
-    assert "ran 0 points" in r.stderr
+    assert "0 new points" in r.stderr
     assert ((out / "results.csv").read_bytes(), (out / "results.parquet").read_bytes()) == before
 
 
@@ -116,7 +116,7 @@ def test_an_interrupted_sweep_resumes_the_missing_points(swept, tmp_path):
     os.symlink(out / "points" / kept, copy / "points" / kept)
     r = stereovp("sweep", spec, "-o", copy, "-j", 2)
     assert r.returncode == 0, r.stderr
-    assert "1 points already done (resumed)" in r.stderr and "ran 2 points" in r.stderr
+    assert "1 points already done (resumed)" in r.stderr and "4 new points" in r.stderr
     # Every run again gives what the first sweep got: the table is deterministic.
     assert (copy / "results.csv").read_bytes() == (out / "results.csv").read_bytes()
 
