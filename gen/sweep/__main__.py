@@ -47,6 +47,9 @@ def main(argv=None) -> int:
         for diag in exc.diagnostics:
             print(diag, file=sys.stderr)
         return 2
+    except OSError as exc:
+        print(f"stereovp {args.command}: {exc.filename or ''}: {exc.strerror or exc}", file=sys.stderr)
+        return 2
     except SetupError as exc:
         print(f"stereovp {args.command}: {exc}", file=sys.stderr)
         return 1

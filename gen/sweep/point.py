@@ -41,8 +41,10 @@ def run_point(job: Dict[str, Any]) -> Dict[str, Any]:
         except OSError as exc:
             status, err = -1, f"stereovp: cannot start {job['bin']}: {exc.strerror}"
         data = None
-        if os.path.exists(report):
+        try:
             with open(report, encoding="utf-8") as fh:
                 data = json.load(fh)
+        except (OSError, ValueError):
+            pass   # no report, or a cut one: the row says the run failed
     return {"exit_status": status, "report": data, "stderr": "\n".join(err.strip().splitlines()[-20:]),
             "wall_s": time.monotonic() - started, "pid": os.getpid()}

@@ -150,5 +150,11 @@ def test_bad_spec_through_the_binary(spec_file, tmp_path):
     r = stereovp("sweep", spec, "-o", tmp_path / "out")
     assert r.returncode == 2
     assert f"{spec}:4:10: error: samples: must be at least 1, got 0" in r.stderr
+    (tmp_path / "a_file").write_text("")
+    good = spec_file("base: {base}\nfirmware: {firmware}\nparameters: {ii: {set: components.median.ii, values: [1]}}\n",
+                     name="good.yaml")
+    r = stereovp("sweep", good, "-o", tmp_path / "a_file")
+    assert r.returncode == 2
+    assert f"stereovp sweep: {tmp_path / 'a_file' / 'points'}: Not a directory" in r.stderr
     r = stereovp("sweep", "--help")
     assert r.returncode == 0 and "--dask SCHEDULER" in r.stdout
