@@ -17,6 +17,7 @@
 #include "platform/output_file.h"
 #include "platform/platform.h"
 #include "platform/process_clock.h"
+#include "platform/python_tool.h"
 #include "platform/report.h"
 #include "platform/simulation.h"
 #include "platform/units.h"
@@ -170,6 +171,15 @@ int sc_main(int argc, char** argv) {
     CLI::App* calib = app.add_subcommand("calibrate", "stereo calibration from chessboard pairs")->allow_extras();
     calib->footer("  --list XML | --pair LEFT RIGHT ... [--board WxH] [--square S] [--alpha A] [--out FILE.yml] [--params FILE.bin]\n"
                   "  --identity WxH --params FILE.bin\n  --check-rows LEFT RIGHT [--board WxH]");
+    // Written in Python (gen/sweep): every argument, --help too, goes to it.
+    std::vector<CLI::App*> tools;
+    for (const auto& [name, about] : {std::pair{"sweep", "run a design-space sweep: SPEC -o DIR [-j N] [--dask S]"},
+                                      {"plot", "Pareto fronts and sensitivity of a sweep: DIR"}}) {
+        CLI::App* tool = app.add_subcommand(name, about);
+        tool->prefix_command();
+        tool->set_help_flag();
+        tools.push_back(tool);
+    }
     // Everything after the first `--` is the firmware's, untouched by CLI11.
     int own = argc;
     for (int i = 1; i < argc; ++i)
@@ -188,6 +198,13 @@ int sc_main(int argc, char** argv) {
     try {
         if (eval->parsed()) return stereovp::opencv_module().eval(eval->remaining());
         if (calib->parsed()) return stereovp::opencv_module().calibrate(calib->remaining());
+        for (CLI::App* tool : tools) {
+            if (!tool->parsed()) continue;
+            std::vector<std::string> args = {tool->get_name()};
+            const auto rest = tool->remaining();
+            args.insert(args.end(), rest.begin(), rest.end());
+            stereovp::exec_python_tool("gen.sweep", args);
+        }
         return run_command(run);
     } catch (const stereovp::InputError& e) {
         std::fprintf(stderr, "%s\n", e.what());
