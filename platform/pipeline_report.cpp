@@ -37,6 +37,37 @@ Graph pipeline_graph(const nlohmann::json& config) {
     return g;
 }
 
+// Blocks joined by block-to-block streams run as one pipeline; blocks that meet only
+// through memory (a remap writing DDR that a matcher reads) are pipelines of their own,
+// each with its own frames.
+std::vector<Graph> connected_pipelines(const Graph& g) {
+    std::map<std::string, std::string> root;
+    for (const auto& b : g.blocks) root[b] = b;
+    std::function<std::string(const std::string&)> find = [&](const std::string& b) {
+        return root[b] == b ? b : root[b] = find(root[b]);
+    };
+    for (const auto& [from, tos] : g.next)
+        for (const auto& to : tos) root[find(from)] = find(to);
+    std::map<std::string, Graph> parts;
+    for (const auto& b : g.blocks) {
+        Graph& part = parts[find(b)];
+        part.blocks.insert(b);
+        if (g.sources.count(b)) part.sources.insert(b);
+        if (g.sinks.count(b)) part.sinks.insert(b);
+        if (auto it = g.next.find(b); it != g.next.end()) part.next[b] = it->second;
+    }
+    std::vector<Graph> out;
+    for (auto& [_, part] : parts)
+        if (!part.sources.empty() && !part.sinks.empty()) out.push_back(std::move(part));
+    return out;
+}
+
+std::string pipeline_name(const Graph& g) {
+    std::string name;
+    for (const auto& s : g.sinks) name += (name.empty() ? "" : "+") + s;
+    return name;
+}
+
 // Per-pixel time of every stage (its time per frame over the frame's pixels),
 // and the streams between blocks, for the fill below.
 struct Rates {
@@ -183,14 +214,40 @@ nlohmann::json analytic(const std::vector<PipelineStage>& stages, double fill_s,
 }  // namespace
 
 nlohmann::json pipeline_report(const PipelineInputs& in) {
-    const Graph g = pipeline_graph(in.config);
-    if (g.blocks.empty() || g.sources.empty() || g.sinks.empty()) return nlohmann::json::object();
+    const Graph all = pipeline_graph(in.config);
+    const std::vector<Graph> parts = connected_pipelines(all);
+    if (parts.empty()) return nlohmann::json::object();
+    // The headline: of the pipelines that ran the most frames (set-up work such as
+    // building maps runs fewer), the slowest; the others are listed beside it.
+    const Graph* headline = nullptr;
+    std::vector<Frame> frames;
+    double headline_period = -1;
+    nlohmann::json pipelines = nlohmann::json::array();
+    for (const Graph& part : parts) {
+        std::vector<Frame> f = frames_of(part, in.components);
+        nlohmann::json entry = {{"name", pipeline_name(part)},
+                                {"blocks", std::vector<std::string>(part.blocks.begin(), part.blocks.end())},
+                                {"frames", f.size()}};
+        double period = 0;
+        if (!f.empty()) {
+            entry["measured"] = measured(f);
+            period = entry["measured"]["frame_s"];
+        }
+        pipelines.push_back(entry);
+        if (!headline || f.size() > frames.size() || (f.size() == frames.size() && period > headline_period)) {
+            headline = &part;
+            frames = std::move(f);
+            headline_period = period;
+        }
+    }
+    const Graph& g = *headline;
     const auto& any = in.components.at(*g.sources.begin());
     nlohmann::json out = {{"width", any.at("width")}, {"height", any.at("height")}};
-    const std::vector<Frame> frames = frames_of(g, in.components);
+    out["name"] = pipeline_name(g);
+    if (parts.size() > 1) out["pipelines"] = pipelines;
     out["frames"] = frames.size();
     bool started = false;
-    for (const auto& b : g.blocks) {
+    for (const auto& b : all.blocks) {
         const auto& r = in.components.at(b);
         started = started || r.at("rejected_starts").get<uint64_t>() > 0 || r.value("running", false) ||
                   r.at("frames").get<uint64_t>() > 0;
@@ -199,7 +256,7 @@ nlohmann::json pipeline_report(const PipelineInputs& in) {
     if (frames.empty()) return out;  // no frame completed: no rate to report
     out["measured"] = measured(frames);
     const double period = out["measured"]["frame_s"];
-    const std::vector<PipelineStage> stages = pipeline_stages(in, g.blocks, frames.size());
+    const std::vector<PipelineStage> stages = pipeline_stages(in, all.blocks, frames.size());
     const double pixels = out["width"].get<double>() * out["height"].get<double>();
     const Rates rates = pixel_rates(in.config, stages, pixels);
     out["analytic"] = analytic(stages, fill_seconds(g, in.components, rates), out["measured"]["overlapped"]);

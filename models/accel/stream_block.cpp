@@ -180,20 +180,22 @@ void StreamBlock::finish_frame() {
 
 // Fills `line` with one image line of the port, reassembled from packets of any
 // size; returns once the line's last byte has crossed the link.
-StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& line) {
+// `first` is when the line's first byte crossed (now for a line of zeros).
+StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& line, sc_time& first) {
     const std::size_t need = static_cast<std::size_t>(width_) * port.bytes_per_pixel;
     line.resize(need);
+    first = sc_time_stamp();
     if (!port.channel || input_ended_) {
         std::fill(line.begin(), line.end(), 0);
         return LineEnd::none;
     }
     sc_time ready = sc_time_stamp();
-    const LineEnd end = assemble_line(port, line, ready);
+    const LineEnd end = assemble_line(port, line, first, ready);
     if (ready > sc_time_stamp()) sc_core::wait(ready - sc_time_stamp());
     return end;
 }
 
-StreamBlock::LineEnd StreamBlock::assemble_line(Port& port, std::vector<uint8_t>& line, sc_time& ready) {
+StreamBlock::LineEnd StreamBlock::assemble_line(Port& port, std::vector<uint8_t>& line, sc_time& first, sc_time& ready) {
     const std::size_t need = line.size();
     // A short line (TLAST before its end) reads as zeros from there on.
     auto ended = [&](std::size_t have) {
@@ -202,7 +204,10 @@ StreamBlock::LineEnd StreamBlock::assemble_line(Port& port, std::vector<uint8_t>
     };
     // TLAST marks the packet's last byte, which may lie beyond this line (in carry).
     std::size_t have = std::min(need, port.carry.size());
-    if (have > 0) ready = std::max(ready, port.carry_times.of_byte(port.carry_base + have - 1));
+    if (have > 0) {
+        first = port.carry_times.of_byte(port.carry_base);
+        ready = std::max(ready, port.carry_times.of_byte(port.carry_base + have - 1));
+    }
     std::memcpy(line.data(), port.carry.data(), have);
     port.carry.erase(port.carry.begin(), port.carry.begin() + static_cast<std::ptrdiff_t>(have));
     port.carry_base += have;
@@ -216,6 +221,7 @@ StreamBlock::LineEnd StreamBlock::assemble_line(Port& port, std::vector<uint8_t>
         reading_ = {&port, current_line_};
         port.channel->read_beats(p, times);
         reading_ = {};
+        if (have == 0) first = times.of_byte(0);
         if (have == 0 && p.data.size() == need) {
             // A whole line in one packet (block to block): take its buffer instead of copying.
             ready = std::max(ready, times.arrival);
@@ -242,6 +248,7 @@ StreamBlock::LineEnd StreamBlock::assemble_line(Port& port, std::vector<uint8_t>
 
 void StreamBlock::consume_line(int step, std::vector<std::vector<uint8_t>>& lines, std::vector<const uint8_t*>& ptrs) {
     const sc_time asked = sc_time_stamp();  // after any wait for room in the pipeline: back-pressure, not input stall
+    sc_time line_start;
     bool early = false;
     for (std::size_t i = 0; i < inputs_.size(); ++i) {
         Port& port = inputs_[i];
@@ -249,7 +256,9 @@ void StreamBlock::consume_line(int step, std::vector<std::vector<uint8_t>>& line
         ptrs[i] = nullptr;
         if (y < 0 || y >= height_) continue;
         current_line_ = y;
-        const LineEnd end = read_line(port, lines[i]);
+        sc_time first = sc_time_stamp();
+        const LineEnd end = read_line(port, lines[i], first);
+        line_start = std::max(line_start, first);
         ptrs[i] = lines[i].data();
         if (end == LineEnd::none) continue;
         if (end == LineEnd::tlast && y == height_ - 1) saw_tlast_ = true;
@@ -259,11 +268,14 @@ void StreamBlock::consume_line(int step, std::vector<std::vector<uint8_t>>& line
         input_ended_ = true;  // a short image: the rest of the frame is zeros
         ++stats_.tlast_early;
     }
+    // A line takes W x II cycles from when the block had its previous line and the
+    // first pixel of this one, whichever is later: it cannot work ahead of its data.
     const sc_time pace = period_ * double(uint64_t(width_) * params_.ii);
-    const sc_time target = (step == 0 ? frame_start_ : line_done_[step - 1]) + pace;
-    const sc_time now = sc_time_stamp();
-    if (now < target) sc_core::wait(target - now);
-    else stats_.stall_in += now - std::max(target, asked);
+    const sc_time previous = step == 0 ? frame_start_ : line_done_[step - 1];
+    const sc_time target = std::max(previous, line_start) + pace;
+    if (sc_time_stamp() < target) sc_core::wait(target - sc_time_stamp());
+    const sc_time paced = std::max(previous + pace, asked);  // where it would be with its data on time
+    if (sc_time_stamp() > paced) stats_.stall_in += sc_time_stamp() - paced;
     line_done_[step] = sc_time_stamp();
     if (step == 0) {
         const sc_time first = period_ * double(uint64_t(width_ - 1) * params_.ii);

@@ -180,8 +180,8 @@ private:
     void run_frame();
     void finish_frame();
     enum class LineEnd { none, tlast, short_line };  // how the packets of one line ended
-    LineEnd read_line(Port& port, std::vector<uint8_t>& line);
-    LineEnd assemble_line(Port& port, std::vector<uint8_t>& line, sc_core::sc_time& ready);
+    LineEnd read_line(Port& port, std::vector<uint8_t>& line, sc_core::sc_time& first);
+    LineEnd assemble_line(Port& port, std::vector<uint8_t>& line, sc_core::sc_time& first, sc_core::sc_time& ready);
     void consume_line(int step, std::vector<std::vector<uint8_t>>& lines, std::vector<const uint8_t*>& ptrs);
     void reject_start();
     void emit_ready(int y_done, bool tail);

@@ -254,6 +254,20 @@ def test_a_slow_dma_stream_sets_the_rate_and_is_named(stereovp, tmp_path, clock_
         assert s["bytes"] / (s["width_bits"] / 8) / s["clock_hz"] <= r.report["sim_time_s"] + 1e-12, name
 
 
+@pytest.mark.parametrize("sets", [["components.mean_left.ii=5"],
+                                  ["components.hamming.ii=5", "components.hamming.parallel_units=13"],
+                                  ["components.median.ii=5"]], ids=["first", "middle", "last"])
+def test_a_slow_block_anywhere_in_the_chain_is_never_beaten(stereovp, sets):
+    # A block at II 5 takes W x H x 5 cycles; upstream look-ahead fills before it and the
+    # rest drains after it: the delivered rate is at or below the bound, within 1%.
+    r = stereovp("run", CONFIG, *[a for s in sets for a in ("--set", s)], firmware="census_stereo")
+    assert r.rc == 0, r.err
+    p = r.report["pipeline"]
+    assert p["analytic"]["stage_frame_s"] == pytest.approx(640 * 480 * 5 / 100e6)
+    assert p["measured"]["fps"] <= p["analytic"]["fps"]
+    assert p["measured"]["fps"] == pytest.approx(p["analytic"]["fps"], rel=0.01)
+
+
 @pytest.mark.parametrize("efficiency", [0.005, 0.011])
 def test_a_slow_ddr_bounds_the_rate_on_its_own_and_is_named(stereovp, efficiency):
     # 2400 MT/s x 8 bytes x efficiency serves a frame's two 307200-byte reads and its write.
