@@ -98,6 +98,7 @@ class StreamPort:
     name: str
     direction: str       # "in" or "out"
     width: Any           # int or expression over params
+    bits: Any = None     # valid bits of each word (expression), if the port cares
 
 
 @dataclass(frozen=True)
@@ -432,7 +433,10 @@ class _Loader:
                 self.err(snode.loc, f"{path}.name", f"an '{direction}' stream is named {prefix}[_*] (AMBA), got '{name}'")
                 continue
             self._expr_ok(width, params, snode.loc, f"{path}.width")
-            ports.append(StreamPort(name, direction, width))
+            bits = s.get("bits")
+            if bits is not None:
+                self._expr_ok(bits, params, snode.loc, f"{path}.bits")
+            ports.append(StreamPort(name, direction, width, bits))
         return ports
 
     def _interrupts(self, is_hls: bool, params: Dict[str, Any]) -> List[Tuple[str, str]]:

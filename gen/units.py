@@ -60,7 +60,10 @@ def parse_quantity(kind: str, value: object) -> int:
     if unit not in suffixes:
         units = ", ".join(suffixes)
         raise ValueError(f"unknown unit '{unit}' for a {kind.replace('_', ' ')} (use {units})")
-    scaled = Fraction(number) * suffixes[unit]
+    try:
+        scaled = Fraction(number) * suffixes[unit]
+    except ValueError:   # more digits than Python converts (int_max_str_digits)
+        raise ValueError(f"{expected}, got {describe(value)}") from None
     if scaled.denominator != 1:
         raise ValueError(f"{text} is not a whole number of {base}")
     return int(scaled)
@@ -74,7 +77,14 @@ def describe(value: object) -> str:
         return "'true'" if value else "'false'"
     if isinstance(value, (list, dict)):
         return "a list" if isinstance(value, list) else "a map"
-    return f"'{value}'"
+    try:
+        text = str(value)
+    except ValueError:   # an int past int_max_str_digits (hex literals have no such limit)
+        return f"an integer of {value.bit_length()} bits"
+    return f"'{text[:MAX_SHOWN]}...'" if len(text) > MAX_SHOWN else f"'{text}'"
+
+
+MAX_SHOWN = 60   # a message quotes at most this much of a value
 
 
 def format_quantity(kind: str, value: int) -> str:

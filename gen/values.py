@@ -6,6 +6,8 @@ which is what makes their messages identical.
 """
 from __future__ import annotations
 
+import math
+import sys
 from typing import Any, Dict, Optional
 
 from .errors import Errors
@@ -29,6 +31,10 @@ def convert(spec: Dict[str, Any], value: Any) -> Any:
     if kind == "float":
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ValueError(f"expected a number, got {describe(value)}")
+        # NaN and infinity have no JSON form and no physical meaning here.
+        if isinstance(value, int) and abs(value) > sys.float_info.max or \
+                isinstance(value, float) and not math.isfinite(value):
+            raise ValueError(f"expected a finite number, got {describe(value)}")
         return float(value)
     if kind == "bool":
         if not isinstance(value, bool):
@@ -66,8 +72,19 @@ def bound(spec: Dict[str, Any], key: str) -> Optional[int]:
     return convert({"type": spec["type"]}, raw) if spec["type"] in QUANTITY_TYPES else parse_int(raw)
 
 
+# Integers and quantities reach the VP as unsigned 64-bit values.
+UINT64_MAX = (1 << 64) - 1
+
+
 def range_problem(spec: Dict[str, Any], raw: Any, value: Any) -> Optional[str]:
     """Why value violates the spec's constraints, or None."""
+    problem = _spec_problem(spec, raw, value)
+    if problem is None and spec["type"] in INT_TYPES + QUANTITY_TYPES and not 0 <= value <= UINT64_MAX:
+        return f"{describe(raw)} is out of range 0..0x{UINT64_MAX:X} (an unsigned 64-bit value)"
+    return problem
+
+
+def _spec_problem(spec: Dict[str, Any], raw: Any, value: Any) -> Optional[str]:
     lo, hi = bound(spec, "min"), bound(spec, "max")
     lo_x = spec.get("min_exclusive", False)
     shown = describe(raw)

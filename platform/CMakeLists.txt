@@ -1,6 +1,6 @@
 stereovp_add_component(platform
   SOURCES config.cpp units.cpp platform.cpp builtin_models.cpp simulation.cpp report.cpp accel_models.cpp
-    image_io.cpp pipeline_report.cpp
+    image_io.cpp pipeline_report.cpp output_file.cpp results.cpp
   DEPS PkgConfig::SystemC nlohmann_json::nlohmann_json stereovp_cpu stereovp_bus stereovp_mem stereovp_periph stereovp_dma stereovp_stream stereovp_accel
        opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(stereovp_platform PRIVATE

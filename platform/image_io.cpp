@@ -1,13 +1,17 @@
 #include "platform/image_io.h"
 
+#include <cctype>
+#include <cerrno>
 #include <cstdlib>
-#include <fstream>
+#include <string_view>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "models/common/input_file.h"
 #include "platform/config.h"
+#include "platform/output_file.h"
 #include "platform/platform.h"
 
 namespace stereovp {
@@ -15,6 +19,7 @@ namespace stereovp {
 namespace {
 
 const char* const kFormats = "png8, pgm8, raw8, jet, jetN (e.g. jet64)";
+constexpr uint64_t kMaxImageFile = uint64_t{1} << 30;
 
 // "jetN": N >= 1, the largest valid value; 0 for plain "jet"; -1 for anything else.
 int jet_range(const std::string& format) {
@@ -26,23 +31,29 @@ int jet_range(const std::string& format) {
 }
 
 uint64_t parse_address(const std::string& text, const std::string& option) {
+    // strtoull would take "-1" as 2^64-1 and saturate what does not fit 64 bits.
     char* end = nullptr;
+    errno = 0;
     const unsigned long long v = std::strtoull(text.c_str(), &end, 0);
-    if (text.empty() || *end != '\0') throw InputError(option + ": '" + text + "' is not an address (e.g. 0x10000000)");
+    if (text.empty() || !std::isxdigit(static_cast<unsigned char>(text[0])) || *end != '\0' || errno == ERANGE)
+        throw InputError(option + ": '" + text + "' is not a 64-bit address (e.g. 0x10000000)");
     return v;
 }
 
-// "WxH" with both in 1..65535.
+// One dimension of "WxH": 1..65535 in plain decimal, checked as text so that
+// no value wraps on its way to int.
+bool parse_dimension(const std::string& text, int& out) {
+    if (text.empty() || text.size() > 5 || text.find_first_not_of("0123456789") != std::string::npos) return false;
+    const long v = std::stol(text);
+    if (v < 1 || v > 65535) return false;
+    out = static_cast<int>(v);
+    return true;
+}
+
 void parse_size(const std::string& text, const std::string& option, int& w, int& h) {
     const auto x = text.find('x');
-    char* e1 = nullptr;
-    char* e2 = nullptr;
-    if (x != std::string::npos) {
-        w = static_cast<int>(std::strtol(text.substr(0, x).c_str(), &e1, 10));
-        h = static_cast<int>(std::strtol(text.c_str() + x + 1, &e2, 10));
-    }
-    if (x == std::string::npos || x == 0 || *e1 != '\0' || *e2 != '\0' || w < 1 || h < 1 || w > 65535 || h > 65535)
-        throw InputError(option + ": '" + text + "' is not a size WIDTHxHEIGHT (e.g. 640x480)");
+    if (x == std::string::npos || !parse_dimension(text.substr(0, x), w) || !parse_dimension(text.substr(x + 1), h))
+        throw InputError(option + ": '" + text + "' is not a size WIDTHxHEIGHT, each 1..65535 (e.g. 640x480)");
 }
 
 }  // namespace
@@ -81,36 +92,61 @@ DumpSpec parse_dump(const std::string& text) {
     return s;
 }
 
-std::pair<int, int> load_image(Platform& platform, const LoadSpec& spec) {
-    cv::Mat img = cv::imread(spec.file, cv::IMREAD_GRAYSCALE);
-    if (img.empty()) throw InputError("--load " + spec.file + ": cannot read the file as an image");
-    if (spec.width && (img.cols != spec.width || img.rows != spec.height)) {
-        const bool shrink = spec.width < img.cols && spec.height < img.rows;
-        cv::Mat resized;
-        cv::resize(img, resized, cv::Size(spec.width, spec.height), 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
-        img = resized;
+cv::Mat decode_image(const std::vector<uint8_t>& bytes, const LoadSpec& spec) {
+    const std::string option = "--load " + spec.file;
+    cv::Mat img;
+    try {
+        img = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE);
+        if (img.empty()) throw InputError(option + ": cannot read the file as an image");
+        if (spec.width && (img.cols != spec.width || img.rows != spec.height)) {
+            const bool shrink = spec.width < img.cols && spec.height < img.rows;
+            cv::Mat resized;
+            cv::resize(img, resized, cv::Size(spec.width, spec.height), 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
+            img = resized;
+        }
+    } catch (const cv::Exception& e) {
+        // OpenCV's own limits (e.g. more pixels than OPENCV_IO_MAX_IMAGE_PIXELS) and corrupt data.
+        throw InputError(option + ": cannot read the file as an image (OpenCV: " + e.err + ")");
     }
     if (!img.isContinuous()) img = img.clone();
+    return img;
+}
+
+std::pair<int, int> load_image(Platform& platform, const LoadSpec& spec) {
+    const std::string option = "--load " + spec.file;
+    auto stored = [&](const std::string& why, int w, int h) {
+        return InputError(option + " (" + std::to_string(w) + "x" + std::to_string(h) + "): " + why);
+    };
+    // With a size given, the destination is known before any pixel is decoded or resized.
+    if (spec.width) {
+        try {
+            platform.check_memory_range(spec.address, uint64_t(spec.width) * uint64_t(spec.height));
+        } catch (const InputError& e) {
+            throw stored(e.what(), spec.width, spec.height);
+        }
+    }
+    std::vector<uint8_t> bytes;
+    try {
+        bytes = read_input_file(spec.file, kMaxImageFile);
+    } catch (const InputFileError& e) {
+        throw InputError(option + ": cannot read the file as an image: " + e.what());
+    }
+    const cv::Mat img = decode_image(bytes, spec);
     try {
         platform.debug_access(spec.address, img.data, img.total(), true);
     } catch (const InputError& e) {
-        throw InputError("--load " + spec.file + " (" + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
-                         "): " + e.what());
+        throw stored(e.what(), img.cols, img.rows);
     }
     return {img.cols, img.rows};
 }
 
 void check_dump(Platform& platform, const DumpSpec& spec) {
-    // Reading the range once before the run checks it lies in one memory region.
-    std::vector<uint8_t> scratch(static_cast<std::size_t>(spec.width) * spec.height);
     try {
-        platform.debug_access(spec.address, scratch.data(), scratch.size(), false);
+        platform.check_memory_range(spec.address, uint64_t(spec.width) * uint64_t(spec.height));
     } catch (const InputError& e) {
         throw InputError("--dump " + spec.file + ": " + e.what());
     }
-    // Fail before the run, not after it, when the file cannot be created.
-    std::ofstream probe(spec.file, std::ios::binary | std::ios::app);
-    if (!probe) throw InputError("--dump " + spec.file + ": cannot open the file for writing");
+    check_output_path("--dump", spec.file);
 }
 
 void dump_image(Platform& platform, const DumpSpec& spec) {
@@ -132,9 +168,9 @@ void dump_image(Platform& platform, const DumpSpec& spec) {
     } else {
         ok = cv::imencode(spec.format == "pgm8" ? ".pgm" : ".png", img, bytes);
     }
-    std::ofstream out(spec.file, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!ok || !out) throw InputError("--dump " + spec.file + ": cannot write the file");
+    if (!ok) throw InputError("--dump " + spec.file + ": OpenCV could not encode the image as " + spec.format);
+    write_output_file("--dump", spec.file,
+                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace stereovp

@@ -3,6 +3,9 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
 
 namespace stereovp {
 
@@ -33,11 +36,17 @@ struct DumpSpec {
 LoadSpec parse_load(const std::string& text);
 DumpSpec parse_dump(const std::string& text);
 
+/// The file's bytes decoded to 8-bit grey and resized as the spec says
+/// (InputError naming spec.file for anything OpenCV cannot or will not decode).
+cv::Mat decode_image(const std::vector<uint8_t>& bytes, const LoadSpec& spec);
 /// Reads, converts and writes the image into memory (InputError: unreadable
-/// file, range outside one memory region). Returns the stored W x H.
+/// file, range outside one memory region, checked before resizing when the
+/// size is given). Returns the stored W x H.
 std::pair<int, int> load_image(Platform& platform, const LoadSpec& spec);
-/// Checks a dump's range before the run, so a bad one fails in a second.
+/// Checks a dump's memory range and its file before the run, so a bad one
+/// fails in a second.
 void check_dump(Platform& platform, const DumpSpec& spec);
+/// Writes the dump after the run; InputError when the file cannot be written.
 void dump_image(Platform& platform, const DumpSpec& spec);
 
 }  // namespace stereovp

@@ -12,7 +12,8 @@
 #include "platform/pipeline_report.h"
 #include "platform/model_registry.h"
 #include "platform/platform.h"
-#include "platform/report.h"
+#include "platform/output_file.h"
+#include "platform/results.h"
 #include "platform/simulation.h"
 #include "platform/units.h"
 #include "tools/eval.h"
@@ -50,7 +51,11 @@ void warn_size_mismatch(const nlohmann::json& config, const std::string& file, s
 int run_command(const RunArgs& a) {
     using namespace stereovp;
     auto max_time = parse_duration(a.max_time);
-    if (!max_time) throw InputError("--max-time " + a.max_time + ": expected a duration such as 10ms, 2s, 500us");
+    if (!max_time)
+        throw InputError("--max-time " + a.max_time + ": expected a duration from 1ps to 1000000s, such as 10ms, 2s, 500us");
+    // Output files are checked before anything runs; a typo costs no simulation.
+    for (const auto& [flag, path] : {std::pair{"--report", a.report}, {"--trace", a.trace}, {"--uart-out", a.uart_out}})
+        if (!path.empty()) check_output_path(flag, path);
     std::vector<std::string> sets = a.sets;
     if (!a.quantum.empty()) sets.push_back("cpu.quantum=" + a.quantum);
     const nlohmann::json config = load_config(a.config, sets);
@@ -76,14 +81,16 @@ int run_command(const RunArgs& a) {
     const RunResult result = simulate(platform, *max_time);
     std::fflush(stdout);
     if (!result.message.empty()) std::fprintf(stderr, "stereovp: %s\n", result.message.c_str());
-    if (!a.report.empty()) write_json(make_report(platform, result), a.report);
-    if (!a.trace.empty()) platform.write_trace(a.trace);
-    for (const auto& d : dumps) dump_image(platform, d);
+    const std::vector<std::string> failed = write_results(platform, result, {a.report, a.trace, dumps});
     const std::string pipeline = pipeline_summary(pipeline_report(platform.config(), platform.component_reports()));
     const std::string summary =
         platform.bus_summary() + pipeline + (pipeline.empty() ? "" : bus_headline(platform.bus_report()));
     if (!summary.empty()) std::fprintf(stderr, "%s", summary.c_str());  // stderr: stdout is the UART's
-    return result.exit_status;
+    if (failed.empty()) return result.exit_status;
+    for (const auto& f : failed) std::fprintf(stderr, "stereovp: %s\n", f.c_str());
+    std::fprintf(stderr, "stereovp: the run ended with %s (status %d), but %zu output(s) were not written\n",
+                 RunResult::end_name(result.end), result.exit_status, failed.size());
+    return kExitBadInput;
 }
 
 }  // namespace

@@ -94,8 +94,8 @@ std::string hex(uint64_t v) {
 }
 }  // namespace
 
-void Platform::debug_access(uint64_t address, uint8_t* data, uint64_t length, bool write) {
-    const std::string where = hex(address) + ".." + hex(address + length);
+const Router::Region& Platform::memory_region(uint64_t address, uint64_t length) const {
+    const std::string where = hex(address) + " + " + std::to_string(length) + " bytes";
     const Router::Region* region = router_->decode(address);
     if (!region) throw InputError(where + " is not in any memory region of the config");
     const std::string component = region->name.substr(0, region->name.find('.'));
@@ -105,19 +105,27 @@ void Platform::debug_access(uint64_t address, uint8_t* data, uint64_t length, bo
     if (!memory) throw InputError(where + " is in " + region->name + ", which is not a memory");
     if (length > region->size - (address - region->base))
         throw InputError(where + " overflows " + region->name + ", which ends at " + hex(region->base + region->size));
+    return *region;
+}
+
+void Platform::check_memory_range(uint64_t address, uint64_t length) const { memory_region(address, length); }
+
+void Platform::debug_access(uint64_t address, uint8_t* data, uint64_t length, bool write) {
+    const Router::Region& region = memory_region(address, length);
+    const std::string component = region.name.substr(0, region.name.find('.'));
     for (auto& [name, c] : components_) {
         if (name != component) continue;
         tlm::tlm_generic_payload trans;
         trans.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
-        trans.set_address(address - region->base);
+        trans.set_address(address - region.base);
         trans.set_data_ptr(data);
         trans.set_data_length(static_cast<unsigned>(length));
         trans.set_streaming_width(static_cast<unsigned>(length));
         // The socket's own interface: callable before elaboration has bound the ports.
-        auto* socket = c->target(region->name.substr(component.size() + 1));
+        auto* socket = c->target(region.name.substr(component.size() + 1));
         const unsigned moved = socket->get_base_interface().transport_dbg(trans);
         if (moved != length)
-            throw std::runtime_error(region->name + ": debug transport moved " + std::to_string(moved) + " bytes");
+            throw std::runtime_error(region.name + ": debug transport moved " + std::to_string(moved) + " bytes");
     }
 }
 

@@ -34,6 +34,8 @@ public:
     ~Platform();
 
     ArmCpu& cpu() { return *cpu_; }
+    /// Where the UART writes (stdout or --uart-out).
+    Console& uart_console() { return *console_; }
     const nlohmann::json& config() const { return config_; }
     /// Per-component statistics, keyed by instance name.
     nlohmann::json component_reports() const;
@@ -46,6 +48,8 @@ public:
     /// through its debug transport (no simulated time); throws InputError when
     /// the range is not inside one memory region. Usable before and after the run.
     void debug_access(uint64_t address, uint8_t* data, uint64_t length, bool write);
+    /// The checks of debug_access alone (InputError), without moving data.
+    void check_memory_range(uint64_t address, uint64_t length) const;
     /// Writes the Perfetto / Chrome trace-event JSON (needs options.trace).
     void write_trace(const std::string& path) const;
 
@@ -54,6 +58,7 @@ private:
     void build_interconnect();
     void build_streams();
     std::vector<AddressWindow> address_map() const;
+    const Router::Region& memory_region(uint64_t address, uint64_t length) const;
 
     nlohmann::json config_;
     std::unique_ptr<Console> console_;

@@ -1,8 +1,6 @@
 #include "platform/report.h"
 
-#include <fstream>
-
-#include "platform/config.h"
+#include "platform/output_file.h"
 #include "platform/pipeline_report.h"
 
 namespace stereovp {
@@ -30,9 +28,7 @@ nlohmann::json make_report(Platform& platform, const RunResult& r) {
 }
 
 void write_json(const nlohmann::json& report, const std::string& path) {
-    std::ofstream out(path);
-    if (!out) throw InputError(path + ": cannot open report file for writing");
-    out << report.dump(2) << "\n";
+    write_output_file("--report", path, report.dump(2) + "\n");
 }
 
 }  // namespace stereovp

@@ -48,20 +48,17 @@ RunResult simulate(Platform& platform, const sc_core::sc_time& max_time) {
         r.exit_status = kExitBadInput;
         r.message = stop.message;
         break;
+    case CpuStop::Kind::hang:
+        r.end = RunResult::End::hang;
+        r.exit_status = kExitFirmwareFault;
+        r.message = stop.message;
+        break;
     case CpuStop::Kind::none: {
         char buf[200];
-        if (cpu.waiting_for_interrupt() && sc_core::sc_time_stamp() < max_time) {
-            r.end = RunResult::End::hang;
-            r.exit_status = kExitFirmwareFault;
-            std::snprintf(buf, sizeof buf,
-                          "firmware hangs: WFI at PC 0x%" PRIx64 " waits for an interrupt that nothing will raise",
-                          cpu.pc() - 4);
-        } else {
-            r.end = RunResult::End::time_limit;
-            r.exit_status = kExitTimeLimit;
-            std::snprintf(buf, sizeof buf, "--max-time %s reached; firmware still running at PC 0x%" PRIx64,
-                          max_time.to_string().c_str(), cpu.pc());
-        }
+        r.end = RunResult::End::time_limit;
+        r.exit_status = kExitTimeLimit;
+        std::snprintf(buf, sizeof buf, "--max-time %s reached; firmware still running at PC 0x%" PRIx64,
+                      max_time.to_string().c_str(), cpu.pc());
         r.message = buf;
         break;
     }

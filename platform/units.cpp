@@ -14,8 +14,13 @@ std::optional<sc_core::sc_time> parse_duration(const std::string& text) {
         const char* name;
         double ps;
     } units[] = {{"s", 1e12}, {"ms", 1e9}, {"us", 1e6}, {"ns", 1e3}, {"ps", 1}};
-    for (const auto& u : units)
-        if (unit == u.name) return sc_core::sc_time::from_value(static_cast<uint64_t>(std::llround(v * u.ps)));
+    for (const auto& u : units) {
+        if (unit != u.name) continue;
+        // Checked in double before converting: 1e7 s would not fit the integer.
+        const double ps = std::round(v * u.ps);
+        if (ps < 1 || ps > kMaxDurationSeconds * 1e12) return std::nullopt;
+        return sc_core::sc_time::from_value(static_cast<uint64_t>(ps));
+    }
     return std::nullopt;
 }
 

@@ -10,7 +10,7 @@ checks:
   - {key: window, expr: "window * window - 1 <= 64", message: "a {window}x{window} census needs {window * window - 1} bits, more than the 64-bit output stream"}
 streams:
   - {name: s_axis, dir: in, width: 8}
-  - {name: m_axis, dir: out, width: 64}
+  - {name: m_axis, dir: out, width: 64, bits: "window * window - 1"}
 latency: "window + 2"
 window_generator: {size: window, bits: pixel_bits}
 resources:

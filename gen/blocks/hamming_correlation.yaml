@@ -15,8 +15,8 @@ checks:
   - {key: parallel_units, expr: "(max_disparity + 1) % parallel_units == 0", message: "parallel_units {parallel_units} does not divide the {max_disparity + 1} disparity candidates (max_disparity + 1)"}
   - {key: ii, expr: "ii >= (max_disparity + 1) // parallel_units", message: "ii {ii} is below the {(max_disparity + 1) // parallel_units} cycles per pixel that {parallel_units} parallel units need"}
 streams:
-  - {name: s_axis_left, dir: in, width: 64}
-  - {name: s_axis_right, dir: in, width: 64}
+  - {name: s_axis_left, dir: in, width: 64, bits: census_bits}
+  - {name: s_axis_right, dir: in, width: 64, bits: census_bits}
   - {name: m_axis_disp_lr, dir: out, width: 8}
   - {name: m_axis_disp_rl, dir: out, width: 8}
 latency: "max_disparity + 1 + clog2(census_bits) + 2"

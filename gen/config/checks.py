@@ -11,6 +11,8 @@ from typing import Any, Dict, List, Optional, Tuple
 from ..errors import Errors, Loc, did_you_mean, join_path
 
 MIN_ALIGN = 4096
+# The Cortex-A53 implements a 40-bit physical address space (ID_AA64MMFR0_EL1.PARange = 2).
+PHYS_ADDRESS_LIMIT = 1 << 40
 
 
 def hx(value: int) -> str:
@@ -48,6 +50,11 @@ class CrossChecker:
                 path = f"components.{comp['name']}.{region['base_key']}"
                 label = comp["name"] if len(comp["regions"]) == 1 else f"{comp['name']}.{region['name']}"
                 align = natural_alignment(size)
+                if base + size > PHYS_ADDRESS_LIMIT:
+                    self.errors.add(self.loc(path), path, f"region {label} [{hx(base)}, {hx(base + size)}) lies "
+                                    f"beyond the Cortex-A53's 40-bit physical address space (which ends at "
+                                    f"{hx(PHYS_ADDRESS_LIMIT)})")
+                    continue
                 if base % align:
                     self.errors.add(self.loc(path), path, f"base {hx(base)} is not aligned to {hx(align)} "
                                     f"(the {hx(size)}-byte region's size rounded up to a power of two, at least 4 KiB)")
@@ -89,6 +96,11 @@ class CrossChecker:
                                 f"'{top}' is not a memory component{did_you_mean(top, memories)}")
 
     def streams(self) -> None:
+        self.stream_ends()
+        if not self.errors:
+            self.stream_loops()
+
+    def stream_ends(self) -> None:
         used: Dict[str, str] = {}
         for i, stream in enumerate(self.cfg.get("streams") or []):
             if stream is None:
@@ -106,9 +118,36 @@ class CrossChecker:
                 if src_w != dst_w:
                     self.errors.add(self.loc(f"{path}.to"), f"{path}.to",
                                     f"width mismatch: {src} is {src_w} bits, {dst} is {dst_w} bits")
+                self.payload_bits(path, src, dst)
                 stream["width"] = src_w
                 stream["from_instance"], stream["from_port"] = src.split(".", 1)
                 stream["to_instance"], stream["to_port"] = dst.split(".", 1)
+
+    def port(self, endpoint: str) -> Dict[str, Any]:
+        inst, port = endpoint.split(".")
+        return self.components[inst]["stream_ports"][port]
+
+    def payload_bits(self, path: str, src: str, dst: str) -> None:
+        """Ports that declare their valid bits (census codes) must agree on them, not only on the width."""
+        src_bits, dst_bits = self.port(src).get("bits"), self.port(dst).get("bits")
+        if src_bits is not None and dst_bits is not None and src_bits != dst_bits:
+            self.errors.add(self.loc(f"{path}.to"), f"{path}.to",
+                            f"payload mismatch: {src} carries {src_bits} valid bits, {dst} expects {dst_bits}")
+
+    def stream_loops(self) -> None:
+        """Streaming blocks take input before they emit output, so a loop of them never starts."""
+        hls = {n for n, c in self.components.items() if c["kind"] == "hls"}
+        edges: Dict[str, List[Tuple[str, int]]] = {}
+        for i, stream in enumerate(self.cfg.get("streams") or []):
+            a, b = stream.get("from_instance"), stream.get("to_instance")
+            if a in hls and b in hls:
+                edges.setdefault(a, []).append((b, i))
+        loop = find_loop(edges)
+        if loop:
+            names, closing = loop
+            path = join_path("streams", closing)
+            self.errors.add(self.loc(path), path, "streams form a loop of blocks "
+                            f"({' -> '.join(names)}); each waits for the other's output, so none ever starts")
 
     def endpoint(self, stream: Dict[str, Any], path: str, key: str, want: str) -> Optional[Tuple[str, int]]:
         text = stream.get(key)
@@ -137,3 +176,29 @@ class CrossChecker:
             return None
         return text, ports[port]["width"]
 
+
+def find_loop(edges: Dict[str, List[Tuple[str, int]]]) -> Optional[Tuple[List[str], int]]:
+    """A cycle of the graph as (nodes, index of the closing edge), depth first and iterative
+    (a config may have thousands of blocks), or None."""
+    done: set = set()
+    for start in sorted(edges):
+        if start in done:
+            continue
+        trail, position = [start], {start: 0}
+        pending = [iter(edges.get(start, []))]
+        while pending:
+            step = next(pending[-1], None)
+            if step is None:
+                finished = trail.pop()
+                del position[finished]
+                done.add(finished)
+                pending.pop()
+                continue
+            succ, index = step
+            if succ in position:
+                return trail[position[succ]:] + [succ], index
+            if succ not in done:
+                position[succ] = len(trail)
+                trail.append(succ)
+                pending.append(iter(edges.get(succ, [])))
+    return None

@@ -13,6 +13,7 @@ from typing import Any, Dict, Optional
 from .. import expr
 from ..catalog import Block, Catalog
 from ..errors import Errors, Loc, did_you_mean, join_path
+from ..units import describe
 from ..values import SCALAR_TYPES, check_value, expected_text
 from ..yamlnode import Node, load_file
 
@@ -41,7 +42,7 @@ class Resolver:
             return check_value(spec, node, path, self.errors)
         expected = "list" if kind == "list" else "map"
         if node.kind != expected:
-            got = {"map": "a map", "list": "a list"}.get(node.kind, f"'{node.value}'")
+            got = {"map": "a map", "list": "a list"}.get(node.kind) or describe(node.value)
             self.errors.add(node.loc, path, f"expected {expected_text(spec)}, got {got}")
             return None
         if kind == "struct":
@@ -126,8 +127,9 @@ class Resolver:
         block = self.catalog.get(type_node.value) if isinstance(type_node.value, str) else None
         if block is None:
             names = [b.type for b in self.catalog]
+            hint = did_you_mean(type_node.value, names) if isinstance(type_node.value, str) else ""
             self.errors.add(type_node.loc, join_path(path, "type"),
-                            f"unknown component type '{type_node.value}'{did_you_mean(str(type_node.value), names)}")
+                            f"unknown component type {describe(type_node.value)}{hint}")
             return None
         allowed = ["type"] + list(block.params)
         for key in node.value:
@@ -181,8 +183,11 @@ class Resolver:
                             "base_key": w.base_param, "registers": bool(w.registers), "_loc": loc})
         irqs = {iname: params[p] for iname, p in block.interrupts if params.get(p) is not None}
         irqs["_loc"] = loc
-        ports: Dict[str, Any] = {s.name: {"dir": s.direction, "width": int(expr.evaluate(s.width, params)),
-                                          "_loc": loc} for s in block.streams}
+        ports: Dict[str, Any] = {}
+        for s in block.streams:
+            ports[s.name] = {"dir": s.direction, "width": int(expr.evaluate(s.width, params)), "_loc": loc}
+            if s.bits is not None:
+                ports[s.name]["bits"] = int(expr.evaluate(s.bits, params))
         ports["_loc"] = loc
         return {"name": name, "type": block.type, "kind": block.kind, **params,
                 "regions": regions, "irqs": irqs, "stream_ports": ports, "_loc": loc}

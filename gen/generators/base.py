@@ -41,25 +41,43 @@ def _has_files(path: str) -> bool:
     return any(files for _, _, files in os.walk(path))
 
 
+def _fail(path: str, message: str) -> GenError:
+    return GenError([Diagnostic(Loc(path, 1, 1), "", message)])
+
+
 class OutputDir:
     """Collects files in a staging directory; commit() moves it into place at once.
 
     On any error the staging directory is removed and the destination is left
-    as it was, so a failed run never leaves partial output.
+    as it was, so a failed run never leaves partial output. File-system errors
+    (a parent that is a file, no permission, a full disk) become GenError.
     """
 
     def __init__(self, dest: str):
         self.dest = os.path.abspath(dest)
         parent = os.path.dirname(self.dest)
-        os.makedirs(parent, exist_ok=True)
-        self.stage = tempfile.mkdtemp(prefix=".gen-", dir=parent)
+        if os.path.lexists(self.dest) and not os.path.isdir(self.dest):
+            raise _fail(self.dest, "output path exists and is not a directory; refusing to replace it")
+        existing = parent
+        while not os.path.lexists(existing):
+            existing = os.path.dirname(existing)
+        if not os.path.isdir(existing):
+            raise _fail(self.dest, f"cannot create the output directory: {existing} is not a directory")
+        try:
+            os.makedirs(parent, exist_ok=True)
+            self.stage = tempfile.mkdtemp(prefix=".gen-", dir=parent)
+        except OSError as exc:
+            raise _fail(self.dest, f"cannot create the output directory: {exc.strerror} ({exc.filename})") from None
         self.files: List[str] = []
 
     def write(self, rel: str, text: str) -> None:
         path = os.path.join(self.stage, rel)
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        with open(path, "w", encoding="utf-8") as fh:
-            fh.write(text)
+        try:
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            with open(path, "w", encoding="utf-8") as fh:
+                fh.write(text)
+        except OSError as exc:
+            raise _fail(self.dest, f"cannot write {rel}: {exc.strerror}") from None
         self.files.append(rel)
 
     def commit(self) -> None:
@@ -68,11 +86,16 @@ class OutputDir:
         if os.path.exists(self.dest):
             if _has_files(self.dest) and not os.path.exists(os.path.join(self.dest, MARKER)):
                 self.discard()
-                raise GenError([Diagnostic(Loc(self.dest, 1, 1), "", "output directory exists and was not "
-                                           "made by gen; refusing to replace it (remove it or pick another)")])
+                raise _fail(self.dest, "output directory exists and was not made by gen; refusing to replace it "
+                            "(remove it or pick another)")
             old = self.dest + f".old-{os.getpid()}"
-            os.rename(self.dest, old)
-        os.rename(self.stage, self.dest)
+        try:
+            if old:
+                os.rename(self.dest, old)
+            os.rename(self.stage, self.dest)
+        except OSError as exc:
+            self.discard()
+            raise _fail(self.dest, f"cannot move the output into place: {exc.strerror}") from None
         if old:
             shutil.rmtree(old, ignore_errors=True)
 

@@ -166,7 +166,7 @@ StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& li
     };
     // TLAST marks the packet's last byte, which may lie beyond this line (in carry).
     std::size_t have = std::min(need, port.carry.size());
-    std::memcpy(line.data(), port.carry.data(), have);
+    std::copy_n(port.carry.begin(), have, line.begin());  // carry may be empty (no data pointer)
     port.carry.erase(port.carry.begin(), port.carry.begin() + static_cast<std::ptrdiff_t>(have));
     if (have > 0 && port.carry.empty() && port.carry_last) {
         port.carry_last = false;
@@ -182,7 +182,7 @@ StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& li
             return p.last ? LineEnd::tlast : LineEnd::none;
         }
         const std::size_t n = std::min(need - have, p.data.size());
-        std::memcpy(line.data() + have, p.data.data(), n);
+        std::copy_n(p.data.begin(), n, line.begin() + static_cast<std::ptrdiff_t>(have));
         port.carry.assign(p.data.begin() + static_cast<std::ptrdiff_t>(n), p.data.end());
         have += n;
         if (!p.last) continue;

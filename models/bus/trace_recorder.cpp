@@ -1,8 +1,9 @@
 #include "models/bus/trace_recorder.h"
 
+#include <cerrno>
 #include <cinttypes>
 #include <cstdio>
-#include <memory>
+#include <cstring>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -25,9 +26,8 @@ void print_us(std::FILE* f, uint64_t ps) { std::fprintf(f, "%" PRIu64 ".%06" PRI
 }  // namespace
 
 void TraceRecorder::write(const std::string& path) const {
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "w"), &std::fclose);
-    if (!file) throw std::runtime_error(path + ": cannot open for writing");
-    std::FILE* f = file.get();
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    if (!f) throw std::runtime_error(path + ": cannot open for writing: " + std::strerror(errno));
     std::fputs("{\"displayTimeUnit\":\"ns\",\"traceEvents\":[\n", f);
     std::fputs("{\"ph\":\"M\",\"pid\":1,\"name\":\"process_name\",\"args\":{\"name\":\"stereovp\"}}", f);
     for (std::size_t i = 0; i < tracks_.size(); ++i) {
@@ -46,7 +46,11 @@ void TraceRecorder::write(const std::string& path) const {
         std::fprintf(f, ",\"args\":{\"bytes\":%" PRIu64 "}}", s.bytes);
     }
     std::fputs("\n]}\n", f);
-    if (std::ferror(f)) throw std::runtime_error(path + ": write failed");
+    // fclose writes the last buffer: only its result tells whether the disk took it all.
+    const bool written = std::fflush(f) == 0 && !std::ferror(f);
+    const int error = errno;
+    if (std::fclose(f) != 0 || !written)
+        throw std::runtime_error(path + ": write error: " + std::strerror(written ? errno : error));
 }
 
 }  // namespace stereovp

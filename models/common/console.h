@@ -23,7 +23,8 @@ public:
         std::fwrite(text.data(), 1, text.size(), file_);
         if (text.find('\n') != std::string_view::npos) std::fflush(file_);
     }
-    void flush() { std::fflush(file_); }
+    /// Flushes; false if any write to the file failed (e.g. a full disk).
+    bool flush() { return std::fflush(file_) == 0 && !std::ferror(file_); }
 
 private:
     std::FILE* file_;

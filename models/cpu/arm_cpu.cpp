@@ -2,6 +2,7 @@
 
 #include <unicorn/unicorn.h>
 
+#include <algorithm>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
@@ -104,9 +105,15 @@ void ArmCpu::halt(CpuStop::Kind kind, int code, std::string message) {
 }
 
 void ArmCpu::run() {
-    map_memory();
-    load_firmware();
-    if (stop_.kind == CpuStop::Kind::none) install_hooks();
+    // An exception must not leave this thread: SystemC would end the run with
+    // its own "uncaught exception" report instead of saying what was wrong.
+    try {
+        map_memory();
+        load_firmware();
+        if (stop_.kind == CpuStop::Kind::none) install_hooks();
+    } catch (const std::exception& e) {
+        halt(CpuStop::Kind::bad_image, 2, std::string("cannot load the firmware: ") + e.what());
+    }
     while (stop_.kind == CpuStop::Kind::none) {
         if (irq_level_ && !(read_reg(uc_, UC_ARM64_REG_PSTATE) & kPstateI)) take_irq();
         execute_slice();
@@ -165,9 +172,14 @@ void ArmCpu::load_firmware() {
             halt(CpuStop::Kind::bad_image, 2, msg);
             return;
         }
-        std::vector<uint8_t> image(seg.memory_size, 0);
-        std::memcpy(image.data(), seg.bytes.data(), seg.bytes.size());
-        check_uc(uc_mem_write(uc_, seg.address, image.data(), image.size()), "load segment");
+        if (!seg.bytes.empty()) check_uc(uc_mem_write(uc_, seg.address, seg.bytes.data(), seg.bytes.size()), "load segment");
+        // The zero-filled rest (.bss) in bounded pieces: p_memsz can be as large as the RAM.
+        static const std::vector<uint8_t> zeros(64 * 1024, 0);
+        for (uint64_t done = seg.bytes.size(); done < seg.memory_size;) {
+            const uint64_t n = std::min<uint64_t>(zeros.size(), seg.memory_size - done);
+            check_uc(uc_mem_write(uc_, seg.address + done, zeros.data(), n), "zero segment");
+            done += n;
+        }
     }
     write_reg(uc_, UC_ARM64_REG_PC, firmware_.entry);
 }
@@ -247,15 +259,23 @@ void ArmCpu::account() {
 }
 
 void ArmCpu::idle_until_interrupt() {
-    in_wfi_ = true;
     qk_.sync();
     while (!irq_level_ && stop_.kind == CpuStop::Kind::none && sc_core::sc_time_stamp() < time_limit_) {
+        // Every model is event driven: with nothing scheduled anywhere, no
+        // interrupt can ever come, and waiting for the time limit would hide the bug.
+        if (!sc_core::sc_pending_activity()) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf,
+                          "firmware hangs: WFI at PC 0x%" PRIx64 " waits for an interrupt that nothing will raise",
+                          pc() - 4);
+            halt(CpuStop::Kind::hang, 0, buf);
+            break;
+        }
         if (time_limit_ == sc_core::sc_max_time())
             wait(irq_event_);
         else
             wait(time_limit_ - sc_core::sc_time_stamp(), irq_event_);
     }
-    in_wfi_ = false;
 }
 
 bool ArmCpu::on_block(uint64_t address, uint32_t size) {

@@ -36,7 +36,7 @@ struct AddressWindow {
 
 /// @brief Why the core stopped, with what firmware developers need to find the bug.
 struct CpuStop {
-    enum class Kind { none, exit, fault, bad_image };
+    enum class Kind { none, exit, fault, hang, bad_image };  ///< hang: WFI that nothing can wake
     Kind kind = Kind::none;
     int exit_code = 0;
     std::string message;  ///< one line, names PC and address for a fault
@@ -66,7 +66,6 @@ public:
 
     uint64_t instructions() const { return icount_; }
     const CpuStop& stop() const { return stop_; }
-    bool waiting_for_interrupt() const { return in_wfi_; }
     uint64_t pc() const;
     /// The core's own notion of now: simulation time plus its local offset.
     sc_core::sc_time now() const;
@@ -121,7 +120,6 @@ private:
     uint64_t slice_start_ = 0;
     std::optional<uint64_t> resume_pc_;  // block the slice stopped in front of
     bool irq_level_ = false;
-    bool in_wfi_ = false;
     bool wfi_hit_ = false;
     sc_core::sc_event irq_event_;
     CpuStop stop_;

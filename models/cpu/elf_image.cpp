@@ -1,8 +1,8 @@
 #include "models/cpu/elf_image.h"
 
 #include <cstring>
-#include <fstream>
-#include <iterator>
+
+#include "models/common/input_file.h"
 
 namespace stereovp {
 namespace {
@@ -11,6 +11,7 @@ constexpr uint16_t kMachineAArch64 = 183;
 constexpr uint16_t kTypeExec = 2;
 constexpr uint32_t kPtLoad = 1;
 constexpr uint32_t kPfExecute = 1;
+constexpr uint64_t kMaxFileSize = uint64_t{1} << 30;  // far beyond any bare-metal firmware
 
 template <typename T>
 T read_le(const std::vector<uint8_t>& f, uint64_t off) {
@@ -22,10 +23,11 @@ T read_le(const std::vector<uint8_t>& f, uint64_t off) {
 }  // namespace
 
 ElfImage ElfImage::load(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw ElfError(path + ": cannot open firmware file");
-    std::vector<uint8_t> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    return parse(file, path);
+    try {
+        return parse(read_input_file(path, kMaxFileSize), path);
+    } catch (const InputFileError& e) {
+        throw ElfError(path + ": " + e.what());
+    }
 }
 
 ElfImage ElfImage::parse(const std::vector<uint8_t>& f, const std::string& name) {
@@ -44,7 +46,9 @@ ElfImage ElfImage::parse(const std::vector<uint8_t>& f, const std::string& name)
     const uint64_t phoff = read_le<uint64_t>(f, 32);
     const uint16_t phentsize = read_le<uint16_t>(f, 54);
     const uint16_t phnum = read_le<uint16_t>(f, 56);
-    if (phentsize < 56 || phoff + uint64_t{phnum} * phentsize > f.size()) throw fail("program headers truncated");
+    // Subtract rather than add: e_phoff near 2^64 must not wrap past the check.
+    const uint64_t table = uint64_t{phnum} * phentsize;
+    if (phentsize < 56 || phoff > f.size() || table > f.size() - phoff) throw fail("program headers truncated");
     for (uint16_t i = 0; i < phnum; ++i) {
         const uint64_t ph = phoff + uint64_t{i} * phentsize;
         if (read_le<uint32_t>(f, ph) != kPtLoad) continue;
@@ -56,6 +60,8 @@ ElfImage ElfImage::parse(const std::vector<uint8_t>& f, const std::string& name)
         if (offset > f.size() || filesz > f.size() - offset) throw fail("segment " + std::to_string(i) + " truncated");
         if (filesz > memsz) throw fail("segment " + std::to_string(i) + " has p_filesz > p_memsz");
         if (memsz == 0) continue;
+        if (memsz - 1 > ~uint64_t{0} - paddr)
+            throw fail("segment " + std::to_string(i) + " wraps past the end of the address space");
         Segment s{paddr, memsz, (flags & kPfExecute) != 0,
                   std::vector<uint8_t>(f.begin() + static_cast<long>(offset),
                                        f.begin() + static_cast<long>(offset + filesz))};

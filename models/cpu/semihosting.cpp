@@ -63,9 +63,10 @@ Semihosting::Result Semihosting::call(uint32_t op, uint64_t param, Host& host) {
 Semihosting::Result Semihosting::write(uint64_t param, Host& host) {
     uint64_t block[3];  // fd, buffer, length
     if (!host.read_memory(param, block, sizeof block)) return Result{kError, false, 0, true};
+    // The length is the firmware's word: check it before allocating for it.
+    if (block[2] > kMaxString) return Result{block[2], false, 0, true};
     std::vector<char> buf(block[2]);
-    if (block[2] > kMaxString || !host.read_memory(block[1], buf.data(), block[2]))
-        return Result{block[2], false, 0, true};
+    if (!host.read_memory(block[1], buf.data(), block[2])) return Result{block[2], false, 0, true};
     const int fd = block[0] == 2 ? 2 : 1;
     host.output(fd, std::string_view(buf.data(), buf.size()));
     return Result{};  // 0 bytes left unwritten

@@ -2,6 +2,7 @@
 import glob
 import json
 import os
+import re
 
 import pytest
 
@@ -57,7 +58,10 @@ def test_default_config_locations_and_regions():
 def test_bad_config(path):
     """Each file lists its exact expected diagnostics in '# expect:' comment lines."""
     rel = os.path.relpath(path, ROOT)
-    expected = [f"{rel}:{line[len('# expect: '):]}" for line in open(path).read().splitlines()
+    # Some files test encodings (Latin-1 bytes, UTF-16): their ASCII '# expect:' lines
+    # are read with NULs dropped and undecodable bytes replaced.
+    text = open(path, "rb").read().replace(b"\0", b"").decode("utf-8", errors="replace")
+    expected = [f"{rel}:{line[len('# expect: '):]}" for line in text.splitlines()
                 if line.startswith("# expect: ")]
     assert expected, "a bad config must say what it expects"
     r = run("-m", "gen.config", rel)
@@ -131,3 +135,51 @@ def test_generator_rejects_bad_config_without_output(path, tmp_path):
     assert r.returncode == 2
     assert r.stderr == run("-m", "gen.config", rel).stderr
     assert os.listdir(tmp_path) == []
+
+
+@pytest.mark.parametrize("encoding", ["utf-16", "utf-16-be", "utf-32", "utf-8-sig"])
+def test_utf16_and_utf32_with_a_byte_order_mark_read_like_utf8(encoding, tmp_path):
+    # YAML 1.2 (5.2) lets a stream be UTF-16 or UTF-32 when it starts with a byte order mark.
+    text = open(os.path.join(ROOT, "configs", "zu9eg.yaml"), encoding="utf-8").read()
+    path = tmp_path / "zu9eg.yaml"
+    data = text.encode(encoding)
+    if encoding == "utf-16-be":
+        data = "\ufeff".encode(encoding) + data
+    path.write_bytes(data)
+    r = run("-m", "gen.config", str(path))
+    assert r.returncode == 0, r.stderr
+    reference = json.loads(resolve().stdout)
+    mine = json.loads(r.stdout)
+    strip = lambda cfg: json.loads(json.dumps(cfg).replace(str(path), "configs/zu9eg.yaml"))
+    assert strip(mine) == reference
+
+
+def test_text_that_looks_like_a_date_stays_text(tmp_path):
+    path = tmp_path / "dated.yaml"
+    text = open(os.path.join(ROOT, "configs", "zu9eg.yaml"), encoding="utf-8").read()
+    path.write_text(re.sub(r"(?m)^  description: .*$", "  description: 2024-05-01", text, count=1))
+    r = run("-m", "gen.config", str(path))
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["platform"]["description"] == "2024-05-01"
+
+
+@pytest.mark.parametrize("path, message", [
+    ("configs", "configs:1:1: error: cannot read file: is a directory"),
+    ("/dev/zero", "/dev/zero:1:1: error: cannot read file: not a regular file"),
+])
+def test_directories_and_devices_are_not_read(path, message):
+    r = run("-m", "gen.config", path)
+    assert r.returncode == 2
+    assert r.stderr.splitlines() == [message]
+
+
+@pytest.mark.parametrize("arg, message", [
+    ("cpu.cpi=.nan", "--set cpu.cpi=.nan:1:9: error: cpu.cpi: expected a finite number, got 'nan'"),
+    ("cpu.cpi=.inf", "--set cpu.cpi=.inf:1:9: error: cpu.cpi: expected a finite number, got 'inf'"),
+    ("components.ddr.base=-1", "--set components.ddr.base=-1:1:21: error: components.ddr.base: '-1' is out of "
+     "range 0..0xFFFFFFFFFFFFFFFF (an unsigned 64-bit value)"),
+])
+def test_bad_numbers_by_override(arg, message):
+    r = resolve(arg)
+    assert r.returncode == 2
+    assert r.stderr.splitlines() == [message]

@@ -138,3 +138,44 @@ def test_accepts_directories_pre_created_by_the_build(tmp_path):
     r = run("-m", "gen", "--cxx-regs", str(out))
     assert r.returncode == 0, r.stderr
     assert (out / "stereovp" / "regs" / "axi_dma.h").exists()
+
+
+def test_refuses_to_replace_a_regular_file(tmp_path):
+    out = tmp_path / "notes.txt"
+    out.write_text("keep me")
+    r = run("-m", "gen", "configs/zu9eg.yaml", "-o", str(out))
+    assert r.returncode == 2
+    assert r.stderr.splitlines() == [f"{out}:1:1: error: output path exists and is not a directory; refusing to replace it"]
+    assert out.read_text() == "keep me"
+    assert sorted(os.listdir(tmp_path)) == ["notes.txt"]
+
+
+def test_a_parent_that_is_a_file(tmp_path):
+    (tmp_path / "file").write_text("")
+    out = tmp_path / "file" / "sub" / "out"
+    r = run("-m", "gen", "--cxx-regs", str(out))
+    assert r.returncode == 2
+    assert r.stderr.splitlines() == [f"{out}:1:1: error: cannot create the output directory: "
+                                     f"{tmp_path / 'file'} is not a directory"]
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes anywhere")
+def test_an_unwritable_parent(tmp_path):
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    locked.chmod(0o500)
+    try:
+        r = run("-m", "gen", "--cxx-regs", str(locked / "out"))
+    finally:
+        locked.chmod(0o700)
+    assert r.returncode == 2
+    assert "cannot create the output directory: Permission denied" in r.stderr
+    assert "Traceback" not in r.stderr
+
+
+def test_an_unwritable_place_as_root_too():
+    # /proc refuses new entries even to root.
+    r = run("-m", "gen", "--cxx-regs", "/proc/stereovp-gen-test")
+    assert r.returncode == 2
+    assert r.stderr.startswith("/proc/stereovp-gen-test:1:1: error: cannot create the output directory: ")
+    assert "Traceback" not in r.stderr

@@ -1,0 +1,39 @@
+#include "platform/results.h"
+
+#include <cstdio>
+#include <exception>
+#include <functional>
+
+#include "platform/config.h"
+#include "platform/report.h"
+
+namespace stereovp {
+
+std::vector<std::string> write_results(Platform& platform, const RunResult& result, const ResultFiles& files) {
+    std::vector<std::string> failed;
+    auto attempt = [&](const std::function<void()>& write) {
+        try {
+            write();
+        } catch (const std::exception& e) {
+            failed.emplace_back(e.what());
+        }
+    };
+    for (const auto& d : files.dumps) attempt([&] { dump_image(platform, d); });
+    if (!files.trace.empty()) attempt([&] {
+        try {
+            platform.write_trace(files.trace);
+        } catch (const std::runtime_error& e) {
+            throw InputError(std::string("--trace ") + e.what());
+        }
+    });
+    if (!platform.uart_console().flush()) failed.emplace_back("UART output: write error (--uart-out or stdout)");
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) failed.emplace_back("stdout: write error");
+    if (!files.report.empty()) {
+        nlohmann::json report = make_report(platform, result);
+        if (!failed.empty()) report["output_errors"] = failed;
+        attempt([&] { write_json(report, files.report); });
+    }
+    return failed;
+}
+
+}  // namespace stereovp
