@@ -13,6 +13,7 @@ PACKAGES=(
   gcc-aarch64-linux-gnu picolibc-aarch64-linux-gnu
   python3 python3-yaml python3-jinja2 python3-pytest
   verilator iverilog yosys
+  clang libclang-rt-14-dev
 )
 
 install_missing() {
@@ -34,6 +35,16 @@ build() {
   cmake --build build -j 2
 }
 
+# The second build of `test` (docs/RELIABILITY.md): clang with AddressSanitizer,
+# UndefinedBehaviorSanitizer and libFuzzer's coverage, the firmware ELFs of the
+# first build, no benchmarks.
+build_sanitized() {
+  CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DPython3_EXECUTABLE=/usr/bin/python3 -DSTEREOVP_FUZZ=ON -DSTEREOVP_BENCH=OFF \
+    -DSTEREOVP_PREBUILT_FIRMWARE_DIR="$PWD/build/sw/apps"
+  cmake --build build-asan -j 2
+}
+
 case "${1:-}" in
   demo)
     install_missing
@@ -51,6 +62,12 @@ case "${1:-}" in
     install_missing
     build
     ctest --test-dir build --output-on-failure -j 2
+    # The whole suite again, sanitized; the first ASan/UBSan report fails it.
+    # Labels gen and sw run no C++ of ours (the generator, RTL tools, readelf).
+    build_sanitized
+    ctest --test-dir build-asan --output-on-failure -j 2 -LE 'fuzz|gen|sw'
+    # About 60 s per harness of fuzzing (the long run: docs/RELIABILITY.md).
+    ctest --test-dir build-asan --output-on-failure -j 2 -L fuzz
     ;;
   *)
     echo "usage: $0 demo|test" >&2

@@ -2,6 +2,30 @@
 
 set(STEREOVP_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter)
 
+# Sanitized and fuzzing builds (docs/RELIABILITY.md). Every component links
+# stereovp_instrumentation PUBLIC, so each executable that uses one is compiled
+# and linked with the same flags.
+option(STEREOVP_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STEREOVP_FUZZ "build the libFuzzer harnesses of tests/fuzz (clang only; implies STEREOVP_SANITIZE)" OFF)
+add_library(stereovp_instrumentation INTERFACE)
+if(STEREOVP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STEREOVP_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++")
+  endif()
+  set(STEREOVP_SANITIZE ON)
+  # Coverage feedback for libFuzzer from every component; the harnesses add the fuzzer's main.
+  target_compile_options(stereovp_instrumentation INTERFACE -fsanitize=fuzzer-no-link)
+endif()
+if(STEREOVP_SANITIZE)
+  set(_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all)
+  target_compile_options(stereovp_instrumentation INTERFACE ${_sanitizers} -fno-omit-frame-pointer)
+  # Debian's gcc links with --as-needed by default but drops it under
+  # -fsanitize; the link of the SystemC/OpenCV executables relies on it.
+  target_link_options(stereovp_instrumentation INTERFACE ${_sanitizers} -Wl,--as-needed)
+  # The sanitizers' default options (halt on the first report, no leak check).
+  target_sources(stereovp_instrumentation INTERFACE ${CMAKE_CURRENT_LIST_DIR}/sanitizer_options.cpp)
+endif()
+
 # stereovp_add_component(NAME SOURCES ... [DEPS ...])
 # A static library stereovp_<NAME> rooted at the repository top, so includes
 # read "models/cpu/cpu.h" wherever they are used.
@@ -10,7 +34,7 @@ function(stereovp_add_component name)
   add_library(stereovp_${name} STATIC ${ARG_SOURCES})
   target_include_directories(stereovp_${name} PUBLIC ${PROJECT_SOURCE_DIR} ${STEREOVP_GEN_CXX_DIR})
   target_compile_options(stereovp_${name} PRIVATE ${STEREOVP_WARNINGS})
-  target_link_libraries(stereovp_${name} PUBLIC ${ARG_DEPS})
+  target_link_libraries(stereovp_${name} PUBLIC ${ARG_DEPS} stereovp_instrumentation)
   add_dependencies(stereovp_${name} stereovp_gen_cxx)
 endfunction()
 

@@ -56,7 +56,7 @@ class Node:
 # few hundred values, so these are far beyond any real one.
 MAX_FILE_BYTES = 16 << 20
 MAX_DEPTH = 64
-MAX_VALUES = 200_000
+MAX_VALUES = 20_000
 
 # Tags whose values the config can hold; anything else PyYAML would construct
 # (timestamps, binary, sets) is either plain text that happens to look like one,
@@ -129,24 +129,38 @@ class _Converter:
         return Node("map", items, loc, key_locs)
 
 
-def _check_depth(text: str, file: str) -> None:
-    """PyYAML composes recursively: bound the nesting from the (iterative) event stream first."""
-    depth = 0
-    for event in yaml.parse(text, Loader=yaml.SafeLoader):
-        if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
-            depth += 1
-            if depth > MAX_DEPTH:
-                raise GenError([Diagnostic(_loc(event.start_mark, file), "",
+class _BoundedLoader(yaml.SafeLoader):
+    """PyYAML composes recursively: stop at MAX_DEPTH before Python's stack runs out."""
+
+    def __init__(self, stream: str, file: str):
+        super().__init__(stream)
+        self.file, self.depth = file, 0
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        if self.check_event(yaml.MappingStartEvent, yaml.SequenceStartEvent):
+            self.depth += 1
+            if self.depth > MAX_DEPTH:
+                raise GenError([Diagnostic(_loc(self.peek_event().start_mark, self.file), "",
                                            f"nesting deeper than {MAX_DEPTH} levels")])
-        elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
-            depth -= 1
+            try:
+                return super().compose_node(parent, index)
+            finally:
+                self.depth -= 1
+        return super().compose_node(parent, index)
+
+
+def _compose(text: str, file: str) -> Optional[yaml.Node]:
+    loader = _BoundedLoader(text, file)
+    try:
+        return loader.get_single_node()
+    finally:
+        loader.dispose()
 
 
 def load_text(text: str, file: str) -> Node:
     """Parse YAML text; syntax errors become a GenError with file:line:col."""
     try:
-        _check_depth(text, file)
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = _compose(text, file)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         loc = _loc(mark, file) if mark else Loc(file, 1, 1)

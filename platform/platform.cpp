@@ -21,15 +21,7 @@ CpuParams cpu_params(const nlohmann::json& cpu) {
 Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, ElfImage firmware,
                    const PlatformOptions& options)
     : config_(config) {
-    console_ = options.uart_out.empty() ? std::make_unique<Console>() : std::make_unique<Console>(options.uart_out);
-    router_ = std::make_unique<Router>("bus");
-    context_ = std::make_unique<BuildContext>(config_, *router_, *console_,
-                                              config_time(config_.at("interconnect").at("mmio_latency")));
-    if (options.trace) trace_ = std::make_unique<TraceRecorder>();
-    build_interconnect();
-    build_streams();
-    build_components(registry);
-
+    build(registry, options);
     const auto& cpu_cfg = config_.at("cpu");
     cpu_ = std::make_unique<ArmCpu>("cpu", cpu_params(cpu_cfg), address_map(), std::move(firmware));
     cpu_->initiator_socket.bind(router_->add_master("cpu"));
@@ -38,7 +30,25 @@ Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, 
     cpu_->timer.physical_irq.connect([&timer_line](bool level) { timer_line.set(level); });
 }
 
+Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, const PlatformOptions& options,
+                   tlm::tlm_initiator_socket<32>& bus_master)
+    : config_(config) {
+    build(registry, options);
+    bus_master.bind(router_->add_master("cpu"));
+}
+
 Platform::~Platform() = default;
+
+void Platform::build(const ModelRegistry& registry, const PlatformOptions& options) {
+    console_ = options.uart_out.empty() ? std::make_unique<Console>() : std::make_unique<Console>(options.uart_out);
+    router_ = std::make_unique<Router>("bus");
+    context_ = std::make_unique<BuildContext>(config_, *router_, *console_,
+                                              config_time(config_.at("interconnect").at("mmio_latency")));
+    if (options.trace) trace_ = std::make_unique<TraceRecorder>();
+    build_interconnect();
+    build_streams();
+    build_components(registry);
+}
 
 void Platform::build_components(const ModelRegistry& registry) {
     for (const auto& cfg : config_.at("components")) {

@@ -31,6 +31,11 @@ class Platform {
 public:
     Platform(const nlohmann::json& config, const ModelRegistry& registry, ElfImage firmware,
              const PlatformOptions& options);
+    /// Every component but no CPU: `bus_master` takes the core's place on the
+    /// bus (benches and the register-space fuzzer drive the SoC from it).
+    /// cpu() must not be called on such a platform.
+    Platform(const nlohmann::json& config, const ModelRegistry& registry, const PlatformOptions& options,
+             tlm::tlm_initiator_socket<32>& bus_master);
     ~Platform();
 
     ArmCpu& cpu() { return *cpu_; }
@@ -54,6 +59,7 @@ public:
     void write_trace(const std::string& path) const;
 
 private:
+    void build(const ModelRegistry& registry, const PlatformOptions& options);
     void build_components(const ModelRegistry& registry);
     void build_interconnect();
     void build_streams();

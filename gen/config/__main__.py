@@ -22,7 +22,7 @@ def main(argv=None) -> int:
         for diag in exc.diagnostics:
             print(diag, file=sys.stderr)
         return 2
-    json.dump(resolved, sys.stdout, indent=2)
+    json.dump(resolved, sys.stdout, indent=2, allow_nan=False)  # the VP parses strict JSON
     sys.stdout.write("\n")
     return 0
 

@@ -9,10 +9,8 @@ from __future__ import annotations
 import re
 from typing import Any, Dict, List, Optional
 
-import yaml
-
-from ..errors import Errors, Loc, did_you_mean
-from ..yamlnode import Node
+from ..errors import Errors, GenError, Loc, did_you_mean
+from ..yamlnode import Node, load_text
 
 _SEGMENT = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
 
@@ -35,12 +33,17 @@ def split_path(path: str) -> Optional[List[Any]]:
 
 
 def parse_value(text: str) -> Any:
-    """The value as YAML would read it in the file (0x10 -> int, 800MHz -> str)."""
+    """The value as YAML would read it in the file (0x10 -> int, 800MHz -> str).
+
+    Read by the same bounded loader as files; anything that is not a plain
+    scalar (a list, a bad tag, a nesting bomb) stays text, which the schema
+    then rejects with its usual message.
+    """
     try:
-        value = yaml.safe_load(text)
-    except yaml.YAMLError:
+        node = load_text(text, "--set")
+    except GenError:
         return text
-    return value if isinstance(value, (int, float, bool, str)) or value is None else text
+    return node.value if node.kind == "scalar" else text
 
 
 def apply(root: Node, sets: List[str], schema: Dict[str, Any], errors: Errors) -> None:

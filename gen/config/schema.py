@@ -6,6 +6,7 @@ use to point at values.
 """
 from __future__ import annotations
 
+import functools
 import os
 import re
 from typing import Any, Dict, Optional
@@ -21,7 +22,9 @@ SCHEMA_FILE = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__fil
                            "schema", "soc.yaml")
 
 
+@functools.lru_cache(maxsize=None)
 def load_schema() -> Dict[str, Any]:
+    """The schema tree (read only: validation never modifies it), parsed once per process."""
     return load_file(SCHEMA_FILE, os.path.relpath(SCHEMA_FILE)).plain()
 
 

@@ -241,9 +241,13 @@ void ArmCpu::execute_slice() {
     if (resume_pc_) write_reg(uc_, UC_ARM64_REG_PC, *resume_pc_);
     account();
     if (e != UC_ERR_OK && stop_.kind == CpuStop::Kind::none) {
-        char buf[160];
+        char buf[200];
         std::snprintf(buf, sizeof buf, "CPU stopped: %s at PC 0x%" PRIx64, uc_strerror(e), pc());
-        halt(CpuStop::Kind::fault, 0, buf);
+        std::string message = buf;
+        // A PC in a register window (fetch from MMIO) names the device.
+        for (const auto& m : mmio_windows_)
+            if (pc() - m.window.base < m.window.size) message += ", in " + m.window.name + " (registers, not memory)";
+        halt(CpuStop::Kind::fault, 0, message);
     }
 }
 

@@ -79,6 +79,8 @@ void AxiDma::on_length_write(Channel& ch) {
         return;
     }
     regs_.clear_bits(ch.sr, sr_bits::IDLE::mask);
+    ch.address_at_start = channel_address(ch);
+    ch.length_at_start = length;
     ch.busy = true;
     ch.start_pending = true;
     ch.start_at = ch.started;

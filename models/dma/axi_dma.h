@@ -30,7 +30,9 @@ struct AxiDmaParams {
 /// MM2S reads [SA, SA+LENGTH) into its stream, one packet per burst, TLAST on
 /// the last; S2MM writes stream packets to DA until TLAST and writes the
 /// received byte count back to S2MM_LENGTH. Writing LENGTH (with RS set)
-/// starts a channel. Data moves through `initiator_socket` (the router, so
+/// starts a channel with the address and length of that moment; writing
+/// LENGTH or the address of a busy channel is no start and leaves the running
+/// transfer as it was. Data moves through `initiator_socket` (the router, so
 /// b_transport memcpy speed); time comes from the channel's BusMaster on the
 /// interconnect, which keeps up to `outstanding` bursts in flight. Bursts are
 /// at most max_burst beats and never cross a 4 KiB boundary (AXI rule).
@@ -78,6 +80,9 @@ private:
         uint64_t generation = 0;  // bumped by a reset: running transfers give up
         sc_core::sc_time started;
         uint64_t transfers = 0;
+        // Address and length as they were when LENGTH started the transfer: writes
+        // while it runs are not a start (PG021) and must not change it either.
+        uint64_t address_at_start = 0, length_at_start = 0;
         uint64_t transfer_bytes = 0;  // moved so far by the current transfer
         uint64_t bytes = 0;
         uint64_t errors = 0;

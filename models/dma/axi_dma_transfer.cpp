@@ -103,8 +103,8 @@ void AxiDma::s2mm_thread() {
 
 void AxiDma::run_mm2s(uint64_t generation) {
     Channel& ch = mm2s_;
-    const uint64_t base = channel_address(ch);
-    const uint64_t length = regs_.get(ch.length);
+    const uint64_t base = ch.address_at_start;
+    const uint64_t length = ch.length_at_start;
     ch.transfer_bytes = 0;
     uint32_t error = 0;
     for (uint64_t offset = 0; offset < length && running(ch);) {
@@ -132,8 +132,8 @@ void AxiDma::run_mm2s(uint64_t generation) {
 
 void AxiDma::run_s2mm(uint64_t generation) {
     Channel& ch = s2mm_;
-    const uint64_t base = channel_address(ch);
-    const uint64_t capacity = regs_.get(ch.length);
+    const uint64_t base = ch.address_at_start;
+    const uint64_t capacity = ch.length_at_start;
     auto cancelled = [&ch, generation] { return ch.generation != generation; };
     uint64_t received = 0;
     uint32_t error = 0;

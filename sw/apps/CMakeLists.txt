@@ -47,3 +47,13 @@ stereovp_firmware(census_stereo_bench CONFIG census_640x480 SOURCES census_stere
 # Aloe at x0.3 (385x333, where D = 64 covers every disparity), delta 2: bench/aloe_vp.py.
 stereovp_firmware(census_stereo_aloe CONFIG census_640x480 SOURCES census_stereo/main.c
   DEFINES CENSUS_FRAMES=1u CENSUS_WIDTH=385u CENSUS_HEIGHT=333u CENSUS_LR_DELTA=2u)
+
+# Misbehaving firmware (tests/integration/test_misbehave.py), one ELF per case.
+foreach(_case IN ITEMS 1:dma_length_zero 2:dma_length_too_big 3:dma_source_mmio 4:dma_source_unmapped
+                       5:dma_restart_busy 6:every_uart_offset 7:irq_storm 8:pc_unmapped 9:pc_mmio)
+  string(REPLACE ":" ";" _parts ${_case})
+  list(GET _parts 0 _number)
+  list(GET _parts 1 _name)
+  stereovp_firmware(misbehave_${_name} CONFIG zu9eg SOURCES misbehave/main.c DEFINES MISBEHAVE_CASE=${_number})
+endforeach()
+stereovp_firmware(misbehave_hls_absurd_size CONFIG census_640x480 SOURCES misbehave/main.c DEFINES MISBEHAVE_CASE=10)

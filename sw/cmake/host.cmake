@@ -8,6 +8,16 @@
 #                              STEREOVP_FIRMWARE_CONFIG_NAMES present in configs/)
 include(ExternalProject)
 
+# A second build of the VP (the sanitized one) can reuse the ELFs of the first:
+# they do not depend on how the host is compiled.
+set(STEREOVP_PREBUILT_FIRMWARE_DIR "" CACHE PATH
+    "firmware ELF directory of another build to use instead of cross-compiling sw/ again")
+if(STEREOVP_PREBUILT_FIRMWARE_DIR)
+  set(STEREOVP_FIRMWARE_DIR "${STEREOVP_PREBUILT_FIRMWARE_DIR}" CACHE INTERNAL "firmware ELF directory")
+  add_custom_target(stereovp_firmware)
+  return()
+endif()
+
 set(STEREOVP_FIRMWARE_CONFIG_NAMES zu9eg zu9eg_contention census_640x480 CACHE STRING
     "SoC configs (configs/<name>.yaml) the firmware apps are built for")
 

@@ -1,5 +1,5 @@
 # Nine aliases of nine aliases of ... (a billion laughs): 9^9 values once expanded.
-# expect: 5:24: error: the document expands to more than 200000 values (an alias expansion bomb?)
+# expect: 5:27: error: the document expands to more than 20000 values (an alias expansion bomb?)
 platform: {name: bad}
 lol:
   - &a [x, x, x, x, x, x, x, x, x]

@@ -1,0 +1,63 @@
+// The image loader on arbitrary bytes: OpenCV's decoders and the resize
+// behind --load FILE@ADDR:WxH, and the --load/--dump option parsers. Each
+// gives a result that matches its spec or an InputError, nothing else.
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include <opencv2/core/utility.hpp>
+
+#include "platform/config.h"
+#include "platform/image_io.h"
+#include "tests/fuzz/fuzz_input.h"
+
+namespace {
+
+void decode(stereovp::fuzz::FuzzInput& in) {
+    stereovp::LoadSpec spec;
+    spec.file = "fuzz.img";
+    // Small target sizes (or none): the resize runs on every decoded image.
+    const uint8_t w = in.take<uint8_t>(), h = in.take<uint8_t>();
+    if (w && h) spec.width = w, spec.height = h;
+    const std::string bytes = in.rest();
+    try {
+        const cv::Mat img = stereovp::decode_image(std::vector<uint8_t>(bytes.begin(), bytes.end()), spec);
+        if (img.type() != CV_8UC1 || !img.isContinuous() || img.empty()) std::abort();
+        if (spec.width && (img.cols != spec.width || img.rows != spec.height)) std::abort();
+    } catch (const stereovp::InputError&) {
+    }
+}
+
+void parse_options(stereovp::fuzz::FuzzInput& in) {
+    const std::string text = in.rest();
+    try {
+        const stereovp::LoadSpec l = stereovp::parse_load(text);
+        if (l.width < 0 || l.width > 65535 || l.height < 0 || l.height > 65535 || (l.width == 0) != (l.height == 0))
+            std::abort();
+    } catch (const stereovp::InputError&) {
+    }
+    try {
+        const stereovp::DumpSpec d = stereovp::parse_dump(text);
+        if (d.width < 1 || d.width > 65535 || d.height < 1 || d.height > 65535 || d.file.empty()) std::abort();
+    } catch (const stereovp::InputError&) {
+    }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    // The decoders honour this limit; a fuzzer's 30000 x 30000 header would
+    // otherwise ask for a gigabyte per input. The CLI keeps OpenCV's default.
+    setenv("OPENCV_IO_MAX_IMAGE_PIXELS", "4194304", 1);
+    cv::setNumThreads(1);
+    return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+    stereovp::fuzz::FuzzInput in(data, size);
+    if (in.take<uint8_t>() & 1)
+        parse_options(in);
+    else
+        decode(in);
+    return 0;
+}

@@ -1,0 +1,93 @@
+"""Firmware that misbehaves (sw/apps/misbehave): each case ends in the model's
+documented register answer or in a diagnostic naming component, address and PC,
+never in a crash or a hang. Expected bits come from PG021 and the block catalog."""
+import re
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT))
+from gen import catalog as catalog_mod  # noqa: E402
+
+DEFAULT = "configs/zu9eg.yaml"
+# PG021 MM2S_DMASR bits.
+HALTED, IDLE, INT_ERR, SLV_ERR, DEC_ERR, IOC_IRQ, ERR_IRQ = 1 << 0, 1 << 1, 1 << 4, 1 << 5, 1 << 6, 1 << 12, 1 << 14
+
+
+def status(r, case):
+    m = re.search(rf"misbehave: {case}: MM2S_DMASR 0x([0-9a-f]+)", r.out)
+    assert m, r.out + r.err
+    return int(m.group(1), 16)
+
+
+@pytest.mark.parametrize("case, error", [
+    ("dma_length_zero", INT_ERR),      # LENGTH 0
+    ("dma_length_too_big", INT_ERR),   # 2^26 with a 26-bit length register
+    ("dma_source_mmio", SLV_ERR),      # a 256-byte burst into the UART's registers: SLVERR
+    ("dma_source_unmapped", DEC_ERR),  # nothing at 0x90000000: DECERR
+])
+def test_dma_errors_halt_the_channel_with_the_pg021_error_bit(stereovp, case, error):
+    r = stereovp("run", DEFAULT, firmware=f"misbehave_{case}")
+    assert r.rc == 0, r.err
+    assert status(r, case) == HALTED | error | ERR_IRQ
+    assert r.report["components"]["dma0"]["mm2s"]["errors"] == 1
+
+
+def test_dma_length_written_while_busy_is_no_restart(stereovp):
+    r = stereovp("run", DEFAULT, firmware="misbehave_dma_restart_busy")
+    assert r.rc == 0, r.err
+    m = re.search(r"MM2S_DMASR 0x([0-9a-f]+) S2MM_LENGTH (\d+) last byte (\d+)", r.out)
+    assert m, r.out
+    assert int(m.group(1), 16) == IDLE | IOC_IRQ
+    # The 4096-byte transfer ran as started: all of it arrived, its last byte (4095 * 7) mod 256 too.
+    assert int(m.group(2)) == 4096 and int(m.group(3)) == (4095 * 7) % 256
+    assert r.report["components"]["dma0"]["mm2s"]["transfers"] == 1
+
+
+def first_uart_gap():
+    block = catalog_mod.load().get("cadence_uart")
+    offsets = {reg.offset for w in block.register_windows() for reg in w.registers}
+    return next(o for o in range(0, 0x1000, 4) if o not in offsets)
+
+
+def test_a_write_to_every_uart_offset_stops_at_the_first_without_a_register(stereovp):
+    r = stereovp("run", DEFAULT, firmware="misbehave_every_uart_offset")
+    gap = first_uart_gap()
+    assert r.rc == 125
+    assert re.search(rf"bus error: decode error \(no register at this offset\) on a 4-byte write at "
+                     rf"0x{0xff000000 + gap:x} \(uart0\.regs \+ 0x{gap:x}\), in the basic block at PC 0x[0-9a-f]+",
+                     r.err), r.err
+    assert r.report["end"] == "fault"
+
+
+def test_an_interrupt_never_cleared_is_taken_again_at_once(stereovp):
+    r = stereovp("run", DEFAULT, firmware="misbehave_irq_storm", timeout=120)
+    assert r.rc == 0, r.err
+    assert "misbehave: irq_storm: 10000 entries" in r.out
+
+
+def test_a_branch_to_nothing_stops_with_the_address(stereovp):
+    r = stereovp("run", DEFAULT, firmware="misbehave_pc_unmapped")
+    assert r.rc == 125
+    assert "unmapped instruction fetch at address 0x90000000" in r.err
+
+
+def test_a_branch_into_registers_names_the_device(stereovp):
+    r = stereovp("run", DEFAULT, firmware="misbehave_pc_mmio")
+    assert r.rc == 125
+    assert "at PC 0xff000000, in uart0.regs (registers, not memory)" in r.err
+
+
+def test_a_block_started_at_an_absurd_size_completes_at_once(stereovp):
+    r = stereovp("run", "configs/census_640x480.yaml", firmware="misbehave_hls_absurd_size")
+    assert r.rc == 0, r.err
+    m = re.search(r"misbehave: hls_absurd_size: CTRL 0x([0-9a-f]+) then 0x([0-9a-f]+)", r.out)
+    assert m, r.out
+    # ap_ctrl_hs (catalog): AP_START bit 0, AP_DONE bit 1 (clear on read), AP_IDLE bit 2,
+    # AP_READY bit 3. Done at once, idle and ready again, ap_start taken; the next
+    # read has ap_done cleared.
+    assert int(m.group(1), 16) == 0b1110 and int(m.group(2), 16) == 0b1100
+    mean = r.report["components"]["mean_left"]
+    assert mean["rejected_starts"] == 1 and mean["frames"] == 0
