@@ -50,7 +50,8 @@ stereovp_firmware(census_stereo_aloe CONFIG census_640x480 SOURCES census_stereo
 
 # Misbehaving firmware (tests/integration/test_misbehave.py), one ELF per case.
 foreach(_case IN ITEMS 1:dma_length_zero 2:dma_length_too_big 3:dma_source_mmio 4:dma_source_unmapped
-                       5:dma_restart_busy 6:every_uart_offset 7:irq_storm 8:pc_unmapped 9:pc_mmio)
+                       5:dma_restart_busy 6:every_uart_offset 7:irq_storm 8:pc_unmapped 9:pc_mmio
+                       11:wfi_forever)
   string(REPLACE ":" ";" _parts ${_case})
   list(GET _parts 0 _number)
   list(GET _parts 1 _name)

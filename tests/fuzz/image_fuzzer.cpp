@@ -6,6 +6,7 @@
 #include <string>
 
 #include <opencv2/core/utility.hpp>
+#include <opencv2/core/utils/logger.hpp>
 
 #include "platform/config.h"
 #include "platform/image_io.h"
@@ -50,6 +51,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     // otherwise ask for a gigabyte per input. The CLI keeps OpenCV's default.
     setenv("OPENCV_IO_MAX_IMAGE_PIXELS", "4194304", 1);
     cv::setNumThreads(1);
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);  // corrupt files are the point
     return 0;
 }
 

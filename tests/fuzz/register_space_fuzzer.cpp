@@ -4,6 +4,7 @@
 // protocol checker, with simulated time passing in between so DMAs and blocks
 // act on what was written. Each input gets a fresh SoC: a SystemC context of
 // its own, built from the resolved config once loaded.
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
@@ -98,6 +99,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+    // Longer sequences find nothing shorter ones would not, at a higher cost per input.
+    size = std::min<std::size_t>(size, 1024);
     static stereovp::ModelRegistry registry = [] {
         stereovp::ModelRegistry r;
         stereovp::register_builtin_models(r);

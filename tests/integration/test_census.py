@@ -106,7 +106,15 @@ def test_640x480_accelerator_is_about_325_fps(stereovp, tmp_path):
     (["--dump", "0x12000000:96x64:tiff@x.tif"], "unknown format 'tiff' (known: png8, pgm8, raw8, jet, jetN (e.g. jet64))"),
     (["--dump", "0x12000000:96x64@x.png"], "expected ADDR:WxH:FORMAT@FILE"),
     (["--dump", "0xf0000000:96x64:png8@x.png"], "is not in any memory region"),
-    (["--dump", "0x12000000:96x64:png8@no/such/dir/x.png"], "no/such/dir/x.png: cannot open the file for writing"),
+    (["--dump", "0x12000000:96x64:png8@no/such/dir/x.png"],
+     "--dump no/such/dir/x.png: cannot open for writing: no/such/dir is not a directory"),
+    (["--dump", "0x12000000:96x64:png8@/dev/full"], "--dump /dev/full: write error: No space left on device"),
+    # 4 GiB from 0x10000000 does not fit the 2 GiB DDR: refused before anything is resized.
+    (["--load", "LEFT@0x10000000:65535x65535"], "overflows ddr.mem, which ends at 0x80000000"),
+    (["--load", "LEFT@0x10000000:4294967297x1"], "is not a size WIDTHxHEIGHT, each 1..65535"),
+    (["--load", "LEFT@-1"], "'-1' is not a 64-bit address"),
+    (["--load", "configs@0x10000000"], "--load configs: cannot read the file as an image: is a directory"),
+    (["--load", "/dev/zero@0x10000000"], "--load /dev/zero: cannot read the file as an image: is not a regular file"),
     (["--set", "components.census_left.window=6"], "window"),
     (["--set", "components.lr_check.max_disparity=255"], "does not fit 8 output bits"),
 ])
@@ -163,3 +171,18 @@ def test_runs_are_deterministic(stereovp, tmp_path, pair):
     assert first.rc == second.rc == 0
     assert (tmp_path / "disparity.pgm").read_bytes() == image
     assert strip(first.report) == strip(second.report)
+
+
+def test_an_image_over_opencvs_pixel_limit_is_bad_input(stereovp, tmp_path):
+    # A PNG header claiming 40000 x 40000 (1.6 G pixels, over OpenCV's 2^30 limit).
+    import struct
+    import zlib
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+    png = tmp_path / "huge.png"
+    png.write_bytes(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 40000, 40000, 8, 0, 0, 0, 0)) +
+                    chunk(b"IDAT", zlib.compress(b"\0" * 100)) + chunk(b"IEND", b""))
+    r = stereovp("run", CONFIG, "--load", f"{png}@0x10000000", firmware="census_stereo_small", report=False)
+    assert r.rc == 2
+    assert f"--load {png}: cannot read the file as an image (OpenCV: pixels <= CV_IO_MAX_IMAGE_PIXELS)" in r.err

@@ -91,3 +91,11 @@ def test_a_block_started_at_an_absurd_size_completes_at_once(stereovp):
     assert int(m.group(1), 16) == 0b1110 and int(m.group(2), 16) == 0b1100
     mean = r.report["components"]["mean_left"]
     assert mean["rejected_starts"] == 1 and mean["frames"] == 0
+
+
+def test_a_wfi_nothing_can_wake_is_a_hang_not_a_time_limit(stereovp):
+    r = stereovp("run", DEFAULT, "--max-time", "5s", firmware="misbehave_wfi_forever")
+    assert r.rc == 125
+    assert re.search(r"firmware hangs: WFI at PC 0x[0-9a-f]+ waits for an interrupt that nothing will raise", r.err)
+    assert r.report["end"] == "hang"
+    assert r.report["sim_time_s"] < 0.001, "found at once, not at --max-time"

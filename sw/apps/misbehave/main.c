@@ -15,6 +15,7 @@
  *   8 pc_unmapped          a branch to an address where nothing is mapped
  *   9 pc_mmio              a branch into the UART's registers
  *  10 hls_absurd_size      (census config) a block started at 65535 x 65535
+ *  11 wfi_forever          WFI with no interrupt enabled anywhere: nothing can wake it
  */
 #include <inttypes.h>
 #include <stdint.h>
@@ -135,6 +136,9 @@ int main(void)
     jump(UNMAPPED_ADDRESS);
 #elif MISBEHAVE_CASE == 9
     jump(SOC_UART0_BASE);
+#elif MISBEHAVE_CASE == 11
+    for (;;)
+        bsp_wfi();
 #elif MISBEHAVE_CASE == 10
     mmio_write32(SOC_MEAN_LEFT_BASE, MEAN_WIDTH_OFFSET, 0xFFFF);
     mmio_write32(SOC_MEAN_LEFT_BASE, MEAN_HEIGHT_OFFSET, 0xFFFF);

@@ -62,6 +62,28 @@ TEST(ElfImage, RejectsTruncatedSegment) {
     f.resize(124);
     expect_error(f, "segment 0 truncated");
 }
+TEST(ElfImage, ProgramHeaderOffsetNear2To64DoesNotWrapTheCheck) {
+    auto f = make_elf();
+    const uint64_t phoff = ~uint64_t{0} - 0x3F;  // phoff + 56 wraps to a small number
+    std::memcpy(&f[32], &phoff, 8);
+    expect_error(f, "program headers truncated");
+}
+TEST(ElfImage, RejectsASegmentThatWrapsTheAddressSpace) {
+    auto f = make_elf(183, 2, 0xFFFFFFFFFFFFFFF8ull);  // 16 bytes of memory from 2^64 - 8
+    expect_error(f, "segment 0 wraps past the end of the address space");
+}
+std::string load_error(const std::string& path) {
+    try {
+        ElfImage::load(path);
+    } catch (const ElfError& e) {
+        return e.what();
+    }
+    return "";
+}
+TEST(ElfImage, ADirectoryOrADeviceIsNoFirmwareFile) {
+    EXPECT_EQ(load_error("/"), "/: is a directory");
+    EXPECT_EQ(load_error("/dev/zero"), "/dev/zero: is not a regular file");
+}
 TEST(ElfImage, MissingFile) {
     EXPECT_THROW(ElfImage::load("/nonexistent/fw.elf"), ElfError);
 }

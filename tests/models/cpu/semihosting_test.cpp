@@ -83,5 +83,17 @@ TEST(Semihosting, BadPointerAndUnknownCall) {
     EXPECT_EQ(s.call(0x99, 0, h).x0, ~uint64_t{0});
 }
 
+TEST(Semihosting, HugeWriteLengthIsABadPointerNotAnAllocation) {
+    // fd 1, a buffer of 4 bytes, but a length of 2^62: reported before anything is allocated.
+    FakeHost h;
+    const uint64_t block[3] = {1, 0x800, uint64_t{1} << 62};
+    h.put(0x700, block, sizeof block);
+    h.put(0x800, "abcd", 4);
+    Semihosting s;
+    const Semihosting::Result r = s.call(Semihosting::SYS_WRITE, 0x700, h);
+    EXPECT_TRUE(r.bad_pointer);
+    EXPECT_EQ(r.x0, uint64_t{1} << 62) << "nothing written";
+}
+
 }  // namespace
 }  // namespace stereovp
