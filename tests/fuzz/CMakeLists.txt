@@ -5,7 +5,8 @@
 # (label fuzz) fuzzes for STEREOVP_FUZZ_SECONDS on a scratch copy of the seeds.
 # Otherwise the same harness links a replay main, and ctest fuzz_replay.<name>
 # (label unit) runs every seed once: the corpora are a regression test of every
-# build, the sanitized one included.
+# build (a gcc STEREOVP_SANITIZE one included; with STEREOVP_FUZZ, libFuzzer
+# runs the seeds first).
 set(STEREOVP_FUZZ_SECONDS 60 CACHE STRING "seconds of fuzzing per harness in ctest -L fuzz")
 set(_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 add_custom_target(stereovp_fuzzers)
