@@ -1,17 +1,14 @@
 #include "platform/image_io.h"
 
-#include <cctype>
-#include <cerrno>
 #include <cstdlib>
 #include <string_view>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "models/common/input_file.h"
 #include "platform/config.h"
+#include "platform/opencv_module.h"
 #include "platform/output_file.h"
+#include "platform/pgm.h"
 #include "platform/platform.h"
 
 namespace stereovp {
@@ -30,16 +27,6 @@ int jet_range(const std::string& format) {
     return *end == '\0' && n >= 1 && n <= 255 ? int(n) : -1;
 }
 
-uint64_t parse_address(const std::string& text, const std::string& option) {
-    // strtoull would take "-1" as 2^64-1 and saturate what does not fit 64 bits.
-    char* end = nullptr;
-    errno = 0;
-    const unsigned long long v = std::strtoull(text.c_str(), &end, 0);
-    if (text.empty() || !std::isxdigit(static_cast<unsigned char>(text[0])) || *end != '\0' || errno == ERANGE)
-        throw InputError(option + ": '" + text + "' is not a 64-bit address (e.g. 0x10000000)");
-    return v;
-}
-
 // One dimension of "WxH": 1..65535 in plain decimal, checked as text so that
 // no value wraps on its way to int.
 bool parse_dimension(const std::string& text, int& out) {
@@ -56,13 +43,50 @@ void parse_size(const std::string& text, const std::string& option, int& w, int&
         throw InputError(option + ": '" + text + "' is not a size WIDTHxHEIGHT, each 1..65535 (e.g. 640x480)");
 }
 
+std::string bytes_text(uint64_t n) { return std::to_string(n) + " bytes"; }
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+void check_fits(const MemoryTarget& target, int width, int height, const std::string& option) {
+    const uint64_t bytes = uint64_t(width) * uint64_t(height);
+    if (bytes > target.limit)
+        throw InputError(option + ": the " + std::to_string(width) + "x" + std::to_string(height) + " image (" +
+                         bytes_text(bytes) + ") does not fit " + target.label + "; give a smaller :WxH");
+}
+
 }  // namespace
+
+GreyImage decode_image(std::vector<uint8_t> bytes, const LoadSpec& spec) {
+    const std::string option = "--load " + spec.file + (spec.target.empty() ? "" : "@" + spec.target);
+    if (ends_with(spec.file, ".raw")) {
+        if (!spec.width) throw InputError(option + ": a .raw file needs its size, FILE@BUFFER:WxH");
+        const uint64_t want = uint64_t(spec.width) * uint64_t(spec.height);
+        if (bytes.size() != want)
+            throw InputError(option + ": " + spec.file + " holds " + bytes_text(bytes.size()) + ", not the " +
+                             std::to_string(spec.width) + "x" + std::to_string(spec.height) + " = " +
+                             bytes_text(want) + " of 8-bit raw pixels");
+        return GreyImage{spec.width, spec.height, std::move(bytes)};
+    }
+    try {
+        std::optional<GreyImage> pgm = decode_pgm(bytes);
+        GreyImage img = pgm ? std::move(*pgm) : opencv_module().decode_grey(bytes);
+        if (spec.width && (img.width != spec.width || img.height != spec.height))
+            img = opencv_module().resize(img, spec.width, spec.height);
+        return img;
+    } catch (const SetupError&) {
+        throw;
+    } catch (const std::runtime_error& e) {
+        throw InputError("--load " + spec.file + ": " + e.what());
+    }
+}
 
 LoadSpec parse_load(const std::string& text) {
     const std::string option = "--load " + text;
     const auto at = text.rfind('@');
-    if (at == std::string::npos || at == 0)
-        throw InputError(option + ": expected FILE@ADDR[:WxH], e.g. left.png@0x10000000:640x480");
+    if (at == std::string::npos || at == 0 || at + 1 == text.size())
+        throw InputError(option + ": expected FILE@BUFFER[:WxH], e.g. left.png@left:640x480");
     LoadSpec s;
     s.file = text.substr(0, at);
     std::string rest = text.substr(at + 1);
@@ -71,7 +95,7 @@ LoadSpec parse_load(const std::string& text) {
         parse_size(rest.substr(colon + 1), option, s.width, s.height);
         rest = rest.substr(0, colon);
     }
-    s.address = parse_address(rest, option);
+    s.target = rest;
     return s;
 }
 
@@ -80,10 +104,10 @@ DumpSpec parse_dump(const std::string& text) {
     const auto at = text.find('@');
     const auto c1 = text.find(':');
     const auto c2 = c1 == std::string::npos ? c1 : text.find(':', c1 + 1);
-    if (at == std::string::npos || c2 == std::string::npos || c2 > at || at + 1 == text.size())
-        throw InputError(option + ": expected ADDR:WxH:FORMAT@FILE, e.g. 0x12000000:640x480:png8@disparity.png");
+    if (at == std::string::npos || c2 == std::string::npos || c2 > at || at + 1 == text.size() || c1 == 0)
+        throw InputError(option + ": expected BUFFER:WxH:FORMAT@FILE, e.g. disparity:640x480:png8@disparity.png");
     DumpSpec s;
-    s.address = parse_address(text.substr(0, c1), option);
+    s.target = text.substr(0, c1);
     parse_size(text.substr(c1 + 1, c2 - c1 - 1), option, s.width, s.height);
     s.format = text.substr(c2 + 1, at - c2 - 1);
     s.file = text.substr(at + 1);
@@ -92,85 +116,71 @@ DumpSpec parse_dump(const std::string& text) {
     return s;
 }
 
-cv::Mat decode_image(const std::vector<uint8_t>& bytes, const LoadSpec& spec) {
-    const std::string option = "--load " + spec.file;
-    cv::Mat img;
-    try {
-        img = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE);
-        if (img.empty()) throw InputError(option + ": cannot read the file as an image");
-        if (spec.width && (img.cols != spec.width || img.rows != spec.height)) {
-            const bool shrink = spec.width < img.cols && spec.height < img.rows;
-            cv::Mat resized;
-            cv::resize(img, resized, cv::Size(spec.width, spec.height), 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
-            img = resized;
-        }
-    } catch (const cv::Exception& e) {
-        // OpenCV's own limits (e.g. more pixels than OPENCV_IO_MAX_IMAGE_PIXELS) and corrupt data.
-        throw InputError(option + ": cannot read the file as an image (OpenCV: " + e.err + ")");
+MemoryTarget resolve_target(const nlohmann::json& config, const std::string& target, const std::string& option) {
+    MemoryTarget t;
+    const auto& buffers = config.value("buffers", nlohmann::json::object());
+    if (target.empty() || !buffers.contains(target) || target.front() == '_') {
+        std::string names;
+        for (const auto& [name, b] : buffers.items())
+            if (name.front() != '_') names += (names.empty() ? "" : ", ") + name;
+        throw InputError(option + ": no buffer '" + target + "' in the config (" +
+                         (names.empty() ? "it has no buffers: add a `buffers:` section" : "buffers: " + names) + ")");
     }
-    if (!img.isContinuous()) img = img.clone();
-    return img;
+    const auto& b = buffers.at(target);
+    t.address = b.at("base").get<uint64_t>();
+    t.limit = b.at("size").get<uint64_t>();
+    t.label = "buffer " + target + " (" + bytes_text(t.limit) + ")";
+    return t;
 }
 
 std::pair<int, int> load_image(Platform& platform, const LoadSpec& spec) {
-    const std::string option = "--load " + spec.file;
-    auto stored = [&](const std::string& why, int w, int h) {
-        return InputError(option + " (" + std::to_string(w) + "x" + std::to_string(h) + "): " + why);
-    };
-    // With a size given, the destination is known before any pixel is decoded or resized.
-    if (spec.width) {
-        try {
-            platform.check_memory_range(spec.address, uint64_t(spec.width) * uint64_t(spec.height));
-        } catch (const InputError& e) {
-            throw stored(e.what(), spec.width, spec.height);
-        }
-    }
+    const std::string option = "--load " + spec.file + "@" + spec.target;
+    const MemoryTarget target = resolve_target(platform.config(), spec.target, option);
+    // With a size given, whether it fits is known before any pixel is decoded or resized.
+    if (spec.width) check_fits(target, spec.width, spec.height, option);
     std::vector<uint8_t> bytes;
     try {
         bytes = read_input_file(spec.file, kMaxImageFile);
     } catch (const InputFileError& e) {
-        throw InputError(option + ": cannot read the file as an image: " + e.what());
+        throw InputError("--load " + spec.file + ": cannot read the file as an image: " + e.what());
     }
-    const cv::Mat img = decode_image(bytes, spec);
+    GreyImage img = decode_image(std::move(bytes), spec);
+    check_fits(target, img.width, img.height, option);
     try {
-        platform.debug_access(spec.address, img.data, img.total(), true);
+        platform.debug_access(target.address, img.pixels.data(), img.pixels.size(), true);
     } catch (const InputError& e) {
-        throw stored(e.what(), img.cols, img.rows);
+        throw InputError("--load " + spec.file + " (" + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                         "): " + e.what());
     }
-    return {img.cols, img.rows};
+    return {img.width, img.height};
 }
 
-void check_dump(Platform& platform, const DumpSpec& spec) {
-    try {
-        platform.check_memory_range(spec.address, uint64_t(spec.width) * uint64_t(spec.height));
-    } catch (const InputError& e) {
-        throw InputError("--dump " + spec.file + ": " + e.what());
-    }
+void check_dump(const nlohmann::json& config, const DumpSpec& spec) {
+    const std::string option = "--dump " + spec.target + ":" + std::to_string(spec.width) + "x" +
+                               std::to_string(spec.height);
+    const MemoryTarget target = resolve_target(config, spec.target, option);
+    const uint64_t bytes = uint64_t(spec.width) * uint64_t(spec.height);
+    if (bytes > target.limit)
+        throw InputError(option + ": " + bytes_text(bytes) + " is more than " + target.label + " holds");
+    // The validator keeps buffers inside their memory: only the file can still fail, so try it now.
     check_output_path("--dump", spec.file);
 }
 
 void dump_image(Platform& platform, const DumpSpec& spec) {
-    cv::Mat img(spec.height, spec.width, CV_8UC1);
-    platform.debug_access(spec.address, img.data, img.total(), false);
+    const MemoryTarget target = resolve_target(platform.config(), spec.target, "--dump " + spec.target);
+    GreyImage img{spec.width, spec.height, std::vector<uint8_t>(uint64_t(spec.width) * uint64_t(spec.height))};
+    platform.debug_access(target.address, img.pixels.data(), img.pixels.size(), false);
     // Encoded by format, not by the file name's extension.
     std::vector<uint8_t> bytes;
-    bool ok = true;
-    if (spec.format == "raw8") {
-        bytes.assign(img.data, img.data + img.total());
-    } else if (spec.format.rfind("jet", 0) == 0) {
-        double max = jet_range(spec.format);
-        if (max == 0) cv::minMaxLoc(img, nullptr, &max);
-        cv::Mat scaled, colour;
-        img.convertTo(scaled, CV_8U, max > 0 ? 255.0 / max : 1.0);
-        cv::applyColorMap(scaled, colour, cv::COLORMAP_JET);
-        if (jet_range(spec.format) > 0) colour.setTo(cv::Scalar(0, 0, 0), img > max);  // invalid: black
-        ok = cv::imencode(".png", colour, bytes);
-    } else {
-        ok = cv::imencode(spec.format == "pgm8" ? ".pgm" : ".png", img, bytes);
-    }
-    if (!ok) throw InputError("--dump " + spec.file + ": OpenCV could not encode the image as " + spec.format);
-    write_output_file("--dump", spec.file,
-                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+    if (spec.format == "raw8")
+        bytes = img.pixels;
+    else if (spec.format == "pgm8")
+        bytes = encode_pgm(img);
+    else if (spec.format == "png8")
+        bytes = opencv_module().encode_png(img);
+    else
+        bytes = opencv_module().encode_jet_png(img, jet_range(spec.format));
+    write_output_file("--dump", spec.file, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace stereovp

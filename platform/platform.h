@@ -14,8 +14,8 @@
 #include "models/stream/axi_stream.h"
 #include "models/common/console.h"
 #include "models/cpu/arm_cpu.h"
-#include "platform/component.h"
-#include "platform/model_registry.h"
+#include "models/common/component.h"
+#include "models/common/model_registry.h"
 
 namespace stereovp {
 
@@ -23,6 +23,8 @@ namespace stereovp {
 struct PlatformOptions {
     std::string uart_out;  ///< file for UART output; empty = stdout
     bool trace = false;    ///< record a bus/DMA timeline for write_trace()
+    /// The firmware's argv (SYS_GET_CMDLINE): its path, then the arguments after `--`.
+    std::vector<std::string> firmware_argv;
 };
 
 /// @brief The elaborated SoC: every component the config names, the
@@ -53,8 +55,6 @@ public:
     /// through its debug transport (no simulated time); throws InputError when
     /// the range is not inside one memory region. Usable before and after the run.
     void debug_access(uint64_t address, uint8_t* data, uint64_t length, bool write);
-    /// The checks of debug_access alone (InputError), without moving data.
-    void check_memory_range(uint64_t address, uint64_t length) const;
     /// Writes the Perfetto / Chrome trace-event JSON (needs options.trace).
     void write_trace(const std::string& path) const;
 
@@ -64,7 +64,6 @@ private:
     void build_interconnect();
     void build_streams();
     std::vector<AddressWindow> address_map() const;
-    const Router::Region& memory_region(uint64_t address, uint64_t length) const;
 
     nlohmann::json config_;
     std::unique_ptr<Console> console_;

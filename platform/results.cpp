@@ -1,5 +1,6 @@
 #include "platform/results.h"
 
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <functional>
@@ -9,7 +10,7 @@
 
 namespace stereovp {
 
-std::vector<std::string> write_results(Platform& platform, const RunResult& result, const ResultFiles& files) {
+std::vector<std::string> write_results(Platform& platform, RunResult result, const ResultFiles& files) {
     std::vector<std::string> failed;
     auto attempt = [&](const std::function<void()>& write) {
         try {
@@ -28,6 +29,9 @@ std::vector<std::string> write_results(Platform& platform, const RunResult& resu
     });
     if (!platform.uart_console().flush()) failed.emplace_back("UART output: write error (--uart-out or stdout)");
     if (std::fflush(stdout) != 0 || std::ferror(stdout)) failed.emplace_back("stdout: write error");
+    // Last, so its shutdown figure covers everything the run does after the simulation.
+    result.wall.shutdown_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - result.simulation_end).count();
     if (!files.report.empty()) {
         nlohmann::json report = make_report(platform, result);
         if (!failed.empty()) report["output_errors"] = failed;

@@ -18,9 +18,10 @@ struct ResultFiles {
 
 /// Writes every dump, the trace and the report, each whatever happened to the
 /// others, so one unwritable file loses no other result. Also checks that the
-/// UART and stdout output reached their files. Returns one message per output
+/// UART and stdout output reached their files. The report's shutdown time
+/// ends here, after everything but the report itself. Returns one message per output
 /// that failed; the report (if it could be written) lists them under
 /// `output_errors`.
-std::vector<std::string> write_results(Platform& platform, const RunResult& result, const ResultFiles& files);
+std::vector<std::string> write_results(Platform& platform, RunResult result, const ResultFiles& files);
 
 }  // namespace stereovp

@@ -45,6 +45,11 @@ def _fail(path: str, message: str) -> GenError:
     return GenError([Diagnostic(Loc(path, 1, 1), "", message)])
 
 
+def _same_bytes(a: str, b: str) -> bool:
+    with open(a, "rb") as fa, open(b, "rb") as fb:
+        return fa.read() == fb.read()
+
+
 class OutputDir:
     """Collects files in a staging directory; commit() moves it into place at once.
 
@@ -53,8 +58,9 @@ class OutputDir:
     (a parent that is a file, no permission, a full disk) become GenError.
     """
 
-    def __init__(self, dest: str):
+    def __init__(self, dest: str, keep_unchanged: bool = False):
         self.dest = os.path.abspath(dest)
+        self.keep_unchanged = keep_unchanged
         parent = os.path.dirname(self.dest)
         if os.path.lexists(self.dest) and not os.path.isdir(self.dest):
             raise _fail(self.dest, "output path exists and is not a directory; refusing to replace it")
@@ -88,6 +94,8 @@ class OutputDir:
                 self.discard()
                 raise _fail(self.dest, "output directory exists and was not made by gen; refusing to replace it "
                             "(remove it or pick another)")
+            if self.keep_unchanged:
+                self._keep_timestamps()
             old = self.dest + f".old-{os.getpid()}"
         try:
             if old:
@@ -98,6 +106,14 @@ class OutputDir:
             raise _fail(self.dest, f"cannot move the output into place: {exc.strerror}") from None
         if old:
             shutil.rmtree(old, ignore_errors=True)
+
+    def _keep_timestamps(self) -> None:
+        """Give every file whose bytes did not change its old modification time."""
+        for rel in self.files:
+            old, new = os.path.join(self.dest, rel), os.path.join(self.stage, rel)
+            if os.path.isfile(old) and _same_bytes(old, new):
+                stat = os.stat(old)
+                os.utime(new, ns=(stat.st_atime_ns, stat.st_mtime_ns))
 
     def discard(self) -> None:
         shutil.rmtree(self.stage, ignore_errors=True)

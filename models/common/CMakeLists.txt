@@ -1,1 +1,2 @@
-stereovp_add_component(common SOURCES register_bank.cpp input_file.cpp)
+stereovp_add_component(common SOURCES register_bank.cpp model_registry.cpp input_file.cpp
+  DEPS nlohmann_json::nlohmann_json PkgConfig::SystemC)

@@ -7,12 +7,16 @@
 # (label unit) runs every seed once: the corpora are a regression test of every
 # build (a gcc STEREOVP_SANITIZE one included; with STEREOVP_FUZZ, libFuzzer
 # runs the seeds first).
+#
+# The harnesses live in build/bin: stereovp finds its image module and its
+# validator relative to its executable (platform/install_layout.h), and so do
+# they, in the same build/lib and build/share.
 set(STEREOVP_FUZZ_SECONDS 60 CACHE STRING "seconds of fuzzing per harness in ctest -L fuzz")
 set(_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 add_custom_target(stereovp_fuzzers)
 
 function(stereovp_add_fuzzer name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;USES" ${ARGN})
   set(target fuzz_${name})
   if(STEREOVP_FUZZ)
     add_executable(${target} ${ARG_SOURCES} sc_main_unused.cpp)
@@ -25,6 +29,10 @@ function(stereovp_add_fuzzer name)
   target_compile_definitions(${target} PRIVATE
     STEREOVP_FUZZ_CONFIG="${PROJECT_SOURCE_DIR}/configs/census_640x480.yaml")
   target_link_libraries(${target} PRIVATE ${ARG_DEPS})
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  if(ARG_USES)
+    add_dependencies(${target} ${ARG_USES})
+  endif()
   add_dependencies(stereovp_fuzzers ${target})
   if(STEREOVP_FUZZ)
     # New inputs go to a scratch corpus in the build tree, so the seeds in
@@ -42,8 +50,9 @@ endfunction()
 
 stereovp_add_fuzzer(elf SOURCES elf_fuzzer.cpp DEPS stereovp_cpu)
 stereovp_add_fuzzer(semihosting SOURCES semihosting_fuzzer.cpp DEPS stereovp_cpu)
-stereovp_add_fuzzer(image SOURCES image_fuzzer.cpp DEPS stereovp_platform)
-stereovp_add_fuzzer(register_space SOURCES register_space_fuzzer.cpp DEPS stereovp_platform)
+stereovp_add_fuzzer(image SOURCES image_fuzzer.cpp DEPS stereovp_platform opencv_core USES stereovp_opencv)
+stereovp_add_fuzzer(register_space SOURCES register_space_fuzzer.cpp
+  DEPS stereovp_platform stereovp_sc_test_support USES stereovp_python_package)
 
 # The validator (Python): an in-process mutator over the configs and bad configs.
 if(STEREOVP_FUZZ)

@@ -1,6 +1,8 @@
-// The image loader on arbitrary bytes: OpenCV's decoders and the resize
-// behind --load FILE@ADDR:WxH, and the --load/--dump option parsers. Each
-// gives a result that matches its spec or an InputError, nothing else.
+// The image loader on arbitrary bytes: the native PGM and raw readers, the
+// dlopen'ed OpenCV module's decoders and resize behind --load FILE@BUFFER:WxH
+// (the harness lives in build/bin so that the module is found as stereovp
+// finds it), and the --load/--dump option parsers. Each gives a result that
+// matches its spec or an InputError, nothing else.
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -14,17 +16,18 @@
 
 namespace {
 
-void decode(stereovp::fuzz::FuzzInput& in) {
+void decode(stereovp::fuzz::FuzzInput& in, bool raw) {
     stereovp::LoadSpec spec;
-    spec.file = "fuzz.img";
+    spec.file = raw ? "fuzz.raw" : "fuzz.img";
     // Small target sizes (or none): the resize runs on every decoded image.
     const uint8_t w = in.take<uint8_t>(), h = in.take<uint8_t>();
     if (w && h) spec.width = w, spec.height = h;
     const std::string bytes = in.rest();
     try {
-        const cv::Mat img = stereovp::decode_image(std::vector<uint8_t>(bytes.begin(), bytes.end()), spec);
-        if (img.type() != CV_8UC1 || !img.isContinuous() || img.empty()) std::abort();
-        if (spec.width && (img.cols != spec.width || img.rows != spec.height)) std::abort();
+        const stereovp::GreyImage img = stereovp::decode_image(std::vector<uint8_t>(bytes.begin(), bytes.end()), spec);
+        if (img.width < 1 || img.height < 1 || img.pixels.size() != std::size_t(img.width) * std::size_t(img.height))
+            std::abort();
+        if (spec.width && (img.width != spec.width || img.height != spec.height)) std::abort();
     } catch (const stereovp::InputError&) {
     }
 }
@@ -57,9 +60,10 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     stereovp::fuzz::FuzzInput in(data, size);
-    if (in.take<uint8_t>() & 1)
+    const uint8_t mode = in.take<uint8_t>();
+    if (mode & 1)
         parse_options(in);
     else
-        decode(in);
+        decode(in, mode & 2);
     return 0;
 }

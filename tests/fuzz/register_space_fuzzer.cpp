@@ -1,11 +1,14 @@
 // Random MMIO sequences against every register-bearing model of the census
 // SoC (UART, GIC-400 distributor and CPU interface, both AXI DMAs, the five
-// HLS blocks), through the bus as the CPU would reach them and through a TLM
-// protocol checker, with simulated time passing in between so DMAs and blocks
-// act on what was written. Each input gets a fresh SoC: a SystemC context of
-// its own, built from the resolved config once loaded.
+// HLS blocks), through the bus as the CPU would reach them and through the
+// TLM-2.0 protocol checker of the unit benches, with simulated time passing in
+// between so DMAs and blocks act on what was written. Each input gets a fresh
+// SoC, built by the model registry from the resolved config (loaded once) in
+// a SystemC context of its own. A protocol violation aborts with its message,
+// so libFuzzer keeps the input.
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -15,11 +18,11 @@
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 
+#include "models/common/model_registry.h"
 #include "platform/config.h"
-#include "platform/model_registry.h"
 #include "platform/platform.h"
 #include "tests/fuzz/fuzz_input.h"
-#include "tests/fuzz/tlm_checker.h"
+#include "tests/support/tlm_protocol_checker.h"
 
 namespace {
 
@@ -77,12 +80,16 @@ stereovp::PlatformOptions quiet_uart() {
     return o;
 }
 
+// Violations are collected, not reported to GoogleTest: there is no test here.
+constexpr stereovp::test::TlmProtocolChecker::Options kCollect{false, false};
+
 struct Soc {
-    stereovp::fuzz::TlmChecker checker{"checker"};
+    stereovp::test::TlmProtocolChecker checker{"checker", kCollect};
     Driver driver;
     stereovp::Platform platform;
-    Soc(const stereovp::ModelRegistry& registry, stereovp::fuzz::FuzzInput in)
-        : driver("driver", in), platform(g_config, registry, quiet_uart(), checker.initiator_socket) {
+    explicit Soc(stereovp::fuzz::FuzzInput in)
+        : driver("driver", in),
+          platform(g_config, stereovp::ModelRegistry::global(), quiet_uart(), checker.initiator_socket) {
         driver.socket.bind(checker.target_socket);
     }
 };
@@ -101,21 +108,18 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     // Longer sequences find nothing shorter ones would not, at a higher cost per input.
     size = std::min<std::size_t>(size, 1024);
-    static stereovp::ModelRegistry registry = [] {
-        stereovp::ModelRegistry r;
-        stereovp::register_builtin_models(r);
-        return r;
-    }();
     // SystemC elaborates once per context: each input builds and runs in a new one.
     sc_core::sc_simcontext* original = sc_core::sc_get_curr_simcontext();
     sc_core::sc_curr_simcontext = new sc_core::sc_simcontext;
     sc_core::sc_default_global_context = sc_core::sc_curr_simcontext;
     {
-        auto soc = std::make_unique<Soc>(registry, stereovp::fuzz::FuzzInput(data, size));
+        auto soc = std::make_unique<Soc>(stereovp::fuzz::FuzzInput(data, size));
         // An operation takes at least 3 bytes and at most 65 us; what they started gets 1 ms more.
         const double ops = double(size) / 3 + 1;
         sc_core::sc_start(sc_time(ops * 65.536 + 1000, sc_core::SC_US));
         if (!soc->driver.finished) std::abort();  // a bus access that never returned
+        for (const auto& v : soc->checker.violations()) std::fprintf(stderr, "TLM protocol violation: %s\n", v.c_str());
+        if (!soc->checker.violations().empty()) std::abort();
     }
     delete sc_core::sc_curr_simcontext;
     sc_core::sc_curr_simcontext = original;

@@ -1,6 +1,7 @@
 """Firmware that misbehaves (sw/apps/misbehave): each case ends in the model's
 documented register answer or in a diagnostic naming component, address and PC,
-never in a crash or a hang. Expected bits come from PG021 and the block catalog."""
+never in a crash or a hang. Expected bits come from PG021 and the block catalog.
+One ELF per config (misbehave: zu9eg, misbehave_census), the case its argument."""
 import re
 import sys
 
@@ -12,6 +13,7 @@ sys.path.insert(0, str(ROOT))
 from gen import catalog as catalog_mod  # noqa: E402
 
 DEFAULT = "configs/zu9eg.yaml"
+CENSUS = "configs/census_640x480.yaml"
 # PG021 MM2S_DMASR bits.
 HALTED, IDLE, INT_ERR, SLV_ERR, DEC_ERR, IOC_IRQ, ERR_IRQ = 1 << 0, 1 << 1, 1 << 4, 1 << 5, 1 << 6, 1 << 12, 1 << 14
 
@@ -29,14 +31,14 @@ def status(r, case):
     ("dma_source_unmapped", DEC_ERR),  # nothing at 0x90000000: DECERR
 ])
 def test_dma_errors_halt_the_channel_with_the_pg021_error_bit(stereovp, case, error):
-    r = stereovp("run", DEFAULT, firmware=f"misbehave_{case}")
+    r = stereovp("run", DEFAULT, firmware="misbehave", argv=[case])
     assert r.rc == 0, r.err
     assert status(r, case) == HALTED | error | ERR_IRQ
     assert r.report["components"]["dma0"]["mm2s"]["errors"] == 1
 
 
 def test_dma_length_written_while_busy_is_no_restart(stereovp):
-    r = stereovp("run", DEFAULT, firmware="misbehave_dma_restart_busy")
+    r = stereovp("run", DEFAULT, firmware="misbehave", argv=["dma_restart_busy"])
     assert r.rc == 0, r.err
     m = re.search(r"MM2S_DMASR 0x([0-9a-f]+) S2MM_LENGTH (\d+) last byte (\d+)", r.out)
     assert m, r.out
@@ -53,7 +55,7 @@ def first_uart_gap():
 
 
 def test_a_write_to_every_uart_offset_stops_at_the_first_without_a_register(stereovp):
-    r = stereovp("run", DEFAULT, firmware="misbehave_every_uart_offset")
+    r = stereovp("run", DEFAULT, firmware="misbehave", argv=["every_uart_offset"])
     gap = first_uart_gap()
     assert r.rc == 125
     assert re.search(rf"bus error: decode error \(no register at this offset\) on a 4-byte write at "
@@ -63,25 +65,25 @@ def test_a_write_to_every_uart_offset_stops_at_the_first_without_a_register(ster
 
 
 def test_an_interrupt_never_cleared_is_taken_again_at_once(stereovp):
-    r = stereovp("run", DEFAULT, firmware="misbehave_irq_storm", timeout=120)
+    r = stereovp("run", DEFAULT, firmware="misbehave", argv=["irq_storm"], timeout=120)
     assert r.rc == 0, r.err
     assert "misbehave: irq_storm: 10000 entries" in r.out
 
 
 def test_a_branch_to_nothing_stops_with_the_address(stereovp):
-    r = stereovp("run", DEFAULT, firmware="misbehave_pc_unmapped")
+    r = stereovp("run", DEFAULT, firmware="misbehave", argv=["pc_unmapped"])
     assert r.rc == 125
     assert "unmapped instruction fetch at address 0x90000000" in r.err
 
 
 def test_a_branch_into_registers_names_the_device(stereovp):
-    r = stereovp("run", DEFAULT, firmware="misbehave_pc_mmio")
+    r = stereovp("run", DEFAULT, firmware="misbehave", argv=["pc_mmio"])
     assert r.rc == 125
     assert "at PC 0xff000000, in uart0.regs (registers, not memory)" in r.err
 
 
 def test_a_block_started_at_an_absurd_size_completes_at_once(stereovp):
-    r = stereovp("run", "configs/census_640x480.yaml", firmware="misbehave_hls_absurd_size")
+    r = stereovp("run", CENSUS, firmware="misbehave_census", argv=["hls_absurd_size"])
     assert r.rc == 0, r.err
     m = re.search(r"misbehave: hls_absurd_size: CTRL 0x([0-9a-f]+) then 0x([0-9a-f]+)", r.out)
     assert m, r.out
@@ -94,8 +96,38 @@ def test_a_block_started_at_an_absurd_size_completes_at_once(stereovp):
 
 
 def test_a_wfi_nothing_can_wake_is_a_hang_not_a_time_limit(stereovp):
-    r = stereovp("run", DEFAULT, "--max-time", "5s", firmware="misbehave_wfi_forever")
+    r = stereovp("run", DEFAULT, "--max-time", "5s", firmware="misbehave", argv=["wfi_forever"])
     assert r.rc == 125
     assert re.search(r"firmware hangs: WFI at PC 0x[0-9a-f]+ waits for an interrupt that nothing will raise", r.err)
     assert r.report["end"] == "hang"
     assert r.report["sim_time_s"] < 0.001, "found at once, not at --max-time"
+
+
+def test_the_irq_storm_takes_its_entry_count_as_an_argument(stereovp):
+    r = stereovp("run", DEFAULT, firmware="misbehave", argv=["irq_storm", "--entries", "37"])
+    assert r.rc == 0, r.err
+    assert "misbehave: irq_storm: 37 entries" in r.out
+
+
+def test_a_block_started_at_a_legal_size_runs_its_frame_instead(stereovp):
+    # 8 x 4 is within mean_left's max 640 x 480: accepted (no rejected start), the
+    # block waits for its input; nothing feeds it, so ap_done never shows.
+    r = stereovp("run", CENSUS, firmware="misbehave_census", argv=["hls_absurd_size", "--width", "8", "--height", "4"])
+    assert r.rc == 0, r.err
+    m = re.search(r"misbehave: hls_absurd_size: CTRL 0x([0-9a-f]+) then 0x([0-9a-f]+)", r.out)
+    assert m, r.out
+    assert not int(m.group(1), 16) & 0b10, "no ap_done without input"
+    assert r.report["components"]["mean_left"]["rejected_starts"] == 0
+
+
+@pytest.mark.parametrize("firmware, argv, shown", [
+    ("misbehave", [], "cases: dma_length_zero"),
+    ("misbehave", ["hls_absurd_size"], "unknown case 'hls_absurd_size'"),  # no HLS blocks in zu9eg
+    ("misbehave_census", ["dma_length_zero"], "unknown case 'dma_length_zero'"),  # no dma0 there
+    ("misbehave", ["irq_storm", "--entries", "0"], "--entries 0 is out of range 1..1000000"),
+])
+def test_an_unknown_case_or_bad_option_is_a_usage_error(stereovp, firmware, argv, shown):
+    config = CENSUS if firmware == "misbehave_census" else DEFAULT
+    r = stereovp("run", config, firmware=firmware, argv=argv)
+    assert r.rc == 2, r.out + r.err
+    assert shown in r.out and "usage:" in r.out
