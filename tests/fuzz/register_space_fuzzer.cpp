@@ -1,5 +1,5 @@
 // Random MMIO sequences against every register-bearing model of the census
-// SoC (UART, GIC-400 distributor and CPU interface, both AXI DMAs, the five
+// SoC (UART, GIC-400 distributor and CPU interface, both AXI DMAs, the seven
 // HLS blocks), through the bus as the CPU would reach them and through the
 // TLM-2.0 protocol checker of the unit benches, with simulated time passing in
 // between so DMAs and blocks act on what was written. Each input gets a fresh
