@@ -22,8 +22,11 @@ if(STEREOVP_SANITIZE)
   # Debian's gcc links with --as-needed by default but drops it under
   # -fsanitize; the link of the SystemC/OpenCV executables relies on it.
   target_link_options(stereovp_instrumentation INTERFACE ${_sanitizers} -Wl,--as-needed)
-  # The sanitizers' default options (halt on the first report, no leak check).
-  target_sources(stereovp_instrumentation INTERFACE ${CMAKE_CURRENT_LIST_DIR}/sanitizer_options.cpp)
+  # The sanitizers' default options (halt on the first report, no leak check),
+  # in executables only: the platform links the model libraries whole, and a
+  # copy in each would be defined again.
+  target_sources(stereovp_instrumentation INTERFACE
+    $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:${CMAKE_CURRENT_LIST_DIR}/sanitizer_options.cpp>)
 endif()
 
 # stereovp_add_component(NAME SOURCES ... [DEPS ...])

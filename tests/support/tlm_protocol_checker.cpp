@@ -126,7 +126,7 @@ void TlmProtocolChecker::b_transport(tlm::tlm_generic_payload& t, sc_core::sc_ti
     ++transactions_;
     check_initiator(t);
     Snapshot b{t.get_command(), t.get_address(), t.get_data_ptr(), t.get_data_length(), t.get_streaming_width(),
-               t.get_byte_enable_length(), t.get_byte_enable_ptr(), {}, {}, false};
+               t.get_byte_enable_length(), t.get_byte_enable_ptr(), {}, {}, false, {}};
     if (b.data && b.length) b.bytes.assign(b.data, b.data + b.length);
     b.end = sc_core::sc_time_stamp() + delay;
     if (options_.memory && b.streaming_width) {
