@@ -1,10 +1,9 @@
 #include "platform/config.h"
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <sys/stat.h>
 
+#include "models/common/input_file.h"
 #include "platform/config_cache.h"
 #include "platform/install_layout.h"
 #include "platform/process.h"
@@ -14,13 +13,19 @@ namespace stereovp {
 
 namespace {
 
+// The validator bounds a config at 16 MiB (gen/yamlnode.py); a resolved JSON one
+// is read here under the same bound. A file this cannot read goes to the
+// validator, which names the reason at FILE:1:1.
+constexpr uint64_t kMaxConfigFile = uint64_t{16} << 20;
+
 bool read_file(const std::string& path, std::string& bytes) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    std::ostringstream s;
-    s << in.rdbuf();
-    bytes = s.str();
-    return true;
+    try {
+        const std::vector<uint8_t> data = read_input_file(path, kMaxConfigFile);
+        bytes.assign(data.begin(), data.end());
+        return true;
+    } catch (const InputFileError&) {
+        return false;
+    }
 }
 
 // A resolved config (the validator's JSON) rather than a YAML source.

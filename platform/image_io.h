@@ -55,9 +55,15 @@ struct MemoryTarget {
 /// InputError for an unknown buffer name, listing the config's buffers.
 MemoryTarget resolve_target(const nlohmann::json& config, const std::string& target, const std::string& option);
 
-/// Reads and converts the file (InputError: unreadable, larger than its
-/// buffer, outside one memory region). Returns the stored W x H ({0, 0} for
-/// a .bin file).
+/// A file's bytes as 8-bit grey, resized as the spec says: .raw and PGM
+/// natively, the rest through the OpenCV module. InputError naming spec.file
+/// for anything that cannot or will not be decoded (OpenCV's pixel limit too).
+GreyImage decode_image(std::vector<uint8_t> bytes, const LoadSpec& spec);
+
+/// Reads (a regular file of at most 1 GiB) and converts the file (InputError:
+/// unreadable, larger than its buffer, a :WxH that does not fit checked before
+/// decoding). Returns the stored W x H ({0, 0} for a .bin file, stored
+/// byte for byte).
 std::pair<int, int> load_image(Platform& platform, const LoadSpec& spec);
 /// Checks a dump's buffer, size and file before the run, so a bad one fails in a second.
 void check_dump(const nlohmann::json& config, const DumpSpec& spec);

@@ -19,6 +19,7 @@
 #include "platform/process_clock.h"
 #include "platform/python_tool.h"
 #include "platform/report.h"
+#include "platform/results.h"
 #include "platform/simulation.h"
 #include "platform/units.h"
 #include "stereovp/catalog_hash.h"
@@ -81,9 +82,11 @@ int run_command(const RunArgs& a) {
     RunResult::WallTime phases;
     phases.before_main_s = before_main_s();
     auto max_time = parse_duration(a.max_time);
-    if (!max_time) throw InputError("--max-time " + a.max_time + ": expected a duration such as 10ms, 2s, 500us");
-    for (const auto& [path, option] : {std::pair{a.report, "--report"}, {a.trace, "--trace"}, {a.uart_out, "--uart-out"}})
-        if (!path.empty()) check_output_file(path, option);
+    if (!max_time)
+        throw InputError("--max-time " + a.max_time + ": expected a duration from 1ps to 1000000s, such as 10ms, 2s, 500us");
+    // Output files are checked before anything runs; a typo costs no simulation.
+    for (const auto& [flag, path] : {std::pair{"--report", a.report}, {"--trace", a.trace}, {"--uart-out", a.uart_out}})
+        if (!path.empty()) check_output_path(flag, path);
     std::vector<std::string> sets = a.sets;
     if (!a.quantum.empty()) sets.push_back("cpu.quantum=" + a.quantum);
     lap();
@@ -123,18 +126,18 @@ int run_command(const RunArgs& a) {
         if (!blocked.empty()) std::fprintf(stderr, "stereovp: blocked when the run stopped:\n");
         for (const auto& line : blocked) std::fprintf(stderr, "  %s\n", line.c_str());
     }
-    platform.finish_trace();
-    for (const auto& d : dumps) dump_image(platform, d);
-    // Last, so its shutdown figure covers everything the run does after the simulation.
-    result.wall.shutdown_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - result.simulation_end).count();
-    nlohmann::json report = make_report(platform, result);
-    const std::string summary = platform.bus_summary() + pipeline_summary(report.at("pipeline")) +
-                                (report.at("pipeline").contains("measured") ? bus_headline(report.at("bus")) : "");
+    const nlohmann::json pipeline = pipeline_report(
+        {platform.config(), platform.component_reports(), platform.stream_reports(), platform.bus_report()});
+    const std::string summary = platform.bus_summary() + pipeline_summary(pipeline) +
+                                (pipeline.contains("measured") ? bus_headline(platform.bus_report()) : "");
     if (!summary.empty()) std::fprintf(stderr, "%s", summary.c_str());  // stderr: stdout is the UART's
-    if (a.report_level == "summary") strip_series(report);
-    if (!a.report.empty()) write_json(report, a.report);
-    return result.exit_status;
+    const std::vector<std::string> failed =
+        write_results(platform, result, {a.report, a.trace, dumps, a.report_level == "summary"});
+    if (failed.empty()) return result.exit_status;
+    for (const auto& f : failed) std::fprintf(stderr, "stereovp: %s\n", f.c_str());
+    std::fprintf(stderr, "stereovp: the run ended with %s (status %d), but %zu output(s) were not written\n",
+                 RunResult::end_name(result.end), result.exit_status, failed.size());
+    return kExitBadInput;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <stdexcept>
+#include <string>
 
 #include "platform/opencv_module.h"
 #include "tools/calibrate.h"
@@ -26,6 +27,12 @@ GreyImage copy(const cv::Mat& m) {
     return out;
 }
 
+// OpenCV's own limits (e.g. more pixels than OPENCV_IO_MAX_IMAGE_PIXELS) and
+// corrupt data: a message for the user, not an exception type of OpenCV's.
+std::runtime_error opencv_error(const std::string& what, const cv::Exception& e) {
+    return std::runtime_error(what + " (OpenCV: " + e.err + ")");
+}
+
 std::vector<uint8_t> encode(const cv::Mat& m) {
     std::vector<uint8_t> bytes;
     if (!cv::imencode(".png", m, bytes)) throw std::runtime_error("PNG encoding failed");
@@ -34,15 +41,24 @@ std::vector<uint8_t> encode(const cv::Mat& m) {
 
 class OpenCvCodec : public OpenCvModule {
 public:
-    GreyImage read_grey(const std::string& path) override {
-        cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
+    GreyImage decode_grey(const std::vector<uint8_t>& bytes) override {
+        cv::Mat img;
+        try {
+            img = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE);
+        } catch (const cv::Exception& e) {
+            throw opencv_error("cannot read the file as an image", e);
+        }
         if (img.empty()) throw std::runtime_error("cannot read the file as an image");
         return copy(img);
     }
     GreyImage resize(const GreyImage& image, int width, int height) override {
         const bool shrink = width < image.width && height < image.height;
         cv::Mat resized;
-        cv::resize(view(image), resized, cv::Size(width, height), 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
+        try {
+            cv::resize(view(image), resized, cv::Size(width, height), 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
+        } catch (const cv::Exception& e) {
+            throw opencv_error("cannot resize the image to " + std::to_string(width) + "x" + std::to_string(height), e);
+        }
         return copy(resized);
     }
     std::vector<uint8_t> encode_png(const GreyImage& image) override { return encode(view(image)); }

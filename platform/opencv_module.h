@@ -15,8 +15,9 @@ namespace stereovp {
 class OpenCvModule {
 public:
     virtual ~OpenCvModule() = default;
-    /// Any format OpenCV reads, converted to 8-bit grey; throws if unreadable.
-    virtual GreyImage read_grey(const std::string& path) = 0;
+    /// A file's bytes in any format OpenCV reads, converted to 8-bit grey;
+    /// throws if unreadable or over OpenCV's pixel limit.
+    virtual GreyImage decode_grey(const std::vector<uint8_t>& bytes) = 0;
     /// INTER_AREA when shrinking both ways, else bilinear.
     virtual GreyImage resize(const GreyImage& image, int width, int height) = 0;
     virtual std::vector<uint8_t> encode_png(const GreyImage& image) = 0;

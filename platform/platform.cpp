@@ -22,6 +22,31 @@ CpuParams cpu_params(const nlohmann::json& cpu) {
 Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, ElfImage firmware,
                    const PlatformOptions& options)
     : config_(config) {
+    build(registry, options);
+    const auto& cpu_cfg = config_.at("cpu");
+    cpu_ = std::make_unique<ArmCpu>("cpu", cpu_params(cpu_cfg), address_map(), std::move(firmware));
+    cpu_->initiator_socket.bind(router_->add_master("cpu"));
+    cpu_->set_command_line(options.firmware_argv);
+    context_->cpu_irq.connect([this](bool level) { cpu_->set_irq(level); });
+    context_->cpu_fiq.connect([this](bool level) { cpu_->set_fiq(level); });
+    InterruptLine& timer_line = context_->interrupt(cpu_cfg.at("timer_irq").get<unsigned>());
+    cpu_->timer.physical_irq.connect([&timer_line](bool level) { timer_line.set(level); });
+    if (trace_) {
+        cpu_->set_trace(trace_.get());
+        trace_interrupts();
+    }
+}
+
+Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, const PlatformOptions& options,
+                   tlm::tlm_initiator_socket<32>& bus_master)
+    : config_(config) {
+    build(registry, options);
+    bus_master.bind(router_->add_master("cpu"));
+}
+
+Platform::~Platform() = default;
+
+void Platform::build(const ModelRegistry& registry, const PlatformOptions& options) {
     console_ = options.uart_out.empty() ? std::make_unique<Console>() : std::make_unique<Console>(options.uart_out);
     router_ = std::make_unique<Router>("bus");
     context_ = std::make_unique<BuildContext>(config_, *router_, *console_,
@@ -40,22 +65,7 @@ Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, 
     build_interconnect();
     build_streams();
     build_components(registry);
-
-    const auto& cpu_cfg = config_.at("cpu");
-    cpu_ = std::make_unique<ArmCpu>("cpu", cpu_params(cpu_cfg), address_map(), std::move(firmware));
-    cpu_->initiator_socket.bind(router_->add_master("cpu"));
-    cpu_->set_command_line(options.firmware_argv);
-    context_->cpu_irq.connect([this](bool level) { cpu_->set_irq(level); });
-    context_->cpu_fiq.connect([this](bool level) { cpu_->set_fiq(level); });
-    InterruptLine& timer_line = context_->interrupt(cpu_cfg.at("timer_irq").get<unsigned>());
-    cpu_->timer.physical_irq.connect([&timer_line](bool level) { timer_line.set(level); });
-    if (trace_) {
-        cpu_->set_trace(trace_.get());
-        trace_interrupts();
-    }
 }
-
-Platform::~Platform() = default;
 
 void Platform::build_components(const ModelRegistry& registry) {
     for (const auto& cfg : config_.at("components")) {
@@ -152,7 +162,7 @@ std::string Platform::bus_summary() const { return interconnect_->summary(); }
 
 void Platform::finish_trace() {
     if (!trace_) return;
-    cpu_->finish_trace();
+    if (cpu_) cpu_->finish_trace();
     interconnect_->finish_trace();
     trace_->close();
 }

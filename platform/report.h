@@ -21,7 +21,7 @@ void strip_series(nlohmann::json& report);
 /// under `missing.<kind>`.
 nlohmann::json resources_total(const nlohmann::json& component_reports);
 
-/// Writes `report` as indented JSON; throws InputError if the file cannot be written.
+/// Writes `report` as indented JSON; throws InputError ("--report PATH: why") if the file cannot be written.
 void write_json(const nlohmann::json& report, const std::string& path);
 
 }  // namespace stereovp

@@ -208,7 +208,7 @@ StreamBlock::LineEnd StreamBlock::assemble_line(Port& port, std::vector<uint8_t>
         first = port.carry_times.of_byte(port.carry_base);
         ready = std::max(ready, port.carry_times.of_byte(port.carry_base + have - 1));
     }
-    std::memcpy(line.data(), port.carry.data(), have);
+    std::copy_n(port.carry.begin(), have, line.begin());  // carry may be empty (no data pointer)
     port.carry.erase(port.carry.begin(), port.carry.begin() + static_cast<std::ptrdiff_t>(have));
     port.carry_base += have;
     if (have > 0 && port.carry.empty() && port.carry_last) {
@@ -231,7 +231,7 @@ StreamBlock::LineEnd StreamBlock::assemble_line(Port& port, std::vector<uint8_t>
         }
         const std::size_t n = std::min(need - have, p.data.size());
         if (n > 0) ready = std::max(ready, times.of_byte(n - 1));
-        std::memcpy(line.data() + have, p.data.data(), n);
+        std::copy_n(p.data.begin(), n, line.begin() + static_cast<std::ptrdiff_t>(have));
         port.carry.assign(p.data.begin() + static_cast<std::ptrdiff_t>(n), p.data.end());
         port.carry_times = times;
         port.carry_base = n;

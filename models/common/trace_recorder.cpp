@@ -1,6 +1,8 @@
 #include "models/common/trace_recorder.h"
 
+#include <cerrno>
 #include <cinttypes>
+#include <cstring>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -97,10 +99,12 @@ void TraceRecorder::counter(unsigned pid, const std::string& name, sc_core::sc_t
 void TraceRecorder::close() {
     if (!file_) return;
     std::fputs("\n]}\n", file_);
-    const bool failed = std::ferror(file_) != 0;
+    // fclose writes the last buffer: only its result tells whether the disk took it all.
+    const bool written = std::fflush(file_) == 0 && !std::ferror(file_);
+    const int error = errno;
     const bool closed = std::fclose(file_) == 0;
     file_ = nullptr;
-    if (failed || !closed) throw std::runtime_error(path_ + ": writing the trace failed (disk full?)");
+    if (!written || !closed) throw std::runtime_error(path_ + ": write error: " + std::strerror(written ? errno : error));
 }
 
 void RateCounter::add(uint64_t bytes, sc_core::sc_time end) {

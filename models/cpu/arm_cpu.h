@@ -42,7 +42,7 @@ struct AddressWindow {
 
 /// @brief Why the core stopped, with what firmware developers need to find the bug.
 struct CpuStop {
-    enum class Kind { none, exit, fault, bad_image };
+    enum class Kind { none, exit, fault, hang, bad_image };  ///< hang: WFI that nothing can wake
     Kind kind = Kind::none;
     int exit_code = 0;
     std::string message;  ///< one line, names PC and address for a fault
@@ -86,7 +86,6 @@ public:
 
     uint64_t instructions() const { return icount_; }
     const CpuStop& stop() const { return stop_; }
-    bool waiting_for_interrupt() const { return in_wfi_; }
     uint64_t pc() const;
     /// The core's own notion of now: simulation time plus its local offset.
     sc_core::sc_time now() const;

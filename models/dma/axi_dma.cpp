@@ -85,6 +85,8 @@ void AxiDma::on_length_write(Channel& ch) {
     if (!running(ch) || ch.busy || (regs_.get(ch.sr) & sr_bits::HALTED::mask) || length == 0) return;
     ch.started = sc_core::sc_time_stamp() + access_delay_;
     regs_.clear_bits(ch.sr, sr_bits::IDLE::mask);
+    ch.address_at_start = channel_address(ch);
+    ch.length_at_start = length;
     ch.busy = true;
     ch.start_pending = true;
     ch.start_at = ch.started;

@@ -26,3 +26,7 @@ stereovp_firmware(census_stereo CONFIG census_640x480 SOURCES census_stereo/main
 # the same code on the StereoBM and the SemiGlobalBM SoC.
 stereovp_firmware(xf_stereo_bm CONFIG zu9eg_xf_bm_1080p SOURCES xf_stereo/main.c ../lib/stereo_calibration.c)
 stereovp_firmware(xf_stereo_sgbm CONFIG zu9eg_xf_sgbm_1080p SOURCES xf_stereo/main.c ../lib/stereo_calibration.c)
+# Misbehaving firmware (tests/integration/test_misbehave.py): `misbehave CASE`,
+# built for each config whose cases it runs (DMA loopback; HLS blocks).
+stereovp_firmware(misbehave CONFIG zu9eg SOURCES misbehave/main.c)
+stereovp_firmware(misbehave_census CONFIG census_640x480 SOURCES misbehave/main.c)

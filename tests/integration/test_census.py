@@ -135,7 +135,7 @@ def test_640x480_accelerator_is_about_325_fps(stereovp, tmp_path):
     (["--load", "LEFT@0x7ff1f000"], "no buffer '0x7ff1f000' in the config"),
     (["--load", "LEFT@left:700x480"],
      "--load LEFT@left: the 700x480 image (336000 bytes) does not fit buffer left (307200 bytes); give a smaller :WxH"),
-    (["--load", "LEFT@left:64y48"], "--load LEFT@left:64y48: '64y48' is not a size WIDTHxHEIGHT (e.g. 640x480)"),
+    (["--load", "LEFT@left:64y48"], "--load LEFT@left:64y48: '64y48' is not a size WIDTHxHEIGHT, each 1..65535 (e.g. 640x480)"),
     (["--load", "LEFT"], "--load LEFT: expected FILE@BUFFER[:WxH], e.g. left.png@left:640x480"),
     (["--load", "RAW@left"], "--load RAW@left: a .raw file needs its size, FILE@BUFFER:WxH"),
     (["--load", "RAW@left:96x63"], "--load RAW@left: RAW holds 6144 bytes, not the 96x63 = 6048 bytes of 8-bit raw pixels"),
@@ -145,7 +145,15 @@ def test_640x480_accelerator_is_about_325_fps(stereovp, tmp_path):
     (["--dump", "disparity:700x480:png8@x.png"],
      "--dump disparity:700x480: 336000 bytes is more than buffer disparity (307200 bytes) holds"),
     (["--dump", "disp:96x64:png8@x.png"], "--dump disp:96x64: no buffer 'disp' in the config (buffers: disparity, left, right)"),
-    (["--dump", "disparity:96x64:png8@no/such/dir/x.png"], "--dump no/such/dir/x.png: cannot open the file for writing"),
+    (["--dump", "disparity:96x64:png8@no/such/dir/x.png"],
+     "--dump no/such/dir/x.png: cannot open for writing: no/such/dir is not a directory"),
+    (["--dump", "disparity:96x64:png8@/dev/full"], "--dump /dev/full: write error: No space left on device"),
+    # 4 GiB would not fit the 300 KiB buffer: refused before anything is decoded or resized.
+    (["--load", "LEFT@left:65535x65535"],
+     "--load LEFT@left: the 65535x65535 image (4294836225 bytes) does not fit buffer left (307200 bytes)"),
+    (["--load", "LEFT@left:4294967297x1"], "'4294967297x1' is not a size WIDTHxHEIGHT, each 1..65535"),
+    (["--load", "configs@left"], "--load configs: cannot read the file as an image: is a directory"),
+    (["--load", "/dev/zero@left"], "--load /dev/zero: cannot read the file as an image: is not a regular file"),
     (["--set", "components.census_left.window=6"],
      "components.census_left.window: '6' must be odd"),
     (["--set", "components.lr_check.max_disparity=255"],
@@ -314,3 +322,18 @@ def test_runs_are_deterministic(stereovp, tmp_path, pair):
     assert first.rc == second.rc == 0
     assert (tmp_path / "disparity.pgm").read_bytes() == image
     assert strip(first.report) == strip(second.report)
+
+
+def test_an_image_over_opencvs_pixel_limit_is_bad_input(stereovp, tmp_path):
+    # A PNG header claiming 40000 x 40000 (1.6 G pixels, over OpenCV's 2^30 limit).
+    import struct
+    import zlib
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+    png = tmp_path / "huge.png"
+    png.write_bytes(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 40000, 40000, 8, 0, 0, 0, 0)) +
+                    chunk(b"IDAT", zlib.compress(b"\0" * 100)) + chunk(b"IEND", b""))
+    r = stereovp("run", CONFIG, "--load", f"{png}@left", firmware="census_stereo", report=False)
+    assert r.rc == 2
+    assert f"--load {png}: cannot read the file as an image (OpenCV: pixels <= CV_IO_MAX_IMAGE_PIXELS)" in r.err

@@ -27,6 +27,7 @@ struct TlmProtocolChecker::Snapshot {
     std::vector<uint8_t> bytes;   // the data array before the call
     std::vector<uint8_t> target;  // memory: the streaming window's contents before the call
     bool target_known = false;
+    sc_core::sc_time end;  // time + annotated delay when the call began
 };
 
 TlmProtocolChecker::TlmProtocolChecker(sc_core::sc_module_name name, Options options)
@@ -79,6 +80,16 @@ void TlmProtocolChecker::check_disabled_bytes_kept(const tlm::tlm_generic_payloa
         }
 }
 
+void TlmProtocolChecker::check_write_data_kept(const tlm::tlm_generic_payload& t, const Snapshot& b) {
+    if (!t.is_write() || t.get_data_ptr() != b.data || b.bytes.size() != b.length) return;
+    if (!std::equal(b.bytes.begin(), b.bytes.end(), t.get_data_ptr())) violation(t, "target: write modified the data array");
+}
+
+void TlmProtocolChecker::check_timing(const tlm::tlm_generic_payload& t, const Snapshot& b, const sc_core::sc_time& delay) {
+    // A target may wait and take the waited time off the delay, never more.
+    if (sc_core::sc_time_stamp() + delay < b.end) violation(t, "target: annotated delay moved the end earlier");
+}
+
 bool TlmProtocolChecker::debug_read(uint64_t address, std::vector<uint8_t>& out) {
     tlm::tlm_generic_payload d;
     d.set_command(tlm::TLM_READ_COMMAND);
@@ -115,8 +126,9 @@ void TlmProtocolChecker::b_transport(tlm::tlm_generic_payload& t, sc_core::sc_ti
     ++transactions_;
     check_initiator(t);
     Snapshot b{t.get_command(), t.get_address(), t.get_data_ptr(), t.get_data_length(), t.get_streaming_width(),
-               t.get_byte_enable_length(), t.get_byte_enable_ptr(), {}, {}, false};
+               t.get_byte_enable_length(), t.get_byte_enable_ptr(), {}, {}, false, {}};
     if (b.data && b.length) b.bytes.assign(b.data, b.data + b.length);
+    b.end = sc_core::sc_time_stamp() + delay;
     if (options_.memory && b.streaming_width) {
         b.target.resize(std::min(b.streaming_width, b.length));
         b.target_known = debug_read(b.address, b.target);
@@ -124,6 +136,8 @@ void TlmProtocolChecker::b_transport(tlm::tlm_generic_payload& t, sc_core::sc_ti
     initiator_socket->b_transport(t, delay);
     check_restored(t, b);
     check_disabled_bytes_kept(t, b);
+    check_write_data_kept(t, b);
+    check_timing(t, b, delay);
     check_memory_data(t, b);
 }
 
