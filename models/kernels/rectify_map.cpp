@@ -14,6 +14,8 @@ constexpr int kFrac = 20;             // ap_fixed<32,12>: the input words
 
 // GCC shifts negative integers arithmetically: v >> n is floor(v / 2^n).
 Wide floor_shift(Wide v, int n) { return v >> n; }
+// v x 2^n: a left shift of a negative value is undefined before C++20.
+Wide shl(Wide v, int n) { return v * (Wide{1} << n); }
 Wide floor_div(Wide a, Wide b) {
   const Wide q = a / b;
   return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
@@ -29,7 +31,7 @@ struct Frame {
     return static_cast<Wide>(static_cast<UWide>(v) << drop) >> drop;
   }
   Wide operator()(Wide product) const { return wrap(floor_shift(product, frac)); }  // a product of two frame values
-  Wide from_input(Wide q20) const { return wrap(q20 << (frac - kFrac)); }          // a Q12.20 word
+  Wide from_input(Wide q20) const { return wrap(shl(q20, frac - kFrac)); }          // a Q12.20 word
 };
 
 int bits_of(int v) {
@@ -81,7 +83,7 @@ void RectifyMapRows::line(int i, float* mapx, float* mapy) const {
   // iR row r at (j, i), in the frame type (xf: the sum is already Q12.20).
   auto row_sum = [&](int r, int j) {
     const Wide sum = Wide{i} * ir[3 * r + 1] + Wide{j} * ir[3 * r] + ir[3 * r + 2];
-    return f.wrap(ir_frac > f.frac ? floor_shift(sum, ir_frac - f.frac) : sum << (f.frac - ir_frac));
+    return f.wrap(ir_frac > f.frac ? floor_shift(sum, ir_frac - f.frac) : shl(sum, f.frac - ir_frac));
   };
   for (int j = 0; j < width_; ++j) {
     const Wide xt = row_sum(0, j), yt = row_sum(1, j), w = row_sum(2, j);
@@ -89,15 +91,15 @@ void RectifyMapRows::line(int i, float* mapx, float* mapy) const {
     const Wide x = f(xt * winv), y = f(yt * winv);
     const Wide x2t = x * x, y2t = y * y;
     const Wide xy2 = f(2 * x * y), r2 = f(x2t + y2t), x2 = f(x2t), y2 = f(y2t);
-    Wide kr = f(f(f(k[4] * r2 + (k[1] << f.frac)) * r2 + (k[0] << f.frac)) * r2 + (one << f.frac));
+    Wide kr = f(f(f(k[4] * r2 + shl(k[1], f.frac)) * r2 + shl(k[0], f.frac)) * r2 + shl(one, f.frac));
     if (p_.dist_coeffs == 8) {
-      const Wide t = f(f(f(k[7] * r2 + (k[6] << f.frac)) * r2 + (k[5] << f.frac)) * r2);
-      kr = p_.wide ? (one + t > 0 ? f.wrap(floor_div(kr << f.frac, one + t)) : 0) : f(kr * f.wrap(one - t));
+      const Wide t = f(f(f(k[7] * r2 + shl(k[6], f.frac)) * r2 + shl(k[5], f.frac)) * r2);
+      kr = p_.wide ? (one + t > 0 ? f.wrap(floor_div(shl(kr, f.frac), one + t)) : 0) : f(kr * f.wrap(one - t));
     }
     const Wide u = f(x * kr) + f(k[2] * xy2) + f(k[3] * (2 * x2 + r2));
     const Wide v = f(y * kr) + f(k[2] * (r2 + 2 * y2)) + f(k[3] * xy2);
-    mapx[j] = to_map(fx * u + (cx << f.frac), 2 * f.frac, p_.frac_bits, u_bits);
-    mapy[j] = to_map(fy * v + (cy << f.frac), 2 * f.frac, p_.frac_bits, v_bits);
+    mapx[j] = to_map(fx * u + shl(cx, f.frac), 2 * f.frac, p_.frac_bits, u_bits);
+    mapy[j] = to_map(fy * v + shl(cy, f.frac), 2 * f.frac, p_.frac_bits, v_bits);
   }
 }
 

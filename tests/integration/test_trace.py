@@ -117,5 +117,7 @@ def test_trace_is_written_while_running_in_bounded_memory(tmp_path):
     validate(json.loads(large.read_text())["traceEvents"])
     size_mb = large.stat().st_size / 1e6
     assert size_mb > 20, f"only {size_mb:.1f} MB: too small to tell"
+    if os.environ.get("STEREOVP_SANITIZED") == "1":
+        return  # ASan's quarantine keeps freed memory (up to 256 MB): peak RSS says nothing there
     # Held in memory, even at 40 bytes a slice, the events would add several MB.
     assert large_rss - small_rss < 3, f"{large_rss - small_rss:.1f} MB more for a {size_mb:.0f} MB trace"
