@@ -29,7 +29,8 @@ struct Fixed {
   int frac = 0;
 };
 Fixed integer(long v) { return {v, 0}; }
-Fixed aligned(Fixed a, int frac) { return {a.raw << (frac - a.frac), frac}; }
+// raw x 2^n: a left shift of a negative value is undefined before C++20.
+Fixed aligned(Fixed a, int frac) { return {a.raw * (Raw{1} << (frac - a.frac)), frac}; }
 Fixed operator*(Fixed a, Fixed b) { return {a.raw * b.raw, a.frac + b.frac}; }
 Fixed operator+(Fixed a, Fixed b) {
   const int f = std::max(a.frac, b.frac);
@@ -44,7 +45,7 @@ Fixed cast(Fixed a, int w, int i, bool round = false, bool saturate = false) {
     if (round) raw += unit / 2;
     raw = raw >= 0 ? raw / unit : -((-raw + unit - 1) / unit);  // floor
   } else {
-    raw <<= f - a.frac;
+    raw *= Raw{1} << (f - a.frac);
   }
   const Raw half = Raw{1} << (w - 1);
   if (saturate) raw = std::clamp<Raw>(raw, -half, half - 1);
