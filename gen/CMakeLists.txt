@@ -99,13 +99,24 @@ set(STEREOVP_SWEEP_SOURCES
   CACHE INTERNAL "the sweep and plot tools")
 
 # The C++ headers of every catalog type: stereovp/regs/<window>.h (registers)
-# and stereovp/model/<type>.h (parameters, ports, latency, resources). Their
-# names follow from the catalog, so the stamp stands for them; headers whose
-# bytes did not change keep their timestamps.
+# and stereovp/model/<type>.h (parameters, ports, latency, resources), and
+# stereovp/catalog_hash.h. Headers whose bytes did not change keep their
+# timestamps. They are generated once here to learn their names: as byproducts
+# of the build step, ninja waits for them before compiling their users, which
+# otherwise compile against the previous headers on the first build after a
+# gen/ edit (a header an object depends on only through its depfile is not
+# known to be an output).
 set(_cxx_dir ${CMAKE_BINARY_DIR}/gen/cxx)
 set(_cxx_stamp ${CMAKE_BINARY_DIR}/gen/cxx.stamp)
+execute_process(COMMAND ${STEREOVP_GEN_PYTHON} -m gen --cxx-regs ${_cxx_dir}
+                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} RESULT_VARIABLE _cxx_ok ERROR_VARIABLE _cxx_err)
+if(NOT _cxx_ok EQUAL 0)
+  message(WARNING "gen/: the C++ headers could not be generated (the build will say why):\n${_cxx_err}")
+endif()
+file(GLOB_RECURSE _cxx_headers ${_cxx_dir}/stereovp/*.h)
 add_custom_command(
   OUTPUT ${_cxx_stamp}
+  BYPRODUCTS ${_cxx_headers}
   COMMAND ${STEREOVP_GEN_PYTHON} -m gen --cxx-regs ${_cxx_dir}
   COMMAND ${CMAKE_COMMAND} -E touch ${_cxx_stamp}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
