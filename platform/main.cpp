@@ -57,6 +57,7 @@ struct RunArgs {
     std::string trace;
     std::vector<std::string> loads;
     std::vector<std::string> dumps;
+    bool timing_only = false;
     std::vector<std::string> firmware_args;  ///< after `--`
 };
 
@@ -102,6 +103,7 @@ int run_command(const RunArgs& a) {
     PlatformOptions options;
     options.uart_out = a.uart_out;
     options.trace = a.trace;
+    options.timing_only = a.timing_only;
     options.firmware_argv = {a.firmware};
     options.firmware_argv.insert(options.firmware_argv.end(), a.firmware_args.begin(), a.firmware_args.end());
     // Image options are checked before elaboration so a typo costs no simulation.
@@ -109,6 +111,8 @@ int run_command(const RunArgs& a) {
     std::vector<DumpSpec> dumps;
     for (const auto& l : a.loads) loads.push_back(parse_load(l));
     for (const auto& d : a.dumps) dumps.push_back(parse_dump(d));
+    if (a.timing_only && !dumps.empty())
+        throw InputError("--dump " + a.dumps.front() + ": --timing-only computes no pixels, so there is no image to dump");
     for (const auto& l : loads) resolve_target(config, l.target, "--load " + l.file + "@" + l.target);
     for (const auto& d : dumps) check_dump(config, d);
     Platform platform(config, ModelRegistry::global(), std::move(elf), options);
@@ -131,6 +135,7 @@ int run_command(const RunArgs& a) {
     const std::string summary = platform.bus_summary() + pipeline_summary(pipeline) +
                                 (pipeline.contains("measured") ? bus_headline(platform.bus_report()) : "");
     if (!summary.empty()) std::fprintf(stderr, "%s", summary.c_str());  // stderr: stdout is the UART's
+    if (a.timing_only) std::fprintf(stderr, "stereovp: note: --timing-only: the blocks computed no pixels, their outputs are zeros\n");
     const std::vector<std::string> failed =
         write_results(platform, result, {a.report, a.trace, dumps, a.report_level == "summary"});
     if (failed.empty()) return result.exit_status;
@@ -168,6 +173,9 @@ int sc_main(int argc, char** argv) {
     cmd->add_option("--dump", run.dumps,
                     "after the run, write a config buffer as an image: BUFFER:WxH:FORMAT@FILE, "
                     "FORMAT png8|pgm8|raw8|jet|jetN (8-bit), raw16|pgm16 (16-bit) (repeatable)");
+    cmd->add_flag("--timing-only", run.timing_only,
+                 "model time, handshakes and traffic without computing pixels (block outputs are zeros): "
+                 "the same timing in a fraction of the wall time, for sweeps");
     cmd->footer("Arguments after -- go to the firmware's main(argc, argv) (semihosting SYS_GET_CMDLINE).");
     CLI::App* eval = app.add_subcommand("eval", "accuracy of a disparity map: bad-1, bad-2, density")->allow_extras();
     eval->footer("  --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...");

@@ -55,6 +55,7 @@ void Platform::build(const ModelRegistry& registry, const PlatformOptions& optio
         std::fprintf(stderr, "stereovp: warning: %s\n", message.c_str());
         warnings_.push_back(message);
     };
+    context_->timing_only = options.timing_only;
     if (!options.trace.empty()) {
         try {
             trace_ = std::make_unique<TraceRecorder>(options.trace);

@@ -25,6 +25,8 @@ struct PlatformOptions {
     std::string trace;     ///< Perfetto timeline written to this file while running; empty = none
     /// The firmware's argv (SYS_GET_CMDLINE): its path, then the arguments after `--`.
     std::vector<std::string> firmware_argv;
+    /// Blocks model time, handshakes and traffic without computing pixels (--timing-only).
+    bool timing_only = false;
 };
 
 /// @brief The elaborated SoC: every component the config names, the
@@ -44,6 +46,8 @@ public:
     /// Where the UART writes (stdout or --uart-out).
     Console& uart_console() { return *console_; }
     const nlohmann::json& config() const { return config_; }
+    /// Pixels were not computed (--timing-only): the report says so.
+    bool timing_only() const { return context_->timing_only; }
     /// Per-component statistics, keyed by instance name.
     nlohmann::json component_reports() const;
     /// Interconnect statistics (`bus` in report.json, docs/REPORT.md) and stream counters.

@@ -10,6 +10,7 @@ nlohmann::json make_report(Platform& platform, const RunResult& r) {
     j["config"] = platform.config().at("platform").at("name");
     j["end"] = RunResult::end_name(r.end);
     j["exit_status"] = r.exit_status;
+    j["timing_only"] = platform.timing_only();
     if (!r.message.empty()) j["message"] = r.message;
     j["sim_time_s"] = r.sim_time_s;
     j["wall_time"] = {{"startup_s", r.wall.startup_s},

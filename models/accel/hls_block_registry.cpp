@@ -33,6 +33,7 @@ HlsComponent::HlsComponent(std::unique_ptr<StreamBlock> block, const nlohmann::j
     for (const std::string& port : block_->port_names()) block_->connect(port, ctx.stream(name + "." + port));
     block_->set_trace(ctx.interconnect->trace());
     block_->set_warning_sink(ctx.warn);
+    block_->set_timing_only(ctx.timing_only);
     const auto irq = cfg.find("irq");
     if (irq != cfg.end() && irq->is_number_unsigned()) {
         InterruptLine& line = ctx.interrupt(irq->get<unsigned>());

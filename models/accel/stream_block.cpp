@@ -125,7 +125,7 @@ void StreamBlock::run_frame() {
     width_ = int(width);
     height_ = int(height);
     if (!accept_parameters()) return reject_start();
-    begin_frame(width_, height_);
+    if (!timing_only_) begin_frame(width_, height_);
     unsigned delay = 0;
     for (const Port& p : inputs_) delay = std::max(delay, p.delay);
     steps_ = height_ + int(delay);
@@ -135,13 +135,15 @@ void StreamBlock::run_frame() {
     pending_limit_ = std::size_t((params_.depth + params_.lag_pixels * params_.ii) / row_cycles) + 2;
     line_done_.assign(static_cast<std::size_t>(steps_), sc_time());
     emitted_ = 0;
+    blanks_ = 0;
     saw_tlast_ = false;
     input_ended_ = false;
     std::vector<std::vector<uint8_t>> lines(inputs_.size());
     std::vector<const uint8_t*> ptrs(inputs_.size());
     for (int step = 0; step < steps_; ++step) {
         consume_line(step, lines, ptrs);
-        process_line(ptrs);
+        if (timing_only_) produce_blank();
+        else process_line(ptrs);
         emit_ready(step, false);
     }
     // ap_ready: the last input pixel is in; HLS clears ap_start here unless auto_restart.
@@ -149,7 +151,10 @@ void StreamBlock::run_frame() {
     regs_.set_bits(hc::CTRL::offset, hc::CTRL::AP_READY::mask);
     set_event(hc::ISR::AP_READY::mask);
     if (!inputs_.empty() && inputs_[0].channel && !saw_tlast_ && !input_ended_) ++stats_.tlast_missing;
-    end_frame();
+    if (timing_only_)
+        while (blanks_ < height_) produce_blank();
+    else
+        end_frame();
     emit_ready(steps_ - 1, true);
     while (!pending_.empty()) sc_core::wait(pending_popped_);  // ap_done: the last pixel is out
     finish_frame();
@@ -354,6 +359,15 @@ void StreamBlock::produce(unsigned port, const void* line) {
     Port& p = outputs_.at(port);
     const auto* bytes = static_cast<const uint8_t*>(line);
     p.queued.emplace_back(bytes, bytes + static_cast<std::size_t>(width_) * p.bytes_per_pixel);
+}
+
+// One line per step, ahead of any kernel: emission then follows the lag alone,
+// which is what it follows in full mode too, where a kernel's line is ready by
+// the step its window needs (the timing-only tests compare both modes).
+void StreamBlock::produce_blank() {
+    if (blanks_ >= height_) return;
+    for (Port& p : outputs_) p.queued.emplace_back(static_cast<std::size_t>(width_) * p.bytes_per_pixel, uint8_t{0});
+    ++blanks_;
 }
 
 std::vector<std::string> StreamBlock::activity() const {

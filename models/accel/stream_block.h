@@ -120,6 +120,10 @@ public:
     void set_trace(TraceRecorder* trace);
     const StreamBlockParams& params() const { return params_; }
     sc_core::sc_time period() const { return period_; }
+    /// Timing only (`stereovp run --timing-only`): frames keep their registers,
+    /// handshakes, stream traffic and timing, but the kernel never runs and
+    /// every output line is zeros, so a design point costs no pixel arithmetic.
+    void set_timing_only(bool on) { timing_only_ = on; }
 
 protected:
     RegisterBank& regs() { return regs_; }
@@ -183,6 +187,7 @@ private:
     LineEnd read_line(Port& port, std::vector<uint8_t>& line, sc_core::sc_time& first);
     LineEnd assemble_line(Port& port, std::vector<uint8_t>& line, sc_core::sc_time& first, sc_core::sc_time& ready);
     void consume_line(int step, std::vector<std::vector<uint8_t>>& lines, std::vector<const uint8_t*>& ptrs);
+    void produce_blank();
     void reject_start();
     void emit_ready(int y_done, bool tail);
     void output_thread();
@@ -206,6 +211,8 @@ private:
     int width_ = 0, height_ = 0;
     int steps_ = 0;    // height_ + the largest input delay
     int emitted_ = 0;  // output lines handed to the output thread in this frame
+    bool timing_only_ = false;
+    int blanks_ = 0;  // timing only: zero lines queued on every output in this frame
     sc_core::sc_time frame_start_, first_in_;
     // Output lines computed but not yet out, with the time their last pixel
     // leaves the pipeline: the output thread writes them then, so a deep

@@ -45,6 +45,8 @@ struct BuildContext {
     std::map<std::string, AxiStreamChannel*> stream_ends;
     /// Reports a run-time problem a model detects (stderr now, and report.json).
     std::function<void(const std::string&)> warn = [](const std::string&) {};
+    /// Timing only: blocks keep time, handshakes and traffic but compute no pixels.
+    bool timing_only = false;
 };
 
 /// @brief Anything a config's `components` entry instantiates.
