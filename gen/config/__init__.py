@@ -10,24 +10,30 @@ from typing import Any, Dict, Iterable, Optional
 
 from .. import catalog as catalog_mod
 from ..errors import Errors, GenError
-from ..yamlnode import load_file
+from ..yamlnode import Node, load_file
 from . import overrides
 from .checks import CrossChecker
 from .schema import Resolver, load_schema
 
-__all__ = ["load_config", "GenError"]
+__all__ = ["load_config", "validate_tree", "GenError"]
 
 
 def load_config(path: str, sets: Iterable[str] = (),
                 catalog: Optional[catalog_mod.Catalog] = None) -> Dict[str, Any]:
+    return validate_tree(load_file(path), sets, catalog)
+
+
+def validate_tree(root: Node, sets: Iterable[str] = (),
+                  catalog: Optional[catalog_mod.Catalog] = None) -> Dict[str, Any]:
+    """load_config on a parsed file (gen.yamlnode.load_file), which it leaves as it
+    was: a sweep parses its base once and validates every point from that tree."""
     cat = catalog or catalog_mod.load()
     schema = load_schema()
-    root = load_file(path)
     errors = Errors()
     if root.kind != "map":
         errors.add(root.loc, "", "a config file is a map (platform, cpu, interconnect, components, streams, buffers)")
         errors.raise_if_any()
-    overrides.apply(root, list(sets), schema, errors)
+    root = overrides.apply(root, list(sets), schema, errors)
     errors.raise_if_any()
     resolver = Resolver(schema, cat, errors)
     resolved = resolver.resolve(root)

@@ -46,9 +46,20 @@ def parse_value(text: str) -> Any:
     return node.value if node.kind == "scalar" else text
 
 
-def apply(root: Node, sets: List[str], schema: Dict[str, Any], errors: Errors) -> None:
+def apply(root: Node, sets: List[str], schema: Dict[str, Any], errors: Errors) -> Node:
+    """The tree with the overrides in; `root` itself is left as it was (the nodes
+    on each override's path are copied, the rest shared)."""
+    if sets:
+        root = _copy(root)
     for arg in sets:
         _apply_one(root, arg, schema, errors)
+    return root
+
+
+def _copy(node: Node) -> Node:
+    """A node whose own map or list can change without touching the original's."""
+    value = dict(node.value) if node.kind == "map" else list(node.value) if node.kind == "list" else node.value
+    return Node(node.kind, value, node.loc, dict(node.key_locs))
 
 
 def _apply_one(root: Node, arg: str, schema: Dict[str, Any], errors: Errors) -> None:
@@ -74,6 +85,7 @@ def _apply_one(root: Node, arg: str, schema: Dict[str, Any], errors: Errors) -> 
             if last:
                 node.value[seg] = Node("scalar", parse_value(text), value_loc)
                 return
+            node.value[seg] = _copy(node.value[seg])
             node, spec = node.value[seg], (spec or {}).get("item")
             continue
         if node.kind != "map":
@@ -90,8 +102,10 @@ def _apply_one(root: Node, arg: str, schema: Dict[str, Any], errors: Errors) -> 
             return
         if child is None:
             child = Node("map", {}, key_loc)
-            node.value[str(seg)] = child
             node.key_locs[str(seg)] = key_loc
+        else:
+            child = _copy(child)
+        node.value[str(seg)] = child
         node, spec = child, _sub_spec(spec, str(seg))
 
 

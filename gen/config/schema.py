@@ -6,6 +6,7 @@ use to point at values.
 """
 from __future__ import annotations
 
+import functools
 import os
 import re
 from typing import Any, Dict, Optional
@@ -20,7 +21,9 @@ SCHEMA_FILE = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__fil
                            "schema", "soc.yaml")
 
 
+@functools.lru_cache(maxsize=1)
 def load_schema() -> Dict[str, Any]:
+    """Parsed once per process (a sweep validates every point against it); read-only."""
     return load_file(SCHEMA_FILE, os.path.relpath(SCHEMA_FILE)).plain()
 
 

@@ -10,8 +10,9 @@ from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional, Tuple
 
 from .. import expr
-from ..config import load_config
+from ..config import validate_tree
 from ..errors import Errors
+from ..yamlnode import Node, load_file
 from . import keys
 from .spec import Parameter, Spec
 from .values import env_value, set_text
@@ -34,9 +35,11 @@ class Design:
     keys: Dict[str, List[str]] = field(default_factory=dict)
 
 
-def build(spec: Spec, catalog: Any = None) -> Design:
-    """Raises GenError for a base config that does not validate or a pattern that names nothing."""
-    tree = keys.config_tree(load_config(spec.base, catalog=catalog))
+def build(spec: Spec, catalog: Any = None, base: Optional[Node] = None) -> Design:
+    """base: the parsed base config, when the caller has it. Raises GenError for
+    a base config that does not validate or a pattern that names nothing."""
+    root = base if base is not None else load_file(spec.base)
+    tree = keys.config_tree(validate_tree(root, catalog=catalog))
     errors = Errors()
     expanded: Dict[str, List[str]] = {}
     for p in spec.parameters + spec.derived:
@@ -72,6 +75,8 @@ def point_id(spec: Spec, sets: List[str]) -> str:
     """What the run depends on, hashed: the key of a point's results for resume."""
     what = {"base": spec.base, "firmware": spec.firmware, "args": spec.args,
             "max_time": spec.max_time, "sets": sets}
+    if spec.loads:
+        what["loads"] = spec.loads
     return hashlib.sha256(json.dumps(what, sort_keys=True).encode()).hexdigest()[:16]
 
 

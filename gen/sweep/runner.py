@@ -19,8 +19,9 @@ from typing import Any, Callable, Dict, Iterator, List, Optional, Tuple
 
 from .. import catalog as catalog_mod
 from ..catalog_hash import catalog_hash
-from ..config import load_config
+from ..config import validate_tree
 from ..errors import GenError
+from ..yamlnode import Node, load_file
 from . import design as design_mod
 from . import table
 from .point import run_point
@@ -39,7 +40,8 @@ def run(spec_path: str, out_dir: str, workers: int, scheduler: Optional[str],
     timing = {"validate_s": 0.0, "store_s": 0.0}
     spec = load_spec(spec_path)
     cat = catalog_mod.load()
-    design = design_mod.build(spec, cat)
+    base = load_file(spec.base)   # parsed once: each point validates from this tree
+    design = design_mod.build(spec, cat, base)
     binary = os.environ.get("STEREOVP_BIN", "")
     if not os.access(binary, os.X_OK):
         raise SetupError("STEREOVP_BIN does not name the stereovp executable: run this as `stereovp sweep`")
@@ -61,7 +63,7 @@ def run(spec_path: str, out_dir: str, workers: int, scheduler: Optional[str],
 
     def prepare(point: design_mod.Point) -> Dict[str, Any]:
         t0 = time.monotonic()
-        job_or_row = _prepare(spec, point, cat, binary, extra)
+        job_or_row = _prepare(spec, base, point, cat, binary, extra)
         with lock:
             timing["validate_s"] += time.monotonic() - t0
         return job_or_row
@@ -87,17 +89,19 @@ def run(spec_path: str, out_dir: str, workers: int, scheduler: Optional[str],
     return 0
 
 
-def _prepare(spec: Spec, point: design_mod.Point, cat: Any, binary: str, extra: List[str]) -> Dict[str, Any]:
+def _prepare(spec: Spec, base: Node, point: design_mod.Point, cat: Any, binary: str,
+             extra: List[str]) -> Dict[str, Any]:
     """The point's job (has "config"), or its row when the validator (or its expressions) reject it."""
     if point.error:
         return row(point, None, None, point.error)
     try:
-        resolved = load_config(spec.base, point.sets, catalog=cat)
+        resolved = validate_tree(base, point.sets, catalog=cat)
     except GenError as exc:
         return row(point, None, None, "; ".join(str(d) for d in exc.diagnostics))
     resolved["_catalog_hash"] = catalog_hash()
     return {"bin": binary, "firmware": spec.firmware, "args": spec.args, "max_time": spec.max_time,
-            "config": json.dumps(resolved), "extra": extra}
+            "config": json.dumps(resolved), "extra": [*extra, *(["--timing-only"] if spec.timing_only else []),
+                      *(flag for load in spec.loads for flag in ("--load", load))]}
 
 
 def _failure(result: Dict[str, Any]) -> str:

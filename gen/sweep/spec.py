@@ -3,7 +3,9 @@
     base: ../configs/census_640x480.yaml      # paths relative to the spec file
     firmware: ../build/sw/apps/census_stereo.elf
     args: [--width, 640, --height, 480, --frames, 3]
+    load: [left.pgm@left, right.pgm@right]    # stereovp run --load, per point
     max_time: 1s
+    timing_only: true                         # blocks compute no pixels: same timing, far faster
     design: grid                              # grid | random | lhs
     samples: 20                               # random, lhs
     seed: 1
@@ -29,7 +31,7 @@ from .values import as_number
 
 DESIGNS = ("grid", "random", "lhs")
 _NAME = re.compile(r"^[a-z_][a-z0-9_]*$")
-_TOP_KEYS = ("base", "firmware", "args", "max_time", "design", "samples", "seed",
+_TOP_KEYS = ("base", "firmware", "args", "load", "max_time", "timing_only", "design", "samples", "seed",
              "parameters", "derived", "constraints")
 _PARAM_KINDS = ("values", "range", "uniform")
 
@@ -51,7 +53,9 @@ class Spec:
     base: str
     firmware: str
     args: List[str]
+    loads: List[str]   # --load FILE@BUFFER[:WxH], FILE absolute
     max_time: str
+    timing_only: bool
     design: str
     samples: int
     seed: int
@@ -77,7 +81,9 @@ def load_spec(path: str) -> Spec:
         base=_path(root, "base", here, errors),
         firmware=_path(root, "firmware", here, errors),
         args=_args(root.get("args"), errors),
+        loads=_loads(root.get("load"), here, errors),
         max_time=str(_scalar(root, "max_time", "10s", (str,), errors)),
+        timing_only=_bool(root, "timing_only", errors),
         design=_enum(root, "design", errors),
         samples=_int(root, "samples", 10, 1, errors),
         seed=_int(root, "seed", 0, 0, errors),
@@ -116,6 +122,16 @@ def _scalar(root: Node, key: str, default: Any, types: tuple, errors: Errors) ->
     return node.value
 
 
+def _bool(root: Node, key: str, errors: Errors) -> bool:
+    node = root.get(key)
+    if node is None:
+        return False
+    if node.kind != "scalar" or not isinstance(node.value, bool):
+        errors.add(node.loc, key, "expected true or false")
+        return False
+    return node.value
+
+
 def _int(root: Node, key: str, default: int, minimum: int, errors: Errors) -> int:
     value = _scalar(root, key, default, (int,), errors)
     if value < minimum:
@@ -142,6 +158,28 @@ def _args(node: Optional[Node], errors: Errors) -> List[str]:
         errors.add(node.loc, "args", "expected a list of the firmware's arguments")
         return []
     return [str(n.value) for n in node.value]
+
+
+def _loads(node: Optional[Node], here: str, errors: Errors) -> List[str]:
+    """Each FILE@BUFFER[:WxH] with FILE made absolute (relative to the spec); the
+    VP checks the buffer and the image when each point runs."""
+    if node is None:
+        return []
+    if node.kind != "list":
+        errors.add(node.loc, "load", "expected a list of FILE@BUFFER[:WxH] (stereovp run --load)")
+        return []
+    loads = []
+    for item in node.value:
+        text = item.value if item.kind == "scalar" else None
+        if not isinstance(text, str) or "@" not in text:
+            errors.add(item.loc, "load", "expected FILE@BUFFER[:WxH] (stereovp run --load)")
+            continue
+        file, target = text.rsplit("@", 1)
+        full = os.path.abspath(os.path.join(here, os.path.expanduser(file)))
+        if not os.path.isfile(full):
+            errors.add(item.loc, "load", f"no such file: {full}")
+        loads.append(f"{full}@{target}")
+    return loads
 
 
 def _parameters(node: Optional[Node], section: str, errors: Errors, design: str) -> List[Parameter]:

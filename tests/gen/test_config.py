@@ -104,6 +104,21 @@ def test_set_overrides_values_like_the_file():
     assert cfg["cpu"]["_loc"] == "configs/zu9eg.yaml:9:3"
 
 
+def test_validating_a_parsed_tree_leaves_it_as_it_was():
+    """A sweep parses its base once and validates each point from that tree."""
+    from gen.config import load_config, validate_tree
+    from gen.yamlnode import load_file
+    path = os.path.join(ROOT, "configs", "zu9eg.yaml")
+    tree = load_file(path)
+    before = tree.plain()
+    sets = ["cpu.frequency=800MHz", "streams[0].depth=64", "components.ocm.latency=5ns"]
+    first = validate_tree(tree, sets)
+    assert tree.plain() == before
+    assert first == load_config(path, sets)
+    assert validate_tree(tree) == load_config(path)
+    assert first["cpu"]["frequency"] == 800000000 and validate_tree(tree)["cpu"]["frequency"] != 800000000
+
+
 def test_set_adds_a_key_the_file_omits():
     cfg = json.loads(resolve("components.ocm.latency=5ns").stdout)
     assert comp(cfg, "ocm")["latency"] == 5000

@@ -158,3 +158,17 @@ def test_bad_spec_through_the_binary(spec_file, tmp_path):
     assert f"stereovp sweep: {tmp_path / 'a_file' / 'points'}: Not a directory" in r.stderr
     r = stereovp("sweep", "--help")
     assert r.returncode == 0 and "--dask SCHEDULER" in r.stdout
+
+
+def test_timing_only_sweep_gives_the_same_table(swept, tmp_path):
+    """timing_only: true passes --timing-only to every run; timing does not depend on pixels."""
+    spec, out, _ = swept
+    fast = tmp_path / "timing_only.yaml"
+    fast.write_text(spec.read_text() + "timing_only: true\n")
+    r = stereovp("sweep", fast, "-o", tmp_path / "out", "-j", 2)
+    assert r.returncode == 0, r.stderr
+    assert read(tmp_path / "out" / "results.csv") == read(out / "results.csv")
+    for x in read(tmp_path / "out" / "results.csv"):
+        if x["status"] == "ok":
+            report = json.loads((tmp_path / "out" / "points" / x["point"] / "report.json").read_text())
+            assert report["timing_only"] is True
