@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "models/cpu/semihosting.h"
@@ -48,6 +49,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     const uint16_t preset = in.take<uint16_t>();
     for (uint16_t i = 0; i < preset && !in.empty(); ++i) guest.memory[i % kSize] = in.take<uint8_t>();
     stereovp::Semihosting semihosting;
+    // A command line of the input's choosing, so SYS_GET_CMDLINE copies real
+    // text (of any length, quotes and spaces in it) into guest buffers of any size.
+    std::vector<std::string> argv(in.take<uint8_t>() % 8);
+    for (std::string& arg : argv)
+        for (uint8_t n = in.take<uint8_t>(); n > 0 && !in.empty(); --n) arg.push_back(char(in.take<uint8_t>()));
+    semihosting.set_command_line(argv);
     while (!in.empty()) {
         const uint32_t op = in.take<uint8_t>();
         // Parameters mostly inside the memory, sometimes anywhere.
