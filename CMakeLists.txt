@@ -10,7 +10,9 @@ endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SystemC REQUIRED IMPORTED_TARGET systemc)
-pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
+# Firmware symbols and line info (elfutils), disassembly for --trace-insn.
+pkg_check_modules(LibDw REQUIRED IMPORTED_TARGET libdw libelf)
+pkg_check_modules(Capstone REQUIRED IMPORTED_TARGET capstone)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
@@ -21,6 +23,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 include(CTest)
 include(cmake/stereovp.cmake)
+include(cmake/unicorn.cmake)
 
 # Generated C++ register definitions (one header per catalog block type).
 add_subdirectory(gen)

@@ -20,11 +20,12 @@ target_include_directories(dma_loopback_bench PRIVATE ${PROJECT_SOURCE_DIR} ${ST
 target_compile_options(dma_loopback_bench PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(dma_loopback_bench PRIVATE stereovp_dma stereovp_mem)
 
-# ISS throughput: compute_loop on the VP beside bare Unicorn, one run (docs/PERFORMANCE.md, ISS).
+# ISS throughput: compute_loop and store_loop on the VP beside bare Unicorn, one run (docs/PERFORMANCE.md, ISS).
 add_executable(iss_bench iss_bench.cpp)
 target_include_directories(iss_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(iss_bench PRIVATE ${STEREOVP_WARNINGS})
 target_compile_definitions(iss_bench PRIVATE STEREOVP_BIN="$<TARGET_FILE:stereovp>"
-  STEREOVP_FIRMWARE="${STEREOVP_FIRMWARE_DIR}" STEREOVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  STEREOVP_FIRMWARE="${STEREOVP_FIRMWARE_DIR}" STEREOVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  STEREOVP_UNICORN_VERSION="${STEREOVP_UNICORN_VERSION}")
 target_link_libraries(iss_bench PRIVATE stereovp_cpu benchmark::benchmark nlohmann_json::nlohmann_json)
 add_dependencies(iss_bench stereovp stereovp_firmware)

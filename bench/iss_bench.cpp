@@ -1,47 +1,57 @@
-// ISS throughput: the compute_loop firmware on the full VP (stereovp run, as a
-// subprocess because SystemC elaborates once per process) beside the same ELF
-// on bare Unicorn with no SystemC, in one run. Both figures use the VP's
-// instruction count, so they measure the same work.
+// ISS throughput: firmware on the full VP (stereovp run, as a subprocess
+// because SystemC elaborates once per process) beside the same ELF on bare
+// Unicorn with no SystemC, in one run, for two workloads: compute_loop
+// (register-only integer work) and store_loop (memset + memcpy of 64 MiB).
+// Both sides of a workload use the VP's instruction count, so they measure
+// the same work.
 #include <benchmark/benchmark.h>
 #include <unicorn/unicorn.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "models/cpu/elf_image.h"
 #include "models/cpu/semihosting.h"
 
 namespace {
 
-std::string g_stereovp, g_elf, g_config;
-double g_instructions = 0;
-double g_vp_mips = 0, g_bare_mips = 0;
+struct Workload {
+    std::string name;
+    std::string elf;
+    double instructions = 0;
+    double vp_mips = 0;
+    double bare_mips = 0;
+};
+
+std::string g_stereovp, g_config;
 
 // The VP's own measurement (simulation wall time, no start-up) from its report.
-double run_vp_once() {
-    const std::string report = "/tmp/stereovp_iss_bench.json";
-    const std::string cmd = g_stereovp + " run " + g_config + " --firmware " + g_elf + " --report " + report +
-                            " > /dev/null 2>&1";
+double run_vp_once(Workload& w) {
+    const std::string report = "/tmp/stereovp_iss_bench_" + w.name + ".json";
+    const std::string cmd =
+        g_stereovp + " run " + g_config + " --firmware " + w.elf + " --report " + report + " > /dev/null 2>&1";
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error("stereovp run failed: " + cmd);
     std::ifstream in(report);
     const auto j = nlohmann::json::parse(in);
-    g_instructions = j["cpu"]["instructions"].get<double>();
+    w.instructions = j["cpu"]["instructions"].get<double>();
     return j["wall_time_s"].get<double>();
 }
 
-void BM_Stereovp(benchmark::State& state) {
+void BM_Stereovp(benchmark::State& state, Workload* w) {
     double total = 0;
     for (auto _ : state) {
-        const double wall = run_vp_once();
+        const double wall = run_vp_once(*w);
         state.SetIterationTime(wall);
         total += wall;
     }
-    g_vp_mips = g_instructions * state.iterations() / total / 1e6;
-    state.counters["MIPS"] = g_vp_mips;
+    w->vp_mips = w->instructions * state.iterations() / total / 1e6;
+    state.counters["MIPS"] = w->vp_mips;
 }
 
 // Bare Unicorn: DDR as plain RAM, the UART as a stub that is always ready, and
@@ -74,31 +84,38 @@ double run_bare_once(const stereovp::ElfImage& img) {
     return std::chrono::duration<double>(t1 - t0).count();
 }
 
-void BM_BareUnicorn(benchmark::State& state) {
-    const auto img = stereovp::ElfImage::load(g_elf);
+void BM_BareUnicorn(benchmark::State& state, Workload* w) {
+    const auto img = stereovp::ElfImage::load(w->elf);
     double total = 0;
     for (auto _ : state) {
         const double wall = run_bare_once(img);
         state.SetIterationTime(wall);
         total += wall;
     }
-    g_bare_mips = g_instructions * state.iterations() / total / 1e6;
-    state.counters["MIPS"] = g_bare_mips;
+    w->bare_mips = w->instructions * state.iterations() / total / 1e6;
+    state.counters["MIPS"] = w->bare_mips;
 }
 
 }  // namespace
 
-BENCHMARK(BM_Stereovp)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK(BM_BareUnicorn)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
-
 int main(int argc, char** argv) {
     g_stereovp = STEREOVP_BIN;
-    g_elf = STEREOVP_FIRMWARE "/compute_loop.elf";
     g_config = STEREOVP_SOURCE_DIR "/configs/zu9eg.yaml";
+    std::vector<Workload> workloads = {{"compute_loop", STEREOVP_FIRMWARE "/compute_loop.elf"},
+                                       {"store_loop", STEREOVP_FIRMWARE "/store_loop.elf"}};
     benchmark::Initialize(&argc, argv);
-    run_vp_once();  // instruction count for both figures
+    for (auto& w : workloads) {
+        run_vp_once(w);  // instruction count for both figures
+        benchmark::RegisterBenchmark(("BM_Stereovp/" + w.name).c_str(), BM_Stereovp, &w)
+            ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
+        benchmark::RegisterBenchmark(("BM_BareUnicorn/" + w.name).c_str(), BM_BareUnicorn, &w)
+            ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
+    }
     benchmark::RunSpecifiedBenchmarks();
-    std::printf("\nISS: stereovp %.0f MIPS, bare Unicorn %.0f MIPS, ratio %.2f (%.0f instructions)\n", g_vp_mips,
-                g_bare_mips, g_bare_mips > 0 ? g_vp_mips / g_bare_mips : 0.0, g_instructions);
+    std::printf("\nUnicorn %s\n", STEREOVP_UNICORN_VERSION);
+    for (const auto& w : workloads)
+        std::printf("ISS %-12s: stereovp %.0f MIPS, bare Unicorn %.0f MIPS, ratio %.2f (%.0f instructions)\n",
+                    w.name.c_str(), w.vp_mips, w.bare_mips, w.bare_mips > 0 ? w.vp_mips / w.bare_mips : 0.0,
+                    w.instructions);
     return 0;
 }

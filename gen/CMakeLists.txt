@@ -59,6 +59,7 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/blocks/median_filter.yaml
   ${_gen_src}/blocks/sram.yaml
   ${_gen_src}/templates/cxx_regs.h.j2
+  ${_gen_src}/templates/cxx_regs_index.h.j2
   ${_gen_src}/templates/soc.h.j2
   ${_gen_src}/templates/soc_memory.ld.j2
   ${_gen_src}/templates/block.v.j2
@@ -79,6 +80,7 @@ foreach(_ns axi_dma cadence_uart census_transform gic400_cpu_interface gic400_di
             hamming_correlation lr_check mean_filter median_filter)
   list(APPEND _cxx_headers ${_cxx_dir}/stereovp/regs/${_ns}.h)
 endforeach()
+list(APPEND _cxx_headers ${_cxx_dir}/stereovp/regs/index.h)
 
 add_custom_command(
   OUTPUT ${_cxx_headers}

@@ -1,6 +1,7 @@
 add_subdirectory(common)
 add_subdirectory(mem)
 add_subdirectory(bus)
+add_subdirectory(debug)
 add_subdirectory(cpu)
 add_subdirectory(periph)
 add_subdirectory(kernels)

@@ -28,6 +28,12 @@ struct RunArgs {
     std::string uart_out;
     std::string report;
     std::string trace;
+    std::string trace_mmio;
+    std::string trace_insn;
+    std::string trace_insn_start;
+    std::string trace_insn_stop;
+    int gdb_port = -1;
+    bool gdb_wait = false;
     std::vector<std::string> loads;
     std::vector<std::string> dumps;
 };
@@ -65,6 +71,15 @@ int run_command(const RunArgs& a) {
     PlatformOptions options;
     options.uart_out = a.uart_out;
     options.trace = !a.trace.empty();
+    options.trace_mmio = a.trace_mmio;
+    options.trace_insn = a.trace_insn;
+    options.trace_insn_start = a.trace_insn_start;
+    options.trace_insn_stop = a.trace_insn_stop;
+    if (a.gdb_port >= 0) options.gdb_port = static_cast<unsigned>(a.gdb_port);
+    options.gdb_wait = a.gdb_wait;
+    if (a.gdb_wait && a.gdb_port < 0) throw InputError("--gdb-wait needs --gdb PORT");
+    if (a.trace_insn.empty() && !(a.trace_insn_start.empty() && a.trace_insn_stop.empty()))
+        throw InputError("--trace-insn-start/--trace-insn-stop need --trace-insn FILE");
     // Image options are parsed before elaboration so a typo costs no simulation.
     std::vector<LoadSpec> loads;
     std::vector<DumpSpec> dumps;
@@ -75,7 +90,7 @@ int run_command(const RunArgs& a) {
     for (const auto& d : dumps) check_dump(platform, d);
     const RunResult result = simulate(platform, *max_time);
     std::fflush(stdout);
-    if (!result.message.empty()) std::fprintf(stderr, "stereovp: %s\n", result.message.c_str());
+    if (!result.message.empty()) std::fprintf(stderr, "stereovp: %s\n%s", result.message.c_str(), result.registers.c_str());
     if (!a.report.empty()) write_json(make_report(platform, result), a.report);
     if (!a.trace.empty()) platform.write_trace(a.trace);
     for (const auto& d : dumps) dump_image(platform, d);
@@ -102,6 +117,16 @@ int sc_main(int argc, char** argv) {
     cmd->add_option("--uart-out", run.uart_out, "write UART output to FILE instead of stdout");
     cmd->add_option("--report", run.report, "write the run's report as JSON to FILE");
     cmd->add_option("--trace", run.trace, "write a Perfetto / Chrome trace-event timeline of bus and DMA activity to FILE");
+    cmd->add_option("--trace-mmio", run.trace_mmio,
+                    "write every register access (time, master, R/W, address, size, value, register) to FILE");
+    cmd->add_option("--trace-insn", run.trace_insn, "write every executed instruction, disassembled, to FILE");
+    cmd->add_option("--trace-insn-start", run.trace_insn_start,
+                    "start the instruction trace at a PC, a firmware symbol or a simulated time");
+    cmd->add_option("--trace-insn-stop", run.trace_insn_stop,
+                    "stop the instruction trace after a PC, a firmware symbol or a simulated time");
+    cmd->add_option("--gdb", run.gdb_port, "serve the GDB remote protocol on 127.0.0.1:PORT (0: a free port, printed)")
+        ->check(CLI::Range(0, 65535));
+    cmd->add_flag("--gdb-wait", run.gdb_wait, "with --gdb: wait for GDB and stop before the first instruction");
     cmd->add_option("--load", run.loads, "before the run, store an image as 8-bit grey: FILE@ADDR[:WxH] (repeatable)");
     cmd->add_option("--dump", run.dumps,
                     "after the run, write memory as an image: ADDR:WxH:FORMAT@FILE, FORMAT png8|pgm8|raw8|jet|jetN (repeatable)");

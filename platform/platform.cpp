@@ -1,8 +1,11 @@
 #include "platform/platform.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 
 #include "platform/config.h"
+#include "platform/trace_options.h"
 
 namespace stereovp {
 
@@ -36,6 +39,51 @@ Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, 
     context_->cpu_irq.connect([this](bool level) { cpu_->set_irq(level); });
     InterruptLine& timer_line = context_->interrupt(cpu_cfg.at("timer_irq").get<unsigned>());
     cpu_->timer.physical_irq.connect([&timer_line](bool level) { timer_line.set(level); });
+    register_map_ = std::make_unique<RegisterMap>(config_);
+    cpu_->set_register_map(register_map_.get());
+    build_tracers(options);
+    build_debugger(options);
+}
+
+void Platform::build_debugger(const PlatformOptions& options) {
+    if (!options.gdb_port) return;
+    try {
+        gdb_ = std::make_unique<GdbServer>(*options.gdb_port);
+    } catch (const std::runtime_error& e) {
+        throw InputError(e.what());
+    }
+    // The port line is what scripts wait for (--gdb 0 picks a free port).
+    std::fprintf(stderr, "stereovp: GDB server on 127.0.0.1:%u (target remote :%u)%s\n", gdb_->port(), gdb_->port(),
+                 options.gdb_wait ? ", waiting for GDB at the entry point" : "");
+    std::fflush(stderr);
+    cpu_->attach_debugger(gdb_.get(), options.gdb_wait);
+}
+
+void Platform::build_tracers(const PlatformOptions& options) {
+    // A trace file that cannot be created is bad input, like any other flag.
+    auto create = [](auto make) {
+        try {
+            return make();
+        } catch (const InputError&) {
+            throw;
+        } catch (const std::runtime_error& e) {
+            throw InputError(e.what());
+        }
+    };
+    if (!options.trace_mmio.empty()) {
+        mmio_tracer_ = create([&] { return std::make_unique<MmioTracer>(options.trace_mmio, config_); });
+        router_->set_observer([this](const std::string& master, const tlm::tlm_generic_payload& t, const sc_core::sc_time& start) {
+            uint64_t value = 0;
+            std::memcpy(&value, t.get_data_ptr(), std::min<unsigned>(t.get_data_length(), sizeof value));
+            mmio_tracer_->record(start.value(), master, t.get_address(), t.get_data_length(), value, t.is_write(),
+                                 t.is_response_ok());
+        });
+    }
+    if (!options.trace_insn.empty()) {
+        const TraceWindow window = parse_trace_window(options.trace_insn_start, options.trace_insn_stop, cpu_->symbols());
+        insn_tracer_ = create([&] { return std::make_unique<InsnTracer>(options.trace_insn, cpu_->symbols(), window); });
+        cpu_->set_insn_tracer(insn_tracer_.get());
+    }
 }
 
 Platform::~Platform() = default;

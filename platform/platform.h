@@ -14,6 +14,10 @@
 #include "models/stream/axi_stream.h"
 #include "models/common/console.h"
 #include "models/cpu/arm_cpu.h"
+#include "models/debug/insn_tracer.h"
+#include "models/debug/gdb_server.h"
+#include "models/debug/mmio_tracer.h"
+#include "models/debug/register_map.h"
 #include "platform/component.h"
 #include "platform/model_registry.h"
 
@@ -23,6 +27,12 @@ namespace stereovp {
 struct PlatformOptions {
     std::string uart_out;  ///< file for UART output; empty = stdout
     bool trace = false;    ///< record a bus/DMA timeline for write_trace()
+    std::string trace_mmio;        ///< --trace-mmio file; empty = off
+    std::string trace_insn;        ///< --trace-insn file; empty = off
+    std::string trace_insn_start;  ///< PC, symbol or time; empty = from the start
+    std::string trace_insn_stop;   ///< PC, symbol or time; empty = to the end
+    std::optional<unsigned> gdb_port;  ///< --gdb PORT (0: any free port)
+    bool gdb_wait = false;             ///< --gdb-wait: stop at the entry point
 };
 
 /// @brief The elaborated SoC: every component the config names, the
@@ -53,6 +63,8 @@ private:
     void build_components(const ModelRegistry& registry);
     void build_interconnect();
     void build_streams();
+    void build_tracers(const PlatformOptions& options);
+    void build_debugger(const PlatformOptions& options);
     std::vector<AddressWindow> address_map() const;
 
     nlohmann::json config_;
@@ -64,6 +76,10 @@ private:
     std::deque<AxiStreamChannel> streams_;
     std::vector<std::pair<std::string, std::unique_ptr<Component>>> components_;
     std::unique_ptr<ArmCpu> cpu_;
+    std::unique_ptr<RegisterMap> register_map_;
+    std::unique_ptr<GdbServer> gdb_;
+    std::unique_ptr<MmioTracer> mmio_tracer_;
+    std::unique_ptr<InsnTracer> insn_tracer_;
 };
 
 }  // namespace stereovp

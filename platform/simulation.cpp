@@ -13,6 +13,7 @@ const char* RunResult::end_name(End e) {
     case End::fault: return "fault";
     case End::hang: return "hang";
     case End::bad_input: return "bad_input";
+    case End::killed: return "killed";
     }
     return "?";
 }
@@ -42,6 +43,12 @@ RunResult simulate(Platform& platform, const sc_core::sc_time& max_time) {
         r.end = RunResult::End::fault;
         r.exit_status = kExitFirmwareFault;
         r.message = stop.message;
+        r.registers = stop.registers;
+        break;
+    case CpuStop::Kind::killed:
+        r.end = RunResult::End::killed;
+        r.exit_status = kExitKilled;
+        r.message = stop.message;
         break;
     case CpuStop::Kind::bad_image:
         r.end = RunResult::End::bad_input;
@@ -66,6 +73,12 @@ RunResult simulate(Platform& platform, const sc_core::sc_time& max_time) {
         break;
     }
     }
+    // GDB sees the exit status, or the signal that ended the run.
+    constexpr int kSigKill = 9, kSigSegv = 11, kSigAlrm = 14;
+    cpu.end_debug_session(r.end == RunResult::End::exit, r.end == RunResult::End::exit ? r.exit_status
+                                                         : r.end == RunResult::End::time_limit ? kSigAlrm
+                                                         : r.end == RunResult::End::killed ? kSigKill
+                                                                                             : kSigSegv);
     return r;
 }
 

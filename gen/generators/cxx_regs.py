@@ -8,7 +8,8 @@ from .base import Generator, OutputDir
 
 
 class CxxRegs(Generator):
-    """cxx/stereovp/regs/<namespace>.h for every catalog window with registers."""
+    """cxx/stereovp/regs/<namespace>.h for every catalog window with registers,
+    and stereovp/regs/index.h listing them all by type and window name."""
 
     def headers(self):
         """(relative path, block, window) of every header, independent of any config."""
@@ -23,3 +24,4 @@ class CxxRegs(Generator):
                                namespace=block.namespace(window),
                                source=os.path.relpath(block.file))
             out.write(rel, text)
+        out.write("stereovp/regs/index.h", self.render("cxx_regs_index.h.j2", headers=list(self.headers())))

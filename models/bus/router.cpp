@@ -14,6 +14,7 @@ Router::MasterSocket& Router::add_master(const std::string& name) {
     h->socket.register_transport_dbg(this, &Router::transport_dbg, id);
     h->socket.register_get_direct_mem_ptr(this, &Router::get_direct_mem_ptr, id);
     masters_.push_back(std::move(h));
+    master_names_.push_back(name);
     return masters_.back()->socket;
 }
 
@@ -50,13 +51,15 @@ const Router::Region* Router::route(tlm::tlm_generic_payload& trans) {
     return r;
 }
 
-void Router::b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) {
+void Router::b_transport(int master, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) {
     const uint64_t global = trans.get_address();
+    const sc_core::sc_time start = sc_core::sc_time_stamp() + delay;
     if (const Region* r = route(trans)) {
         delay += r->latency;
         targets_[r->target]->socket->b_transport(trans, delay);
         trans.set_address(global);
     }
+    if (observer_) observer_(master_names_[static_cast<std::size_t>(master)], trans, start);
 }
 
 unsigned Router::transport_dbg(int, tlm::tlm_generic_payload& trans) {

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,6 +40,12 @@ public:
     TargetSocket& add_target(const std::string& name, uint64_t base, uint64_t size,
                              sc_core::sc_time latency = sc_core::SC_ZERO_TIME);
 
+    /// Sees every b_transport after the target answered: the master's name,
+    /// the transaction (global address, data, response) and the start time.
+    using AccessObserver = std::function<void(const std::string& master, const tlm::tlm_generic_payload& trans,
+                                              const sc_core::sc_time& start)>;
+    void set_observer(AccessObserver observer) { observer_ = std::move(observer); }
+
     /// Region holding `address`, if any.
     const Region* decode(uint64_t address) const;
     const std::vector<Region>& regions() const { return regions_; }
@@ -61,6 +68,8 @@ private:
     std::deque<std::unique_ptr<SocketHolder<MasterSocket>>> masters_;
     std::deque<std::unique_ptr<SocketHolder<TargetSocket>>> targets_;
     std::vector<Region> regions_;
+    std::vector<std::string> master_names_;
+    AccessObserver observer_;
 };
 
 }  // namespace stereovp

@@ -1,3 +1,3 @@
 stereovp_add_component(cpu
-  SOURCES elf_image.cpp semihosting.cpp generic_timer.cpp unicorn_util.cpp arm_cpu.cpp arm_cpu_events.cpp
-  DEPS PkgConfig::SystemC PkgConfig::Unicorn stereovp_common)
+  SOURCES elf_image.cpp semihosting.cpp generic_timer.cpp unicorn_util.cpp arm_cpu.cpp arm_cpu_events.cpp register_dump.cpp arm_cpu_debug.cpp
+  DEPS PkgConfig::SystemC stereovp::unicorn stereovp_common stereovp_debug)

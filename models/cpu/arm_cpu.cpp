@@ -8,7 +8,10 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "models/cpu/register_dump.h"
 #include "models/cpu/unicorn_util.h"
+#include "models/debug/insn_tracer.h"
+#include "models/debug/symbolizer.h"
 
 namespace stereovp {
 
@@ -56,6 +59,7 @@ struct UnicornCallbacks {
     }
     static void semihosting(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_semihosting(a); }
     static void wfi(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_wfi(a); }
+    static void trace_insn(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_trace_insn(a); }
     static bool unmapped(uc_engine*, uc_mem_type t, uint64_t a, int s, int64_t v, void* u) {
         return static_cast<ArmCpu*>(u)->on_unmapped(t, a, s, v);
     }
@@ -77,6 +81,7 @@ ArmCpu::ArmCpu(sc_core::sc_module_name name, const CpuParams& params, std::vecto
       address_map_(std::move(address_map)),
       firmware_(std::move(firmware)),
       semihosting_host_(std::make_unique<SemihostingHost>(*this)) {
+    if (!firmware_.path.empty()) symbols_ = std::make_unique<Symbolizer>(firmware_.path);
     uc_ = open_unicorn_a53();
     quantum_instructions_ =
         static_cast<uint64_t>(params_.quantum.to_seconds() * static_cast<double>(params_.frequency_hz) / params_.cpi);
@@ -99,8 +104,21 @@ void ArmCpu::set_irq(bool level) {
 
 void ArmCpu::halt(CpuStop::Kind kind, int code, std::string message) {
     if (stop_.kind != CpuStop::Kind::none) return;
-    stop_ = CpuStop{kind, code, std::move(message)};
+    stop_ = CpuStop{kind, code, std::move(message), {}};
     uc_emu_stop(uc_);
+}
+
+void ArmCpu::fault(const std::string& what) {
+    if (stop_.kind != CpuStop::Kind::none) return;
+    const std::string where = symbols_ ? symbols_->describe(pc()) : "";
+    std::string registers = dump_registers(uc_);
+    // A debugger sees the faulting state first; the run ends whatever it answers.
+    if (gdb_ && gdb_->connected()) {
+        account();
+        gdb_->stopped(*this, GdbServer::StopReason{11});
+    }
+    halt(CpuStop::Kind::fault, 0, where.empty() ? what : what + " (" + where + ")");
+    stop_.registers = std::move(registers);
 }
 
 void ArmCpu::run() {
@@ -108,9 +126,17 @@ void ArmCpu::run() {
     load_firmware();
     if (stop_.kind == CpuStop::Kind::none) install_hooks();
     while (stop_.kind == CpuStop::Kind::none) {
+        if (debug_stop_) {
+            serve_debugger();
+            if (stop_.kind != CpuStop::Kind::none) break;
+        }
         if (irq_level_ && !(read_reg(uc_, UC_ARM64_REG_PSTATE) & kPstateI)) take_irq();
-        execute_slice();
+        if (stepping_)
+            execute_step();
+        else
+            execute_slice();
         if (stop_.kind != CpuStop::Kind::none) break;
+        if (debug_stop_) continue;
         if (wfi_hit_) {
             wfi_hit_ = false;
             idle_until_interrupt();
@@ -186,6 +212,9 @@ void ArmCpu::install_hooks() {
     check_uc(uc_hook_add(uc_, &h, UC_HOOK_INSN, reinterpret_cast<void*>(&UnicornCallbacks::msr), this, 1, 0,
                          UC_ARM64_INS_MSR),
              "MSR hook");
+    if (insn_tracer_)
+        check_uc(uc_hook_add(uc_, &h, UC_HOOK_CODE, reinterpret_cast<void*>(&UnicornCallbacks::trace_insn), this, 1, 0),
+                 "instruction trace hook");
     // HLT #0xF000 and WFI get a code hook on their own address only, so the
     // rest of the code runs without per-instruction callbacks.
     for (const auto& seg : firmware_.segments) {
@@ -231,7 +260,7 @@ void ArmCpu::execute_slice() {
     if (e != UC_ERR_OK && stop_.kind == CpuStop::Kind::none) {
         char buf[160];
         std::snprintf(buf, sizeof buf, "CPU stopped: %s at PC 0x%" PRIx64, uc_strerror(e), pc());
-        halt(CpuStop::Kind::fault, 0, buf);
+        fault(buf);
     }
 }
 
@@ -267,15 +296,30 @@ bool ArmCpu::on_block(uint64_t address, uint32_t size) {
     // unmasks it (MSR DAIFClr ends a block with its ISB).
     const bool unmasked_irq = irq_level_ && !(read_reg(uc_, UC_ARM64_REG_PSTATE) & kPstateI);
     const bool stop = wfi_hit_ || stop_.kind != CpuStop::Kind::none || unmasked_irq ||
-                      (icount_ + n > slice_limit_ && icount_ > slice_start_);
+                      (icount_ + n > slice_limit_ && icount_ > slice_start_) || debug_stop_ ||
+                      (gdb_ && poll_debugger());
     if (stop) {
         // The block has not run. Unicorn's PC register can still hold an
         // earlier block of a chain, so remember where to resume.
         resume_pc_ = address;
         return false;
     }
+    block_address_ = address;
+    block_icount_ = icount_;
     icount_ += n;
     return true;
+}
+
+void ArmCpu::on_trace_insn(uint64_t address) {
+    // Instructions before this one that the quantum keeper has not seen yet
+    // (negative when a bus access inside this block accounted the whole block).
+    const int64_t pending = static_cast<int64_t>(block_icount_ + (address - block_address_) / 4) -
+                            static_cast<int64_t>(accounted_);
+    const double ps = static_cast<double>(pending) * params_.cpi * 1e12 / static_cast<double>(params_.frequency_hz);
+    const int64_t t = static_cast<int64_t>(now().value()) + std::llround(ps);
+    uint32_t insn = 0;
+    uc_mem_read(uc_, address, &insn, 4);
+    insn_tracer_->record(t < 0 ? 0 : static_cast<uint64_t>(t), address, insn);
 }
 
 }  // namespace stereovp

@@ -59,10 +59,10 @@ bool ArmCpu::bus_access(const AddressWindow& w, uint64_t offset, unsigned size, 
     if (trans_.is_response_ok()) return true;
     char buf[256];
     std::snprintf(buf, sizeof buf, "bus error: %s on a %u-byte %s at 0x%" PRIx64 " (%s + 0x%" PRIx64
-                  "), in the basic block at PC 0x%" PRIx64,
+                  ") by the instruction at PC 0x%" PRIx64,
                   response_name(trans_.get_response_status()), size, write ? "write" : "read", w.base + offset,
                   w.name.c_str(), offset, pc());
-    halt(CpuStop::Kind::fault, 0, buf);
+    fault(buf);
     return false;
 }
 
@@ -87,7 +87,7 @@ void ArmCpu::on_semihosting(uint64_t address) {
         char buf[160];
         std::snprintf(buf, sizeof buf, "semihosting call 0x%x at PC 0x%" PRIx64 " passed a bad pointer 0x%" PRIx64, op,
                       address, param);
-        halt(CpuStop::Kind::fault, 0, buf);
+        fault(buf);
         return;
     }
     write_reg(uc_, UC_ARM64_REG_X0, r.x0);
@@ -104,15 +104,15 @@ void ArmCpu::on_wfi(uint64_t address) {
 bool ArmCpu::on_unmapped(int type, uint64_t address, int size, int64_t) {
     const bool fetch = type == UC_MEM_FETCH_UNMAPPED;
     const bool write = type == UC_MEM_WRITE_UNMAPPED;
-    // Unicorn keeps the PC of the basic block, not of the faulting load or
-    // store, so name it as such rather than pretend to more precision.
+    // Unicorn (2.1) restores the PC of the faulting load or store before
+    // calling this hook.
     char buf[200];
     if (fetch)
         std::snprintf(buf, sizeof buf, "unmapped instruction fetch at address 0x%" PRIx64, address);
     else
         std::snprintf(buf, sizeof buf, "unmapped access: %d-byte %s at address 0x%" PRIx64
-                      " (in the basic block at PC 0x%" PRIx64 ")", size, write ? "write" : "read", address, pc());
-    halt(CpuStop::Kind::fault, 0, buf);
+                      " by the instruction at PC 0x%" PRIx64, size, write ? "write" : "read", address, pc());
+    fault(buf);
     return false;
 }
 
@@ -132,24 +132,38 @@ void ArmCpu::on_exception(uint32_t intno) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "%s (QEMU exception %u) at PC 0x%" PRIx64 ", instruction 0x%08x; FAR_EL1 0x%" PRIx64,
                   exception_name(intno), intno, at, insn, read_reg(uc_, UC_ARM64_REG_FAR_EL1));
-    halt(CpuStop::Kind::fault, 0, buf);
+    fault(buf);
 }
 
 void ArmCpu::enter_exception(uint64_t vector_offset, uint64_t return_address, uint64_t esr) {
     const uint64_t pstate = read_reg(uc_, UC_ARM64_REG_PSTATE);
     // From EL1 with SP_EL1 selected: the "current EL with SPx" vectors.
     const uint64_t group = (pstate & kPstateSpSel) ? kVectorSpx : 0;
+    const uint64_t vector = read_reg(uc_, UC_ARM64_REG_VBAR_EL1) + group + vector_offset;
+    // Zeroed or unmapped memory there is no handler (0x00000000 is UDF #0,
+    // which would enter the same vector forever): the VP reports it instead.
+    uint32_t handler = 0;
+    if (uc_mem_read(uc_, vector, &handler, 4) != UC_ERR_OK || handler == 0) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "unhandled exception: %s (ESR 0x%08" PRIx64 ") at PC 0x%" PRIx64
+                      ", and no handler at VBAR_EL1 + 0x%03" PRIx64 " = 0x%" PRIx64,
+                      vector_offset == kVectorIrq ? "IRQ" : esr >> 26 == 0x15 ? "SVC" : esr >> 26 == 0x3C ? "BRK"
+                                                                                              : "undefined instruction",
+                      esr, pc(), group + vector_offset, vector);
+        fault(buf);
+        return;
+    }
     write_sysreg(uc_, 3, 0, 4, 0, 0, pstate);  // SPSR_EL1
     write_reg(uc_, UC_ARM64_REG_ELR_EL1, return_address);
     if (vector_offset == kVectorSync) write_reg(uc_, UC_ARM64_REG_ESR_EL1, esr);
     write_reg(uc_, UC_ARM64_REG_PSTATE, (pstate & ~kPstateModeMask) | kModeEl1h | kPstateDaif);
-    write_reg(uc_, UC_ARM64_REG_PC, read_reg(uc_, UC_ARM64_REG_VBAR_EL1) + group + vector_offset);
+    write_reg(uc_, UC_ARM64_REG_PC, vector);
 }
 
 void ArmCpu::take_irq() {
     const uint64_t pstate = read_reg(uc_, UC_ARM64_REG_PSTATE);
     if (!(pstate & kPstateSpSel)) {
-        halt(CpuStop::Kind::fault, 0, "IRQ taken while running on SP_EL0 (EL1t), which this model does not support");
+        fault("IRQ taken while running on SP_EL0 (EL1t), which this model does not support");
         return;
     }
     enter_exception(kVectorIrq, pc(), 0);

@@ -25,7 +25,9 @@ ElfImage ElfImage::load(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw ElfError(path + ": cannot open firmware file");
     std::vector<uint8_t> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    return parse(file, path);
+    ElfImage img = parse(file, path);
+    img.path = path;
+    return img;
 }
 
 ElfImage ElfImage::parse(const std::vector<uint8_t>& f, const std::string& name) {

@@ -22,6 +22,7 @@ struct ElfImage {
     };
     uint64_t entry = 0;
     std::vector<Segment> segments;
+    std::string path;  ///< file it was loaded from (symbols, debug info); empty when parsed from memory
 
     /// Parses `path`; throws ElfError naming the file and what is wrong.
     static ElfImage load(const std::string& path);

@@ -24,6 +24,8 @@ void close_unicorn(uc_engine* uc) {
     if (uc) uc_close(uc);
 }
 
+int x_register(int n) { return n < 29 ? UC_ARM64_REG_X0 + n : n == 29 ? UC_ARM64_REG_X29 : UC_ARM64_REG_X30; }
+
 uint64_t read_reg(uc_engine* uc, int reg) {
     uint64_t v = 0;
     uc_reg_read(uc, reg, &v);

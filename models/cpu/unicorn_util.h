@@ -13,6 +13,8 @@ void close_unicorn(uc_engine* uc);
 /// Throws std::runtime_error naming `what` when Unicorn reports an error.
 void check_uc(uc_err err, const std::string& what);
 
+/// Unicorn's id of Xn (n = 0..30): X29 and X30 are not contiguous with X0..X28.
+int x_register(int n);
 uint64_t read_reg(uc_engine* uc, int reg);
 void write_reg(uc_engine* uc, int reg, uint64_t value);
 /// System registers Unicorn has no enum for (SPSR_EL1, SCR_EL3, ...).

@@ -16,6 +16,10 @@ stereovp_firmware(endless CONFIG zu9eg SOURCES endless/main.c)
 stereovp_firmware(unmapped CONFIG zu9eg SOURCES unmapped/main.c)
 stereovp_firmware(compute_loop CONFIG zu9eg SOURCES compute_loop/main.c
   DEFINES COMPUTE_LOOP_ITERATIONS=${STEREOVP_COMPUTE_LOOP_ITERATIONS}ull)
+# 2 x (memset + memcpy) of 64 MiB for the ISS benchmark's store-heavy side.
+set(STEREOVP_STORE_LOOP_BYTES 67108864 CACHE STRING "store_loop buffer size")
+stereovp_firmware(store_loop CONFIG zu9eg SOURCES store_loop/main.c
+  DEFINES STORE_LOOP_BYTES=${STEREOVP_STORE_LOOP_BYTES}u)
 stereovp_firmware(undefined_instruction CONFIG zu9eg SOURCES undefined_instruction/main.c)
 stereovp_firmware(semihost_calls CONFIG zu9eg SOURCES semihost_calls/main.c)
 stereovp_firmware(timer_irq CONFIG zu9eg SOURCES timer_irq/main.c)

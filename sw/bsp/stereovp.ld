@@ -55,7 +55,9 @@ SECTIONS
         PROVIDE_HIDDEN(__fini_array_end = .);
     } >DDR :text
 
-    .data : ALIGN(16) {
+    /* Data starts on a page of its own: a store to a page that holds
+       translated code takes the ISS's self-modifying-code check. */
+    .data : ALIGN(4096) {
         *(.data .data.*)
         *(.sdata .sdata.*)
     } >DDR :data

@@ -2,6 +2,8 @@
 import re
 import resource
 
+from conftest import ROOT
+
 DEFAULT = "configs/zu9eg.yaml"
 
 
@@ -31,11 +33,19 @@ def test_sim_time_is_instructions_over_frequency(stereovp):
     assert abs(r.report["sim_time_s"] - expected) / expected < 0.02
 
 
-def test_unmapped_access_stops_with_address_and_pc(stereovp):
+def test_unmapped_access_stops_with_address_pc_line_and_registers(stereovp):
     r = stereovp("run", DEFAULT, firmware="unmapped")
     assert r.rc == 125
-    assert re.search(r"unmapped access: 4-byte read at address 0x90000000 \(in the basic block at PC 0x[0-9a-f]+\)",
-                     r.err), r.err
+    # The exact load: the source line that dereferences the address, from the source itself.
+    source = ROOT / "sw/apps/unmapped/main.c"
+    line = next(i for i, text in enumerate(source.read_text().splitlines(), 1) if "*(volatile uint32_t *)" in text)
+    m = re.search(r"unmapped access: 4-byte read at address 0x90000000 by the instruction at PC 0x([0-9a-f]+) "
+                  r"\(main\+0x[0-9a-f]+ at \S*sw/apps/unmapped/main\.c:(\d+)\)", r.err)
+    assert m, r.err
+    assert int(m.group(2)) == line
+    # The register dump names the same PC, and x1 holds the address (the firmware's only pointer).
+    assert re.search(r"pc 0x0*%s " % m.group(1), r.err), r.err
+    assert re.search(r"x\d+ 0x0000000090000000", r.err), r.err
     assert r.report["end"] == "fault"
 
 

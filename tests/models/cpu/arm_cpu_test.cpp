@@ -150,7 +150,8 @@ TEST(ArmCpu, UnmappedReadStopsWithPcAndAddress) {
     ASSERT_EQ(soc.cpu->stop().kind, CpuStop::Kind::fault);
     const std::string& m = soc.cpu->stop().message;
     EXPECT_NE(m.find("4-byte read at address 0x400008"), std::string::npos) << m;
-    EXPECT_NE(m.find("basic block at PC 0x1000"), std::string::npos) << m;
+    // The load is the program's second instruction.
+    EXPECT_NE(m.find("by the instruction at PC 0x1004"), std::string::npos) << m;
 }
 
 TEST(ArmCpu, GenericTimerCountsSimulatedTime) {

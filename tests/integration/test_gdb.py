@@ -1,0 +1,109 @@
+"""stereovp run --gdb: Debian's gdb-multiarch, in batch mode, debugging real firmware."""
+import re
+import shutil
+import subprocess
+import time
+
+import pytest
+
+from conftest import BIN, FIRMWARE, ROOT
+
+DEFAULT = "configs/zu9eg.yaml"
+GDB = shutil.which("gdb-multiarch")
+pytestmark = pytest.mark.skipif(GDB is None, reason="gdb-multiarch is not installed (run.sh installs it)")
+
+
+class Vp:
+    """stereovp with --gdb 0 (a free port, read back from stderr)."""
+
+    def __init__(self, tmp_path, firmware, *extra):
+        self.err_path = tmp_path / "vp.err"
+        self.out_path = tmp_path / "vp.out"
+        self.elf = FIRMWARE / f"{firmware}.elf"
+        with open(self.err_path, "w") as err, open(self.out_path, "w") as out:
+            self.proc = subprocess.Popen([str(BIN), "run", DEFAULT, "--firmware", str(self.elf), "--gdb", "0", *extra],
+                                         cwd=ROOT, stdout=out, stderr=err, stdin=subprocess.DEVNULL)
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:
+            m = re.search(r"GDB server on 127\.0\.0\.1:(\d+)", self.err_path.read_text())
+            if m:
+                self.port = int(m.group(1))
+                return
+            assert self.proc.poll() is None, self.err_path.read_text()
+            time.sleep(0.05)
+        self.proc.kill()
+        raise AssertionError("no GDB port line: " + self.err_path.read_text())
+
+    def gdb(self, *commands, timeout=180):
+        args = [GDB, "-q", "-nx", "-batch", "-ex", "set pagination off", "-ex", "set confirm off",
+                "-ex", f"target remote 127.0.0.1:{self.port}"]
+        for c in commands:
+            args += ["-ex", c]
+        args.append(str(self.elf))
+        return subprocess.run(args, capture_output=True, text=True, timeout=timeout)
+
+    def wait(self, timeout=120):
+        rc = self.proc.wait(timeout=timeout)
+        return rc, self.out_path.read_text(), self.err_path.read_text()
+
+
+def line_of(path, text):
+    return next(i for i, line in enumerate((ROOT / path).read_text().splitlines(), 1) if text in line)
+
+
+def test_break_step_print_watch_dma_flag_and_exit_status(tmp_path):
+    vp = Vp(tmp_path, "dma_loopback_irq", "--gdb-wait")
+    main_c = "sw/apps/dma_loopback/main.c"
+    g = vp.gdb("break main", "continue", "next", "info line *$pc", "print channel",
+               "print/x $pc", "print $sp",
+               "watch channel[1].done", "continue", "print channel[1].done",
+               "delete", "continue")
+    rc, out, err = vp.wait()
+    log = g.stdout + g.stderr
+    assert "Breakpoint 1, main ()" in log, log
+    # The breakpoint is on main's first statement; `next` moved to a later line of main.
+    stopped_at = int(re.search(r"Breakpoint 1, main \(\) at \S+main\.c:(\d+)", log).group(1))
+    after_next = int(re.search(r'Line (\d+) of "\S+main\.c" starts at address 0x[0-9a-f]+ <main\+', log).group(1))
+    assert line_of(main_c, "int main(void)") < stopped_at < after_next, log
+    # BSS is zero before the first transfer.
+    assert "{{done = false, errors = 0}, {done = false, errors = 0}}" in log, log
+    # The stack pointer is the config's stack top minus main's frame: inside DDR's last 64 KiB.
+    sp = int(re.search(r"\$3 = \(void \*\) 0x([0-9a-f]+)", log).group(1), 16)
+    assert 0x80000000 - 0x10000 <= sp < 0x80000000, log
+    # The S2MM interrupt handler sets the flag: GDB reports the change.
+    assert re.search(r"Hardware watchpoint 2: channel\[1\]\.done\s+Old value = false\s+New value = true", log), log
+    assert "$4 = true" in log, log
+    assert "exited normally" in log, log
+    assert rc == 0, err
+    assert "dma_loopback: PASS" in out or "MB/s" in out, out
+
+
+def test_exit_status_reaches_gdb(tmp_path):
+    vp = Vp(tmp_path, "exit_code", "--gdb-wait")
+    g = vp.gdb("continue")
+    rc, _, err = vp.wait()
+    assert "exited with code 052" in g.stdout, g.stdout + g.stderr  # 42, printed in octal
+    assert rc == 42, err
+
+
+def test_ctrl_c_interrupts_and_monitor_reports_time(tmp_path):
+    # endless spins forever: only an interrupt can stop it; simulated time
+    # must not move while GDB holds the core.
+    vp = Vp(tmp_path, "endless", "--gdb-wait", "--max-time", "100s")
+    g = subprocess.Popen([GDB, "-q", "-nx", "-batch", "-ex", "set pagination off", "-ex", "set confirm off",
+                          "-ex", f"target remote 127.0.0.1:{vp.port}", "-ex", "continue",
+                          "-ex", "monitor time", "-ex", "monitor time", "-ex", "monitor regs uart0",
+                          "-ex", "info symbol $pc", "-ex", "kill", str(vp.elf)],
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    time.sleep(3)
+    g.send_signal(2)  # GDB forwards SIGINT to the target as Ctrl-C (0x03)
+    log, _ = g.communicate(timeout=120)
+    rc, _, err = vp.wait()
+    assert "SIGINT" in log, log
+    times = re.findall(r"simulated time .* \((\d+) ps\), (\d+) instructions", log)
+    assert len(times) == 2 and times[0] == times[1], log
+    assert int(times[0][1]) > 1_000_000, "it ran for 3 s of wall time before the interrupt"
+    # The UART's control register as the firmware's uart_init left it: TX and RX enabled (CR = 0x14).
+    assert re.search(r"uart0\.CR\s+0xff000000 = 0x00000014", log), log
+    assert "in main" in log or "endless" in log, log
+    assert rc == 137, err
