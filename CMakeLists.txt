@@ -30,6 +30,8 @@ add_subdirectory(gen)
 add_subdirectory(models)
 add_subdirectory(platform)
 add_subdirectory(tools)
-add_subdirectory(sw)
+# The host side of sw/ (ExternalProject, install rules, tests) gets its own
+# binary dir: build/sw is the cross build's.
+add_subdirectory(sw ${CMAKE_BINARY_DIR}/sw-host)
 add_subdirectory(tests)
 add_subdirectory(bench)

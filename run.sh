@@ -7,8 +7,9 @@ cd "$(dirname "$0")"
 
 # Debian 12 packages stereovp needs; the README lists what each is for.
 PACKAGES=(
-  cmake ninja-build g++ pkg-config git
+  cmake ninja-build g++ pkg-config git patch
   libsystemc-dev libunicorn-dev libeigen3-dev libopencv-dev opencv-doc
+  libdw-dev libcapstone-dev gdb-multiarch
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   gcc-aarch64-linux-gnu picolibc-aarch64-linux-gnu
   python3 python3-yaml python3-jinja2 python3-pytest

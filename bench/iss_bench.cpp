@@ -3,11 +3,13 @@
 // Unicorn with no SystemC, in one run, for two workloads: compute_loop
 // (register-only integer work) and store_loop (memset + memcpy of 64 MiB).
 // Both sides of a workload use the VP's instruction count, so they measure
-// the same work.
+// the same work, and both divide by process CPU time: the machine is shared
+// (2 cores, several builds), and CPU time is what a busy neighbour does not
+// inflate.
 #include <benchmark/benchmark.h>
 #include <unicorn/unicorn.h>
 
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -31,7 +33,7 @@ struct Workload {
 
 std::string g_stereovp, g_config;
 
-// The VP's own measurement (simulation wall time, no start-up) from its report.
+// The VP's own measurement (the simulation's CPU time, no start-up) from its report.
 double run_vp_once(Workload& w) {
     const std::string report = "/tmp/stereovp_iss_bench_" + w.name + ".json";
     const std::string cmd =
@@ -40,7 +42,7 @@ double run_vp_once(Workload& w) {
     std::ifstream in(report);
     const auto j = nlohmann::json::parse(in);
     w.instructions = j["cpu"]["instructions"].get<double>();
-    return j["wall_time_s"].get<double>();
+    return j["cpu_time_s"].get<double>();
 }
 
 void BM_Stereovp(benchmark::State& state, Workload* w) {
@@ -60,6 +62,12 @@ uint64_t uart_read(uc_engine*, uint64_t offset, unsigned, void*) { return offset
 void uart_write(uc_engine*, uint64_t, unsigned, uint64_t, void*) {}
 void on_exit_hlt(uc_engine* uc, uint64_t, uint32_t, void*) { uc_emu_stop(uc); }
 
+double cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
 double run_bare_once(const stereovp::ElfImage& img) {
     uc_engine* uc;
     uc_open(UC_ARCH_ARM64, UC_MODE_ARM, &uc);
@@ -77,11 +85,11 @@ double run_bare_once(const stereovp::ElfImage& img) {
                             s.address + off);
         }
     }
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpu_seconds();
     uc_emu_start(uc, img.entry, ~uint64_t{0}, 0, 0);
-    const auto t1 = std::chrono::steady_clock::now();
+    const double t1 = cpu_seconds();
     uc_close(uc);
-    return std::chrono::duration<double>(t1 - t0).count();
+    return t1 - t0;
 }
 
 void BM_BareUnicorn(benchmark::State& state, Workload* w) {

@@ -37,6 +37,7 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/config/__init__.py
   ${_gen_src}/config/__main__.py
   ${_gen_src}/config/checks.py
+  ${_gen_src}/config/digest.py
   ${_gen_src}/config/overrides.py
   ${_gen_src}/config/schema.py
   ${_gen_src}/generators/__init__.py

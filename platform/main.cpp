@@ -53,6 +53,17 @@ void warn_size_mismatch(const nlohmann::json& config, const std::string& file, s
     }
 }
 
+// Firmware built by this project records the config its soc.h came from.
+void warn_config_mismatch(const nlohmann::json& config, const stereovp::ElfImage& elf, const RunArgs& a) {
+    const std::string running = config.value("_config_sha256", std::string());
+    if (elf.config_sha256.empty() || running.empty() || elf.config_sha256 == running) return;
+    std::fprintf(stderr,
+                 "stereovp: warning: %s was built for SoC config %.12s but %s%s resolves to %.12s; "
+                 "addresses and parameters in its soc.h may not match this SoC\n",
+                 a.firmware.c_str(), elf.config_sha256.c_str(), a.config.c_str(),
+                 a.sets.empty() && a.quantum.empty() ? "" : " with the --set overrides", running.c_str());
+}
+
 int run_command(const RunArgs& a) {
     using namespace stereovp;
     auto max_time = parse_duration(a.max_time);
@@ -66,6 +77,7 @@ int run_command(const RunArgs& a) {
     } catch (const ElfError& e) {
         throw InputError(e.what());
     }
+    warn_config_mismatch(config, elf, a);
     ModelRegistry registry;
     register_builtin_models(registry);
     PlatformOptions options;

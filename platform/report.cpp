@@ -15,6 +15,7 @@ nlohmann::json make_report(Platform& platform, const RunResult& r) {
     if (!r.message.empty()) j["message"] = r.message;
     j["sim_time_s"] = r.sim_time_s;
     j["wall_time_s"] = r.wall_time_s;
+    j["cpu_time_s"] = r.cpu_time_s;
     const auto& cpu_cfg = platform.config().at("cpu");
     j["cpu"] = {
         {"instructions", r.instructions},

@@ -20,6 +20,7 @@ struct RunResult {
     std::string registers;  ///< register dump of a fault, printed after the message
     double sim_time_s = 0;
     double wall_time_s = 0;
+    double cpu_time_s = 0;  ///< process CPU time of the simulation (not slowed by other jobs)
     unsigned long long instructions = 0;
 
     static const char* end_name(End e);

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cinttypes>
 #include <cstdio>
+#include <ctime>
 
 namespace stereovp {
 
@@ -24,12 +25,20 @@ RunResult simulate(Platform& platform, const sc_core::sc_time& max_time) {
     // SystemC reports a warning when sc_stop is called after the end; the
     // CPU stops the kernel itself, so quiet the reports we expect.
     sc_core::sc_report_handler::set_actions(sc_core::SC_ID_SIMULATION_STOP_CALLED_TWICE_, sc_core::SC_DO_NOTHING);
+    auto cpu_seconds = [] {
+        timespec ts{};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+        return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+    };
+    const double c0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     sc_core::sc_start(max_time);
     const auto t1 = std::chrono::steady_clock::now();
+    const double c1 = cpu_seconds();
 
     RunResult r;
     r.wall_time_s = std::chrono::duration<double>(t1 - t0).count();
+    r.cpu_time_s = c1 - c0;
     // The kernel's time: the core may have run ahead of a --max-time stop.
     r.sim_time_s = sc_core::sc_time_stamp().to_seconds();
     r.instructions = cpu.instructions();

@@ -23,10 +23,6 @@ endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-# -g: symbols and line info for the VP's fault reports, --trace-insn and GDB;
-# debug sections are not loaded, so the image in memory is the same.
-set(CMAKE_C_FLAGS_RELEASE "-O2 -g")
-set(CMAKE_ASM_FLAGS_RELEASE "-g")
 
 set(STEREOVP_GEN_DIR "" CACHE PATH "Generator output: <dir>/<config>/include/{soc.h,soc_memory.ld}")
 if(NOT STEREOVP_GEN_DIR)

@@ -7,6 +7,7 @@ import sys
 
 from ..errors import GenError
 from . import load_config
+from .digest import config_sha256
 
 
 def main(argv=None) -> int:
@@ -22,6 +23,7 @@ def main(argv=None) -> int:
         for diag in exc.diagnostics:
             print(diag, file=sys.stderr)
         return 2
+    resolved["_config_sha256"] = config_sha256(resolved)
     json.dump(resolved, sys.stdout, indent=2)
     sys.stdout.write("\n")
     return 0

@@ -4,6 +4,7 @@ from __future__ import annotations
 from typing import Any, Dict, List, Optional, Tuple
 
 from ..values import INT_TYPES, QUANTITY_TYPES
+from ..config.digest import config_sha256
 from .base import Generator, OutputDir
 
 
@@ -41,7 +42,8 @@ class SocHeader(Generator):
         types = [(b, w) for b in self.catalog for w in b.register_windows()]
         top = next(c for c in config["components"] if c["name"] == config["cpu"]["stack_top"])
         out.write("include/soc.h", self.render("soc.h.j2", config=config, instances=instances,
-                                               types=types, stack_top=top["base"] + top["size"]))
+                                               types=types, stack_top=top["base"] + top["size"],
+                                               config_sha256=config_sha256(config)))
 
 
 class LinkerMemory(Generator):

@@ -23,6 +23,9 @@ struct ElfImage {
     uint64_t entry = 0;
     std::vector<Segment> segments;
     std::string path;  ///< file it was loaded from (symbols, debug info); empty when parsed from memory
+    /// SOC_CONFIG_SHA256 of the soc.h it was built against (note section
+    /// .note.stereovp.config); empty for an ELF without one.
+    std::string config_sha256;
 
     /// Parses `path`; throws ElfError naming the file and what is wrong.
     static ElfImage load(const std::string& path);

@@ -55,6 +55,11 @@ SECTIONS
         PROVIDE_HIDDEN(__fini_array_end = .);
     } >DDR :text
 
+    /* The config hash note (bsp/config_note.c), read by the VP. */
+    .note.stereovp.config : ALIGN(4) {
+        KEEP(*(.note.stereovp.config))
+    } >DDR :text
+
     /* Data starts on a page of its own: a store to a page that holds
        translated code takes the ISS's self-modifying-code check. */
     .data : ALIGN(4096) {

@@ -16,17 +16,13 @@ set(CMAKE_OBJDUMP      "${STEREOVP_CROSS_PREFIX}objdump" CACHE FILEPATH "")
 # No executables can run at configure time: test the compiler with a library.
 set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 
-# Architecture and ABI flags every object must share.
-#  -mstrict-align: the MMU stays off, so all data accesses are Device-nGnRnE
-#                  and an unaligned access faults on real hardware.
-#  -mno-outline-atomics: the Linux default calls libgcc helpers that probe
-#                  the kernel's HWCAPs, which do not exist here.
-set(_stereovp_arch_flags
-    "--specs=${STEREOVP_PICOLIBC_SPECS} -mcpu=cortex-a53 -mstrict-align -mno-outline-atomics -fno-pie -fno-stack-protector -fno-common -ffunction-sections -fdata-sections -fno-asynchronous-unwind-tables")
+include("${CMAKE_CURRENT_LIST_DIR}/firmware_flags.cmake")
+list(JOIN STEREOVP_FW_ARCH_FLAGS " " _stereovp_arch_flags)
+set(_stereovp_arch_flags "--specs=${STEREOVP_PICOLIBC_SPECS} ${_stereovp_arch_flags}")
 set(CMAKE_C_FLAGS_INIT   "${_stereovp_arch_flags}")
 set(CMAKE_ASM_FLAGS_INIT "${_stereovp_arch_flags}")
 # (the specs file is already in the C flags, which CMake also passes to the link)
-set(CMAKE_EXE_LINKER_FLAGS_INIT "-nostartfiles -static -no-pie")
+list(JOIN STEREOVP_FW_LINK_FLAGS " " CMAKE_EXE_LINKER_FLAGS_INIT)
 
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)

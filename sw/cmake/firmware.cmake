@@ -1,4 +1,5 @@
-# Firmware build helpers (used inside the cross-compiling sw/ project).
+# Firmware build helpers, used inside the cross-compiling sw/ project and by
+# the installed SDK (find_package(stereovp-sdk), sw/cmake/stereovp-sdkConfig.cmake).
 #
 #   stereovp_firmware(NAME CONFIG <config> SOURCES <src>... [DEFINES <def>...])
 #
@@ -11,17 +12,10 @@
 set(STEREOVP_FW_WARNINGS -Wall -Wextra -Werror)
 get_filename_component(STEREOVP_FW_SW_DIR "${CMAKE_CURRENT_LIST_DIR}" DIRECTORY)
 
-set(STEREOVP_FW_BSP_SOURCES
-    bsp/start.S
-    bsp/vectors.S
-    bsp/console.c
-    bsp/exception.c
-    bsp/exit.c
-    drivers/uart/uart.c
-    drivers/gic/gic.c
-    drivers/timer/timer.c
-    drivers/axidma/axidma.c
-    drivers/hls/hls.c)
+include("${CMAKE_CURRENT_LIST_DIR}/firmware_flags.cmake")
+list(JOIN STEREOVP_FW_OPT_FLAGS " " _opt)
+set(CMAKE_C_FLAGS_RELEASE "${_opt}")
+set(CMAKE_ASM_FLAGS_RELEASE "-g")
 
 # True if the generated headers for `config` are available.
 function(stereovp_firmware_config_available config out_var)

@@ -55,6 +55,27 @@ ExternalProject_Add(stereovp_firmware
   INSTALL_COMMAND ""
   DEPENDS ${_fw_deps})
 
+# The SDK (cmake --install): BSP, drivers, linker script, the generated headers
+# of every firmware config, the CMake package and a Makefile fragment, all
+# under <prefix>/share/stereovp-sdk (docs/FIRMWARE.md).
+include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/firmware_flags.cmake")
+set(_sdk share/stereovp-sdk)
+install(DIRECTORY bsp drivers DESTINATION ${_sdk}
+  FILES_MATCHING PATTERN "*.c" PATTERN "*.h" PATTERN "*.S" PATTERN "*.ld")
+install(FILES cmake/firmware.cmake cmake/firmware_flags.cmake cmake/aarch64-toolchain.cmake
+              cmake/stereovp-sdkConfig.cmake
+  DESTINATION ${_sdk}/cmake)
+foreach(_config IN LISTS _fw_configs)
+  install(DIRECTORY "${CMAKE_BINARY_DIR}/gen/${_config}/include" DESTINATION ${_sdk}/gen/${_config})
+endforeach()
+install(DIRECTORY sdk/example DESTINATION ${_sdk})
+set(STEREOVP_PICOLIBC_SPECS "/usr/lib/picolibc/aarch64-linux-gnu/picolibc.specs")
+foreach(_list STEREOVP_FW_ARCH_FLAGS STEREOVP_FW_OPT_FLAGS STEREOVP_FW_LINK_FLAGS STEREOVP_FW_BSP_SOURCES)
+  list(JOIN ${_list} " " ${_list})
+endforeach()
+configure_file(cmake/stereovp.mk.in "${CMAKE_BINARY_DIR}/sw-sdk/stereovp.mk" @ONLY)
+install(FILES "${CMAKE_BINARY_DIR}/sw-sdk/stereovp.mk" DESTINATION ${_sdk})
+
 # Static checks of the built ELFs (tests/sw/check_firmware_elf.cmake).
 if(BUILD_TESTING)
   find_program(STEREOVP_AARCH64_READELF aarch64-linux-gnu-readelf)
@@ -66,4 +87,10 @@ if(BUILD_TESTING)
             "-DOBJDUMP=${STEREOVP_AARCH64_OBJDUMP}"
             -P "${PROJECT_SOURCE_DIR}/tests/sw/check_firmware_elf.cmake")
   set_tests_properties(sw.firmware_elf_layout PROPERTIES LABELS sw)
+  # The installed SDK builds an app outside the tree (CMake and make) that runs on the VP.
+  add_test(NAME sw.sdk_out_of_tree
+    COMMAND ${CMAKE_COMMAND} "-DBUILD=${CMAKE_BINARY_DIR}" "-DWORK=${CMAKE_BINARY_DIR}/sdk-test"
+            "-DSTEREOVP=$<TARGET_FILE:stereovp>" "-DSOURCE=${PROJECT_SOURCE_DIR}"
+            -P "${PROJECT_SOURCE_DIR}/tests/sw/sdk_out_of_tree.cmake")
+  set_tests_properties(sw.sdk_out_of_tree PROPERTIES LABELS sw TIMEOUT 300)
 endif()
