@@ -115,3 +115,78 @@ def test_same_inputs_same_report(stereovp):
         r.report["cpu"].pop("mips")
     assert a.out == b.out
     assert a.report == b.report
+
+
+def test_uart_lines_reach_a_pipe_while_the_run_goes_on():
+    # endless prints one line and spins until --max-time: with stdout a pipe,
+    # the line must arrive while the VP still runs, not at its end.
+    import subprocess
+    import time
+    from conftest import BIN, FIRMWARE
+    proc = subprocess.Popen([str(BIN), "run", DEFAULT, "--firmware", str(FIRMWARE / "endless.elf"), "--max-time", "100s"],
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    try:
+        line = proc.stdout.readline()
+        still_running = proc.poll() is None
+    finally:
+        proc.kill()
+        proc.wait()
+    assert line.strip(), "no line before the run ended"
+    assert still_running, "the first line only arrived when the run was over"
+
+
+def test_trace_mmio_names_catalog_registers(stereovp, tmp_path):
+    trace = tmp_path / "mmio.txt"
+    r = stereovp("run", DEFAULT, "--trace-mmio", trace, firmware="hello")
+    assert r.rc == 0, r.err
+    lines = [l.split() for l in trace.read_text().splitlines() if not l.startswith("#")]
+    # Every character the UART printed is one CPU write to its TX FIFO (offset 0x30).
+    fifo = [l for l in lines if l[1] == "cpu" and l[2] == "W" and l[6] == "uart0.FIFO"]
+    assert [int(l[3], 16) for l in fifo[:1]] == [0xFF000030], lines[:5]
+    assert "".join(chr(int(l[5], 16)) for l in fifo) == r.out
+    times = [float(l[0]) for l in lines]
+    assert times == sorted(times) and times[0] > 0
+    assert any(l[6] == "uart0.SR" and l[2] == "R" for l in lines), "TX polling reads the status register"
+
+
+def test_trace_insn_window_from_main_to_exit(stereovp, tmp_path):
+    trace = tmp_path / "insn.txt"
+    r = stereovp("run", DEFAULT, "--trace-insn", trace, "--trace-insn-start", "main", "--trace-insn-stop", "exit",
+                 firmware="exit_code")
+    assert r.rc == 42, r.err
+    text = trace.read_text().splitlines()
+    assert text[1] == "main:", text[:3]
+    first = text[2].split()
+    assert int(first[1], 16) == _symbol_address("exit_code", "main")
+    last = text[-1].split()
+    assert int(last[1], 16) == _symbol_address("exit_code", "exit"), "the stop PC is the last one recorded"
+    assert "exit:" in text
+    # exit_code's main is `exit(42)` after a printf: the window holds its mov #42.
+    assert any(re.search(r"movz?\s+w0, #0x2a", t) for t in text), "\n".join(text[:40])
+    assert float(last[0]) >= float(first[0])
+
+
+def test_trace_insn_bad_window_is_bad_input(stereovp, tmp_path):
+    r = stereovp("run", DEFAULT, "--trace-insn", tmp_path / "t.txt", "--trace-insn-start", "no_such_function",
+                 firmware="hello")
+    assert r.rc == 2
+    assert "--trace-insn-start no_such_function: no symbol 'no_such_function' in the firmware ELF" in r.err
+
+
+def test_firmware_for_another_config_warns(stereovp):
+    ok = stereovp("run", DEFAULT, firmware="hello")
+    assert "was built for SoC config" not in ok.err
+    other = stereovp("run", "configs/zu9eg_contention.yaml", firmware="hello")
+    assert other.rc == 0
+    assert re.search(r"warning: \S+hello\.elf was built for SoC config [0-9a-f]{12} but "
+                     r"configs/zu9eg_contention\.yaml resolves to [0-9a-f]{12}", other.err), other.err
+    changed = stereovp("run", DEFAULT, "--set", "cpu.frequency=800MHz", firmware="hello")
+    assert "with the --set overrides" in changed.err
+
+
+def _symbol_address(firmware, name):
+    import subprocess
+    from conftest import FIRMWARE
+    nm = subprocess.run(["aarch64-linux-gnu-nm", str(FIRMWARE / f"{firmware}.elf")], capture_output=True,
+                        text=True, check=True).stdout
+    return int(re.search(r"^([0-9a-f]+) T %s$" % name, nm, re.M).group(1), 16)
