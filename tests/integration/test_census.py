@@ -155,6 +155,7 @@ def test_a_slower_block_sets_the_frame_time_and_back_pressures_upstream(stereovp
 def test_runs_are_deterministic(stereovp, tmp_path, pair):
     def strip(report):
         report.pop("wall_time_s")
+        report.pop("cpu_time_s")  # host measurements, like the wall time
         report["cpu"].pop("mips")
         return report
     first = run_small(stereovp, tmp_path, *pair)

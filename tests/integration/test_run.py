@@ -112,6 +112,7 @@ def test_same_inputs_same_report(stereovp):
     b = stereovp("run", DEFAULT, firmware="dma_loopback_irq")
     for r in (a, b):
         r.report.pop("wall_time_s")
+        r.report.pop("cpu_time_s")
         r.report["cpu"].pop("mips")
     assert a.out == b.out
     assert a.report == b.report
