@@ -1,4 +1,4 @@
-# The AArch64 ISS: Unicorn, as the target stereovp::unicorn.
+# The AArch64 ISS: Unicorn, as the target stereovp_unicorn.
 #
 # STEREOVP_UNICORN=bundled (default): Unicorn 2.1.4 from its PyPI source
 #   distribution (pinned by SHA-256), restricted to AArch64, with
@@ -7,7 +7,8 @@
 #   are cached in the build directory: a rebuild neither refetches nor
 #   recompiles them. For an offline build point STEREOVP_UNICORN_URL at a
 #   local copy of the tarball.
-# STEREOVP_UNICORN=system: Debian's libunicorn-dev (2.0.1) through pkg-config.
+# STEREOVP_UNICORN=system: Debian's libunicorn-dev (2.0.1) through pkg-config,
+#   its static archive when installed.
 #   Functionally the same, but every guest store takes QEMU's slow path there
 #   (docs/PERFORMANCE.md, ISS), so store-heavy firmware runs ~10-50x slower.
 set(STEREOVP_UNICORN "bundled" CACHE STRING "Unicorn to build against: bundled (pinned 2.1.4 + patch) or system (pkg-config)")
@@ -18,11 +19,20 @@ set(STEREOVP_UNICORN_URL
 set(STEREOVP_UNICORN_SHA256 "00567a70e323f749b419cd86bee4f9115beab7ebba32194581c090cbb7c59cff")
 
 add_library(stereovp_unicorn INTERFACE)
-add_library(stereovp::unicorn ALIAS stereovp_unicorn)
 
 if(STEREOVP_UNICORN STREQUAL "system")
   pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
-  target_link_libraries(stereovp_unicorn INTERFACE PkgConfig::Unicorn)
+  # The static archive when there is one (libunicorn-dev ships it): the shared
+  # library binds ~37k symbol relocations at load time (BIND_NOW), which was
+  # most of stereovp's time before main (docs/PERFORMANCE.md, Start-up).
+  find_library(STEREOVP_UNICORN_ARCHIVE libunicorn.a HINTS ${Unicorn_LIBRARY_DIRS})
+  if(STEREOVP_UNICORN_ARCHIVE)
+    find_package(Threads REQUIRED)
+    target_include_directories(stereovp_unicorn SYSTEM INTERFACE ${Unicorn_INCLUDE_DIRS})
+    target_link_libraries(stereovp_unicorn INTERFACE ${STEREOVP_UNICORN_ARCHIVE} Threads::Threads m)
+  else()
+    target_link_libraries(stereovp_unicorn INTERFACE PkgConfig::Unicorn)
+  endif()
   set(STEREOVP_UNICORN_VERSION "${Unicorn_VERSION} (system)")
 elseif(STEREOVP_UNICORN STREQUAL "bundled")
   include(ExternalProject)

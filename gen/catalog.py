@@ -59,6 +59,7 @@ class Register:
     count: int = 1
     stride: int = 4
     description: str = ""
+    reset_param: str = ""   # the reset is this instance parameter's value; `reset` holds its default
 
     @property
     def implicit(self) -> bool:
@@ -140,8 +141,18 @@ class Block:
 class Catalog:
     """All block types, by name. Immutable after load()."""
 
-    def __init__(self, blocks: Dict[str, Block]):
+    def __init__(self, blocks: Dict[str, Block], hls_control: Tuple[str, ...] = ()):
         self.blocks = dict(sorted(blocks.items()))
+        self.hls_control = hls_control   # the registers gen/schema/hls.yaml gives every hls block
+
+    def hls_control_window(self) -> Optional[Window]:
+        """The ap_ctrl_hs block and WIDTH/HEIGHT, identical in every hls type's window."""
+        block = next((b for b in self if b.kind == "hls"), None)
+        if block is None:
+            return None
+        w = block.windows[0]
+        return Window(name=w.name, base_param=w.base_param, size=w.size, c_prefix="HLS",
+                      registers=tuple(r for r in w.registers if r.name in self.hls_control))
 
     def get(self, name: str) -> Optional[Block]:
         return self.blocks.get(name)
@@ -170,7 +181,9 @@ def load(directory: str = BLOCKS_DIR) -> Catalog:
         blocks[block.type] = block
     _check_prefixes(blocks, errors)
     errors.raise_if_any()
-    return Catalog(blocks)
+    hls_plain = hls.plain()
+    control = tuple(r["name"] for r in hls_plain["registers"] + hls_plain["leading_registers"])
+    return Catalog(blocks, control)
 
 
 class _Loader:
@@ -178,6 +191,7 @@ class _Loader:
 
     def __init__(self, node: Node, hls: Node, errors: Errors):
         self.node, self.hls, self.errors = node, hls, errors
+        self.params: Dict[str, Dict[str, Any]] = {}
 
     def err(self, loc: Loc, path: str, message: str) -> None:
         self.errors.add(loc, path, message)
@@ -200,12 +214,31 @@ class _Loader:
             return None
         is_hls = kind == "hls"
         params, param_locs = self._params(is_hls)
+        self.params = params
         block = Block(type=type_name, kind=kind, description=self._str(node, "description") or "",
                       file=path, params=params, param_locs=param_locs,
                       windows=self._windows(is_hls, params), streams=self._streams(params),
                       interrupts=self._interrupts(is_hls, params), checks=self._checks(params))
         self._resources(block)
+        if is_hls:
+            self._latency_param(block)
         return block
+
+    def _latency_param(self, block: Block) -> None:
+        """Every HLS block takes a per-instance `latency`: the pipeline depth from its
+        synthesis report, defaulting to the catalog's formula."""
+        if "latency" in block.params:
+            self.err(block.param_locs["latency"], "params.latency",
+                     "'latency' is implicit for hls blocks (the catalog key `latency` is its default)")
+            return
+        formula = block.latency if block.latency else 1
+        spec: Dict[str, Any] = {"type": "int", "min": 0, "max": 1000000,
+                                "description": f"pipeline depth in cycles, e.g. from the HLS synthesis "
+                                               f"report (default: the catalog formula {formula})"}
+        spec["default" if isinstance(formula, int) else "default_expr"] = formula
+        block.params["latency"] = spec
+        node = self.node.get("latency")
+        block.param_locs["latency"] = node.loc if node is not None else self.node.loc
 
     def _str(self, node: Node, key: str, required: bool = False) -> Optional[str]:
         child = node.get(key)
@@ -358,6 +391,15 @@ class _Loader:
             self.err(node.key_loc(key), f"{path}.{key}", f"unknown key '{key}'")
         offset, count, stride = r.get("offset"), r.get("count", 1), r.get("stride", 4)
         reset, access = r.get("reset", 0), r.get("access", "rw")
+        reset_param = ""
+        if isinstance(reset, str):   # a register that resets to an instance parameter
+            spec = self.params.get(reset)
+            if spec is None or spec["type"] != "int" or not isinstance(spec.get("default"), int):
+                hint = "" if spec is not None else did_you_mean(reset, self.params)
+                self.err(node.loc, f"{path}.reset", f"reset '{reset}' is not an integer parameter with a literal "
+                         f"default{hint}")
+                return None
+            reset_param, reset = reset, spec["default"]
         if not all(isinstance(v, int) and not isinstance(v, bool) for v in (offset, count, stride, reset)):
             self.err(node.loc, path, "offset, count, stride and reset must be integers")
             return None
@@ -377,7 +419,7 @@ class _Loader:
             self.err(node.loc, f"{path}.reset", f"reset value {reset:#x} sets bits outside every field "
                      f"(mask {owned:#x})")
         return Register(name=name, offset=offset, reset=reset, fields=fields, count=count,
-                        stride=stride, description=str(r.get("description", "")))
+                        stride=stride, description=str(r.get("description", "")), reset_param=reset_param)
 
     def _fields(self, node: Optional[Node], path: str, access: str, reg_name: str) -> Tuple[Field, ...]:
         if node is None:   # no fields: the whole register is one field named like it

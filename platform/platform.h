@@ -18,8 +18,8 @@
 #include "models/debug/gdb_server.h"
 #include "models/debug/mmio_tracer.h"
 #include "models/debug/register_map.h"
-#include "platform/component.h"
-#include "platform/model_registry.h"
+#include "models/common/component.h"
+#include "models/common/model_registry.h"
 
 namespace stereovp {
 
@@ -33,6 +33,8 @@ struct PlatformOptions {
     std::string trace_insn_stop;   ///< PC, symbol or time; empty = to the end
     std::optional<unsigned> gdb_port;  ///< --gdb PORT (0: any free port)
     bool gdb_wait = false;             ///< --gdb-wait: stop at the entry point
+    /// The firmware's argv (SYS_GET_CMDLINE): its path, then the arguments after `--`.
+    std::vector<std::string> firmware_argv;
 };
 
 /// @brief The elaborated SoC: every component the config names, the

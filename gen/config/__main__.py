@@ -6,6 +6,7 @@ import json
 import sys
 
 from ..errors import GenError
+from ..catalog_hash import catalog_hash
 from . import load_config
 from .digest import config_sha256
 
@@ -24,6 +25,7 @@ def main(argv=None) -> int:
             print(diag, file=sys.stderr)
         return 2
     resolved["_config_sha256"] = config_sha256(resolved)
+    resolved["_catalog_hash"] = catalog_hash()
     json.dump(resolved, sys.stdout, indent=2)
     sys.stdout.write("\n")
     return 0

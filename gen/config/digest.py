@@ -3,7 +3,8 @@
 soc.h carries it as SOC_CONFIG_SHA256 (and the firmware's .note.stereovp.config
 note); `python3 -m gen.config` prints it as `_config_sha256`, so the VP can warn
 when it runs firmware built for another config. Locations are left out so the
-same config gives the same hash wherever the file lives.
+same config gives the same hash wherever the file lives; so is the catalog hash
+the validator adds (the VP checks that one itself).
 """
 from __future__ import annotations
 
@@ -12,9 +13,13 @@ import json
 from typing import Any
 
 
+# Source locations and the keys the validator adds to its output.
+_NOT_CONFIG = {"_loc", "_config_sha256", "_catalog_hash"}
+
+
 def _strip_locations(value: Any) -> Any:
     if isinstance(value, dict):
-        return {k: _strip_locations(v) for k, v in value.items() if k != "_loc" and k != "_config_sha256"}
+        return {k: _strip_locations(v) for k, v in value.items() if k not in _NOT_CONFIG}
     if isinstance(value, list):
         return [_strip_locations(v) for v in value]
     return value

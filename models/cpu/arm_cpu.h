@@ -92,6 +92,8 @@ public:
     bool set_watchpoint(Watch kind, uint64_t address, uint64_t length, bool insert) override;
     std::string monitor(const std::string& command) override;
 
+    /// The firmware's argv for semihosting SYS_GET_CMDLINE (argv[0] = its path).
+    void set_command_line(const std::vector<std::string>& argv) { semihosting_.set_command_line(argv); }
     /// Simulated time after which the core stops on its own (--max-time).
     void set_time_limit(const sc_core::sc_time& limit) { time_limit_ = limit; }
 

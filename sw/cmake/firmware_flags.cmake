@@ -18,6 +18,8 @@ set(STEREOVP_FW_OPT_FLAGS -O2 -g)
 set(STEREOVP_FW_BSP_SOURCES
     bsp/start.S
     bsp/vectors.S
+    bsp/args.c
+    bsp/command_line.c
     bsp/config_note.c
     bsp/console.c
     bsp/exception.c
@@ -26,4 +28,5 @@ set(STEREOVP_FW_BSP_SOURCES
     drivers/gic/gic.c
     drivers/timer/timer.c
     drivers/axidma/axidma.c
-    drivers/hls/hls.c)
+    drivers/hls/hls.c
+    lib/options.c)

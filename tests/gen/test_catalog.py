@@ -18,9 +18,19 @@ def reg(block, name, window=0):
 
 
 def test_shipped_catalog_types(catalog):
-    assert {b.type for b in catalog} == {
-        "ddr4", "sram", "cadence_uart", "gic400", "axi_dma", "mean_filter",
-        "census_transform", "hamming_correlation", "lr_check", "median_filter"}
+    files = {os.path.splitext(f)[0] for f in os.listdir(os.path.join(ROOT, "gen", "blocks")) if f.endswith(".yaml")}
+    assert {b.type for b in catalog} == files
+    assert {"ddr4", "sram", "cadence_uart", "gic400", "axi_dma", "mean_filter", "census_transform",
+            "hamming_correlation", "lr_check", "median_filter", "xsobel_prefilter"} <= files
+
+
+def test_every_hls_block_has_a_latency_parameter(catalog):
+    """The catalog formula is the default of a per-instance key (an HLS report's figure)."""
+    for block in catalog:
+        if block.kind == "hls":
+            spec = block.params["latency"]
+            assert spec["type"] == "int" and spec["min"] == 0
+            assert spec.get("default_expr", spec.get("default")) == (block.latency or 1)
 
 
 def test_uart_registers(catalog):
@@ -50,7 +60,11 @@ def test_hls_layout(catalog):
     assert (m["rw"], m["rc"]) == (0x81, 0x2)
     assert reg(lr, "ISR").spec_masks()["tow"] == 0x3
     assert [(r.name, r.offset) for r in lr.register_windows()[0].registers][4:] == [
-        ("WIDTH", 0x10), ("HEIGHT", 0x18), ("DELTA", 0x20)]
+        ("WIDTH", 0x10), ("HEIGHT", 0x18), ("DELTA", 0x20), ("MAX_DISPARITY", 0x28)]
+    # The run-time range resets to the instance's synthesised max_disparity (catalog default 64).
+    maxd = reg(lr, "MAX_DISPARITY")
+    assert (maxd.reset_param, maxd.reset) == ("max_disparity", 64)
+    assert (reg(catalog.get("hamming_correlation"), "MAX_DISPARITY").offset, reg(lr, "DELTA").reset_param) == (0x20, "")
 
 
 def test_dma_registers(catalog):

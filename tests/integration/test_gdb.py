@@ -60,16 +60,20 @@ def test_break_step_print_watch_dma_flag_and_exit_status(tmp_path):
                "delete", "continue")
     rc, out, err = vp.wait()
     log = g.stdout + g.stderr
-    assert "Breakpoint 1, main ()" in log, log
+    assert re.search(r"Breakpoint 1, main \(argc=1, argv=0x[0-9a-f]+", log), log
     # The breakpoint is on main's first statement; `next` moved to a later line of main.
-    stopped_at = int(re.search(r"Breakpoint 1, main \(\) at \S+main\.c:(\d+)", log).group(1))
+    stopped_at = int(re.search(r"Breakpoint 1, main \(.*\) at \S+main\.c:(\d+)", log).group(1))
     after_next = int(re.search(r'Line (\d+) of "\S+main\.c" starts at address 0x[0-9a-f]+ <main\+', log).group(1))
-    assert line_of(main_c, "int main(void)") < stopped_at < after_next, log
+    assert line_of(main_c, "int main(int argc, char **argv)") < stopped_at < after_next, log
     # BSS is zero before the first transfer.
     assert "{{done = false, errors = 0}, {done = false, errors = 0}}" in log, log
-    # The stack pointer is the config's stack top minus main's frame: inside DDR's last 64 KiB.
+    # The stack pointer is the linker's stack top minus main's frame: inside the 64 KiB stack.
     sp = int(re.search(r"\$3 = \(void \*\) 0x([0-9a-f]+)", log).group(1), 16)
-    assert 0x80000000 - 0x10000 <= sp < 0x80000000, log
+    symbols = subprocess.run(["aarch64-linux-gnu-nm", str(FIRMWARE / "dma_loopback_irq.elf")], capture_output=True,
+                             text=True, check=True).stdout
+    top, limit = (int(re.search(r"^([0-9a-f]+) \w %s$" % name, symbols, re.M).group(1), 16)
+                  for name in ("__stack_top", "__stack_limit"))
+    assert top - limit == 0x10000 and limit <= sp < top, log
     # The S2MM interrupt handler sets the flag: GDB reports the change.
     assert re.search(r"Hardware watchpoint 2: channel\[1\]\.done\s+Old value = false\s+New value = true", log), log
     assert "$4 = true" in log, log

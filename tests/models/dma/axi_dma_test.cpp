@@ -39,7 +39,7 @@ void start_mm2s(DmaBench& b, uint64_t sa, uint32_t length) {
 }
 void run(const BenchParams& p, std::function<void(DmaBench&)> body) {
     DmaBench bench("bench", p, std::move(body));
-    sc_core::sc_start();
+    test::run_bench();
 }
 // Halted with exactly `error` (and Err_Irq), RS cleared, the channel's line up.
 void expect_halted_with(DmaBench& b, uint32_t cr_offset, uint32_t sr_offset, uint32_t error) {
@@ -81,6 +81,9 @@ TEST(AxiDma, ResetValuesRunStopResetAndInterruptAcknowledge) {
         EXPECT_EQ(b.rd(r::S2MM_DMASR::offset), sr::HALTED::mask);
         EXPECT_EQ(b.rd(r::MM2S_SA::offset), 0u);
         EXPECT_FALSE(b.s2mm_irq);
+        // 256 bytes: one burst each way through the data checker.
+        EXPECT_EQ(b.dma_checker.transactions(), 2u);
+        EXPECT_GT(b.cpu_checker.transactions(), 20u);
     });
 }
 
@@ -116,7 +119,7 @@ sc_time copy_time(const BenchParams& p, uint32_t bytes) {
 
 TEST(AxiDma, LinkBoundCopyTakesBytesOverLinkBandwidthPlusLatencies) {
     BenchParams p;
-    p.dma = {128, 256, 26};
+    p.dma.data_width = 128;
     p.master = {128, 250'000'000, 8};
     p.port = {64, 250'000'000, 1, 0};  // 2 GB/s less one address cycle per 512 beats
     const uint32_t bytes = 1 << 20, n = bytes / 4096;
@@ -129,7 +132,7 @@ TEST(AxiDma, LinkBoundCopyTakesBytesOverLinkBandwidthPlusLatencies) {
 
 TEST(AxiDma, DdrBoundCopyTakesReadPlusWriteBytesOverDdrBandwidth) {
     BenchParams p;
-    p.dma = {128, 256, 26};
+    p.dma.data_width = 128;
     p.master = {128, 250'000'000, 8};
     p.ddr.bytes_per_second = 800e6 * 8 * 0.25;  // 1.6 GB/s shared by the reads and the writes
     const uint32_t bytes = 1 << 20;
