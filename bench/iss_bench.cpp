@@ -149,9 +149,9 @@ int main(int argc, char** argv) {
     for (auto& w : workloads) {
         run_vp_once(w);  // instruction count for both figures
         benchmark::RegisterBenchmark(("BM_Stereovp/" + w.name).c_str(), BM_Stereovp, &w)
-            ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
+            ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
         benchmark::RegisterBenchmark(("BM_BareUnicorn/" + w.name).c_str(), BM_BareUnicorn, &w)
-            ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
+            ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
     }
     benchmark::RunSpecifiedBenchmarks();
     std::printf("\nUnicorn %s\n", STEREOVP_UNICORN_VERSION);

@@ -40,6 +40,7 @@ elseif(STEREOVP_UNICORN STREQUAL "bundled")
   find_program(STEREOVP_PATCH patch REQUIRED)
   set(_patch "${PROJECT_SOURCE_DIR}/cmake/patches/unicorn-2.1.4-stereovp.patch")
   # A changed patch gets its own tree and build; the download is kept.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_patch}")
   file(SHA256 "${_patch}" _patch_sha)
   string(SUBSTRING "${_patch_sha}" 0 12 _patch_id)
   set(_prefix "${CMAKE_BINARY_DIR}/_deps/unicorn-${_patch_id}")

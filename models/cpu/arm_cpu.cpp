@@ -99,12 +99,14 @@ sc_time ArmCpu::now() const { return sc_core::sc_time_stamp() + qk_.get_local_ti
 
 void ArmCpu::set_irq(bool level) {
     irq_level_ = level;
+    update_block_limit();
     if (level) irq_event_.notify(sc_core::SC_ZERO_TIME);
 }
 
 void ArmCpu::halt(CpuStop::Kind kind, int code, std::string message) {
     if (stop_.kind != CpuStop::Kind::none) return;
     stop_ = CpuStop{kind, code, std::move(message), {}};
+    update_block_limit();
     uc_emu_stop(uc_);
 }
 
@@ -199,6 +201,11 @@ void ArmCpu::load_firmware() {
 }
 
 void ArmCpu::install_hooks() {
+#ifdef UC_STEREOVP_BLOCK_COUNT
+    // Counting in the generated code instead of a callback per block: the
+    // callback was most of the VP's cost over bare Unicorn (docs/PERFORMANCE.md, ISS).
+    check_uc(uc_stereovp_block_count(uc_, &icount_, &block_limit_), "inline instruction count");
+#endif
     uc_hook h;
     check_uc(uc_hook_add(uc_, &h, UC_HOOK_BLOCK, reinterpret_cast<void*>(&UnicornCallbacks::block), this, 1, 0),
              "block hook");
@@ -253,6 +260,7 @@ uint64_t ArmCpu::budget_instructions() const {
 void ArmCpu::execute_slice() {
     slice_start_ = icount_;
     slice_limit_ = icount_ + budget_instructions();
+    update_block_limit();
     resume_pc_.reset();
     const uc_err e = uc_emu_start(uc_, read_reg(uc_, UC_ARM64_REG_PC), kNoUntil, 0, 0);
     if (resume_pc_) write_reg(uc_, UC_ARM64_REG_PC, *resume_pc_);
@@ -285,6 +293,15 @@ void ArmCpu::idle_until_interrupt() {
             wait(time_limit_ - sc_core::sc_time_stamp(), irq_event_);
     }
     in_wfi_ = false;
+}
+
+void ArmCpu::update_block_limit() {
+    // on_block must see every boundary while one of its stop reasons holds (a
+    // pending IRQ waits for the firmware to unmask it), and for GDB and the
+    // instruction trace, which need block_address_ and block_icount_.
+    const bool every_block =
+        wfi_hit_ || stop_.kind != CpuStop::Kind::none || irq_level_ || debug_stop_ || gdb_ || insn_tracer_;
+    block_limit_ = every_block ? 0 : slice_limit_;
 }
 
 bool ArmCpu::on_block(uint64_t address, uint32_t size) {

@@ -117,6 +117,7 @@ private:
     void idle_until_interrupt();
     void take_irq();
     void account();
+    void update_block_limit();
     uint64_t budget_instructions() const;
     void enter_exception(uint64_t vector_offset, uint64_t return_address, uint64_t esr);
     void halt(CpuStop::Kind kind, int code, std::string message);
@@ -167,6 +168,10 @@ private:
     uint64_t accounted_ = 0;      // instructions already added to the quantum keeper
     uint64_t slice_limit_ = 0;    // stop the current slice when icount_ would pass this
     uint64_t slice_start_ = 0;
+    // With the bundled Unicorn, translated blocks add their instructions to
+    // icount_ themselves while it stays <= this, and call on_block otherwise:
+    // slice_limit_, or 0 while every block boundary needs on_block's checks.
+    uint64_t block_limit_ = 0;
     std::optional<uint64_t> resume_pc_;  // block the slice stopped in front of
     uint64_t block_address_ = 0;  // the block running now and icount_ at its start
     uint64_t block_icount_ = 0;

@@ -98,6 +98,7 @@ void ArmCpu::execute_step() {
     const uint64_t before = icount_;
     slice_start_ = icount_;
     slice_limit_ = icount_ + 1;
+    update_block_limit();
     resume_pc_.reset();
     // Translated blocks predate the one-instruction count hook Unicorn adds.
     uc_ctl_flush_tb(uc_);

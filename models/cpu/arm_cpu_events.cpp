@@ -76,6 +76,7 @@ void ArmCpu::mmio_write(const AddressWindow& w, uint64_t offset, unsigned size, 
     if (!bus_access(w, offset, size, value, true)) return;
     // The device may have scheduled work: return to normal quantum steps.
     if (slice_limit_ > icount_ + quantum_instructions_) slice_limit_ = icount_ + quantum_instructions_;
+    update_block_limit();
 }
 
 void ArmCpu::on_semihosting(uint64_t address) {
@@ -98,6 +99,7 @@ void ArmCpu::on_semihosting(uint64_t address) {
 void ArmCpu::on_wfi(uint64_t address) {
     write_reg(uc_, UC_ARM64_REG_PC, address + 4);
     wfi_hit_ = true;
+    update_block_limit();
     uc_emu_stop(uc_);
 }
 
