@@ -22,7 +22,7 @@ def resolved(path, *sets):
 
 def without_locations(v):
     if isinstance(v, dict):
-        return {k: without_locations(x) for k, x in v.items() if k not in ("_loc", "_config_sha256")}
+        return {k: without_locations(x) for k, x in v.items() if k not in ("_loc", "_config_sha256", "_catalog_hash")}
     if isinstance(v, list):
         return [without_locations(x) for x in v]
     return v

@@ -28,7 +28,7 @@ def cxx(tmp_path_factory):
 def test_cxx_headers_compile_and_agree(cxx, tmp_path, catalog):
     headers = sorted(os.listdir(cxx / "stereovp" / "regs"))
     assert headers == sorted([f"{b.namespace(w)}.h" for b in catalog for w in b.register_windows()] +
-                             ["hls_control.h"])
+                             ["hls_control.h", "index.h"])
     src = tmp_path / "t.cpp"
     src.write_text("\n".join(f'#include "stereovp/regs/{h}"' for h in headers) + """
 namespace r = stereovp::regs;
