@@ -34,4 +34,7 @@ add_subdirectory(tools)
 # binary dir: build/sw is the cross build's.
 add_subdirectory(sw ${CMAKE_BINARY_DIR}/sw-host)
 add_subdirectory(tests)
-add_subdirectory(bench)
+option(STEREOVP_BENCH "build the benchmarks (bench/)" ON)
+if(STEREOVP_BENCH)
+  add_subdirectory(bench)
+endif()

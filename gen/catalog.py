@@ -23,6 +23,7 @@ BLOCKS_DIR = os.path.join(GEN_DIR, "blocks")
 HLS_FILE = os.path.join(GEN_DIR, "schema", "hls.yaml")
 
 ACCESS_MODES = ("rw", "ro", "wo", "w1c", "w1s", "tow", "rc")
+RESERVED_MODES = ("error", "raz_wi")
 KINDS = ("memory", "peripheral", "dma", "hls")
 C_NAME = re.compile(r"^[A-Z][A-Z0-9_]*$")
 TYPE_NAME = re.compile(r"^[a-z][a-z0-9_]*$")
@@ -30,7 +31,7 @@ PARAM_SPEC_KEYS = {"type", "default", "required", "min", "max", "min_exclusive",
                    "odd", "pow2", "multiple_of", "description"}
 BLOCK_KEYS = {"type", "kind", "description", "params", "windows", "streams", "interrupts",
               "checks", "resources", "latency", "window_generator", "constants", "c_prefix",
-              "registers"}
+              "registers", "derived"}
 
 
 @dataclass(frozen=True)
@@ -92,6 +93,7 @@ class Window:
     registers: Tuple[Register, ...]
     memory: str = ""     # linker MEMORY region name for memories
     constants: Tuple[Tuple[str, int], ...] = ()
+    reserved: str = "error"  # offsets without a register: "error" (DECERR/SLVERR) or "raz_wi"
 
 
 @dataclass(frozen=True)
@@ -99,6 +101,10 @@ class StreamPort:
     name: str
     direction: str       # "in" or "out"
     width: Any           # int or expression over params
+    # What the data means, as expressions over params (e.g. max_disparity):
+    # the two ends of a stream must agree on every key both declare.
+    carries: Tuple[Tuple[str, Any], ...] = ()
+    max_value: Any = None   # largest value a beat carries; must fit `width` bits
 
 
 @dataclass(frozen=True)
@@ -107,6 +113,7 @@ class LineBuffer:
     rows: Any
     depth: Any
     bits: Any
+    count: Any = 1       # identical memories (an HLS array partitioned into one per row, image, ...)
 
 
 @dataclass
@@ -125,6 +132,7 @@ class Block:
     formulas: Dict[str, str] = field(default_factory=dict)   # lut/ff/dsp
     latency: Any = 0
     window_generator: Optional[Dict[str, Any]] = None
+    derived: List[Tuple[str, str, str]] = field(default_factory=list)  # (NAME, expr, description)
 
     def stream(self, name: str) -> Optional[StreamPort]:
         return next((s for s in self.streams if s.name == name), None)
@@ -218,7 +226,8 @@ class _Loader:
         block = Block(type=type_name, kind=kind, description=self._str(node, "description") or "",
                       file=path, params=params, param_locs=param_locs,
                       windows=self._windows(is_hls, params), streams=self._streams(params),
-                      interrupts=self._interrupts(is_hls, params), checks=self._checks(params))
+                      interrupts=self._interrupts(is_hls, params), checks=self._checks(params),
+                      derived=self._derived(params))
         self._resources(block)
         if is_hls:
             self._latency_param(block)
@@ -260,6 +269,8 @@ class _Loader:
             if src is None:
                 continue
             for name, spec_node in src.value.items():
+                if name in params and self._own_default(name, spec_node, params):
+                    continue
                 if name in params:
                     self.err(src.key_loc(name), f"params.{name}", f"parameter '{name}' defined twice")
                     continue
@@ -269,6 +280,17 @@ class _Loader:
         for name, spec in params.items():
             self._param_default(name, spec, params, locs[name])
         return params, locs
+
+    def _own_default(self, name: str, node: Node, params: Dict[str, Dict[str, Any]]) -> bool:
+        """An entry may give a parameter of gen/schema/hls.yaml its own default
+        (e.g. ii: {default: "ndisp // parallel_units"}): {default[, description]} only."""
+        if node.kind != "map" or "default" not in node.value or set(node.value) - {"default", "description"}:
+            return False
+        spec = dict(params[name])
+        spec.pop("default_expr", None)
+        spec.update(node.plain())
+        params[name] = spec
+        return True
 
     def _param_spec(self, name: str, node: Node) -> Optional[Dict[str, Any]]:
         path = f"params.{name}"
@@ -341,9 +363,13 @@ class _Loader:
             if regs and not C_NAME.match(str(prefix)):
                 self.err(wnode.loc, f"{path}.c_prefix", "a window with registers needs an UPPER_CASE c_prefix")
             consts = tuple((k, int(v)) for k, v in (self.node.plain().get("constants") or {}).items())
+            reserved = w.get("reserved", "error")
+            if reserved not in RESERVED_MODES:
+                self.err(wnode.loc, f"{path}.reserved",
+                         f"unknown reserved mode '{reserved}' (one of {', '.join(RESERVED_MODES)})")
             windows.append(Window(name=w.get("name", "regs"), base_param=base, size=size_value,
                                   c_prefix=str(prefix), registers=regs, memory=w.get("memory", ""),
-                                  constants=consts))
+                                  constants=consts, reserved=str(reserved)))
         return windows
 
     def _hls_window(self) -> Window:
@@ -474,7 +500,18 @@ class _Loader:
                 self.err(snode.loc, f"{path}.name", f"an '{direction}' stream is named {prefix}[_*] (AMBA), got '{name}'")
                 continue
             self._expr_ok(width, params, snode.loc, f"{path}.width")
-            ports.append(StreamPort(name, direction, width))
+            unknown = set(s) - {"name", "dir", "width", "carries", "max_value"}
+            for key in sorted(unknown):
+                self.err(snode.key_loc(key), f"{path}.{key}", f"unknown key '{key}'")
+            carries = s.get("carries") or {}
+            if not isinstance(carries, dict):
+                self.err(snode.loc, f"{path}.carries", "carries is a map of name: expression")
+                carries = {}
+            for key, text in carries.items():
+                self._expr_ok(text, params, snode.loc, f"{path}.carries.{key}")
+            if s.get("max_value") is not None:
+                self._expr_ok(s["max_value"], params, snode.loc, f"{path}.max_value")
+            ports.append(StreamPort(name, direction, width, tuple(sorted(carries.items())), s.get("max_value")))
         return ports
 
     def _interrupts(self, is_hls: bool, params: Dict[str, Any]) -> List[Tuple[str, str]]:
@@ -500,14 +537,33 @@ class _Loader:
             checks.append({"key": c["key"], "expr": c["expr"], "message": str(c.get("message", c["expr"]))})
         return checks
 
+    def _derived(self, params: Dict[str, Any]) -> List[Tuple[str, str, str]]:
+        """Per-instance constants computed from the parameters (soc.h SOC_<INST>_<NAME>)."""
+        node = self.node.get("derived")
+        result = []
+        for i, dnode in enumerate(node.value if node else []):
+            d = dnode.plain()
+            name = d.get("name")
+            if not isinstance(name, str) or not C_NAME.match(name):
+                self.err(dnode.loc, f"derived[{i}].name", f"derived names are UPPER_CASE identifiers, got '{name}'")
+                continue
+            if name.lower() in params:
+                self.err(dnode.loc, f"derived[{i}].name", f"'{name}' would repeat the macro of parameter '{name.lower()}'")
+                continue
+            if self._expr_ok(d.get("expr"), params, dnode.loc, f"derived[{i}].expr"):
+                result.append((name, d["expr"], str(d.get("description", ""))))
+        return result
+
     def _resources(self, block: Block) -> None:
         node = self.node
         res = node.get("resources")
         plain = res.plain() if res else {}
         for i, lb in enumerate(plain.get("line_buffers") or []):
-            for key in ("rows", "depth", "bits"):
-                self._expr_ok(lb.get(key), block.params, res.loc, f"resources.line_buffers[{i}].{key}")
-            block.line_buffers.append(LineBuffer(lb.get("name", f"lb{i}"), lb.get("rows"), lb.get("depth"), lb.get("bits")))
+            for key in ("rows", "depth", "bits", "count"):
+                if key in lb or key != "count":
+                    self._expr_ok(lb.get(key), block.params, res.loc, f"resources.line_buffers[{i}].{key}")
+            block.line_buffers.append(LineBuffer(lb.get("name", f"lb{i}"), lb.get("rows"), lb.get("depth"),
+                                                 lb.get("bits"), lb.get("count", 1)))
         for key in ("lut", "ff", "dsp"):
             if key in plain and self._expr_ok(plain[key], block.params, res.loc, f"resources.{key}"):
                 block.formulas[key] = plain[key]

@@ -17,7 +17,9 @@
 #include "platform/output_file.h"
 #include "platform/platform.h"
 #include "platform/process_clock.h"
+#include "platform/python_tool.h"
 #include "platform/report.h"
+#include "platform/results.h"
 #include "platform/simulation.h"
 #include "platform/units.h"
 #include "stereovp/catalog_hash.h"
@@ -51,6 +53,7 @@ struct RunArgs {
     std::string quantum;
     std::string uart_out;
     std::string report;
+    std::string report_level = "full";
     std::string trace;
     std::string trace_mmio;
     std::string trace_insn;
@@ -66,6 +69,7 @@ struct RunArgs {
 // The streaming blocks take their size from registers (the firmware's
 // arguments), so an image of another size is legal; say which size to run.
 void warn_size_mismatch(const nlohmann::json& config, const std::string& file, std::pair<int, int> size) {
+    if (size.first == 0) return;  // a .bin file: data, not an image
     for (const auto& c : config.at("components")) {
         if (c.value("kind", "") != "hls") continue;
         const int w = c.at("max_width"), h = c.at("max_height");
@@ -95,9 +99,12 @@ int run_command(const RunArgs& a) {
     RunResult::WallTime phases;
     phases.before_main_s = before_main_s();
     auto max_time = parse_duration(a.max_time);
-    if (!max_time) throw InputError("--max-time " + a.max_time + ": expected a duration such as 10ms, 2s, 500us");
-    for (const auto& [path, option] : {std::pair{a.report, "--report"}, {a.trace, "--trace"}, {a.uart_out, "--uart-out"}})
-        if (!path.empty()) check_output_file(path, option);
+    if (!max_time)
+        throw InputError("--max-time " + a.max_time + ": expected a duration from 1ps to 1000000s, such as 10ms, 2s, 500us");
+    // Output files are checked before anything runs; a typo costs no simulation.
+    for (const auto& [flag, path] : {std::pair{"--report", a.report}, {"--trace", a.trace}, {"--uart-out", a.uart_out},
+                                     {"--trace-mmio", a.trace_mmio}, {"--trace-insn", a.trace_insn}})
+        if (!path.empty()) check_output_path(flag, path);
     std::vector<std::string> sets = a.sets;
     if (!a.quantum.empty()) sets.push_back("cpu.quantum=" + a.quantum);
     lap();
@@ -113,7 +120,7 @@ int run_command(const RunArgs& a) {
     warn_config_mismatch(config, elf, a);
     PlatformOptions options;
     options.uart_out = a.uart_out;
-    options.trace = !a.trace.empty();
+    options.trace = a.trace;
     options.firmware_argv = {a.firmware};
     options.firmware_argv.insert(options.firmware_argv.end(), a.firmware_args.begin(), a.firmware_args.end());
     options.trace_mmio = a.trace_mmio;
@@ -142,17 +149,23 @@ int run_command(const RunArgs& a) {
     result.wall = phases;
     std::fflush(stdout);
     if (!result.message.empty()) std::fprintf(stderr, "stereovp: %s\n%s", result.message.c_str(), result.registers.c_str());
-    if (!a.trace.empty()) platform.write_trace(a.trace);
-    for (const auto& d : dumps) dump_image(platform, d);
-    const std::string pipeline = pipeline_summary(pipeline_report(platform.config(), platform.component_reports()));
-    const std::string summary =
-        platform.bus_summary() + pipeline + (pipeline.empty() ? "" : bus_headline(platform.bus_report()));
+    if (result.end == RunResult::End::time_limit || result.end == RunResult::End::hang) {
+        const std::vector<std::string> blocked = platform.blocked();
+        if (!blocked.empty()) std::fprintf(stderr, "stereovp: blocked when the run stopped:\n");
+        for (const auto& line : blocked) std::fprintf(stderr, "  %s\n", line.c_str());
+    }
+    const nlohmann::json pipeline = pipeline_report(
+        {platform.config(), platform.component_reports(), platform.stream_reports(), platform.bus_report()});
+    const std::string summary = platform.bus_summary() + pipeline_summary(pipeline) +
+                                (pipeline.contains("measured") ? bus_headline(platform.bus_report()) : "");
     if (!summary.empty()) std::fprintf(stderr, "%s", summary.c_str());  // stderr: stdout is the UART's
-    // Last, so its shutdown figure covers everything the run does after the simulation.
-    result.wall.shutdown_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - result.simulation_end).count();
-    if (!a.report.empty()) write_json(make_report(platform, result), a.report);
-    return result.exit_status;
+    const std::vector<std::string> failed =
+        write_results(platform, result, {a.report, a.trace, dumps, a.report_level == "summary"});
+    if (failed.empty()) return result.exit_status;
+    for (const auto& f : failed) std::fprintf(stderr, "stereovp: %s\n", f.c_str());
+    std::fprintf(stderr, "stereovp: the run ended with %s (status %d), but %zu output(s) were not written\n",
+                 RunResult::end_name(result.end), result.exit_status, failed.size());
+    return kExitBadInput;
 }
 
 }  // namespace
@@ -172,7 +185,12 @@ int sc_main(int argc, char** argv) {
     cmd->add_option("--quantum", run.quantum, "CPU quantum, same as --set cpu.quantum=T");
     cmd->add_option("--uart-out", run.uart_out, "write UART output to FILE instead of stdout");
     cmd->add_option("--report", run.report, "write the run's report as JSON to FILE");
-    cmd->add_option("--trace", run.trace, "write a Perfetto / Chrome trace-event timeline of bus and DMA activity to FILE");
+    cmd->add_option("--report-level", run.report_level,
+                    "full (default) or summary: without the per-window, per-burst and per-frame series")
+        ->check(CLI::IsMember({"full", "summary"}));
+    cmd->add_option("--trace", run.trace,
+                    "write a Perfetto / Chrome trace-event timeline (CPU, interrupts, DMAs, blocks, streams, ports, "
+                    "memories) to FILE while running");
     cmd->add_option("--trace-mmio", run.trace_mmio,
                     "write every register access (time, master, R/W, address, size, value, register) to FILE");
     cmd->add_option("--trace-insn", run.trace_insn, "write every executed instruction, disassembled, to FILE");
@@ -184,13 +202,25 @@ int sc_main(int argc, char** argv) {
         ->check(CLI::Range(0, 65535));
     cmd->add_flag("--gdb-wait", run.gdb_wait, "with --gdb: wait for GDB and stop before the first instruction");
     cmd->add_option("--load", run.loads,
-                    "before the run, store an image as 8-bit grey in a config buffer: FILE@BUFFER[:WxH] (repeatable)");
+                    "before the run, store an image as 8-bit grey in a config buffer: FILE@BUFFER[:WxH]; a .bin file as it is (repeatable)");
     cmd->add_option("--dump", run.dumps,
                     "after the run, write a config buffer as an image: BUFFER:WxH:FORMAT@FILE, "
-                    "FORMAT png8|pgm8|raw8|jet|jetN (repeatable)");
+                    "FORMAT png8|pgm8|raw8|jet|jetN (8-bit), raw16|pgm16 (16-bit) (repeatable)");
     cmd->footer("Arguments after -- go to the firmware's main(argc, argv) (semihosting SYS_GET_CMDLINE).");
     CLI::App* eval = app.add_subcommand("eval", "accuracy of a disparity map: bad-1, bad-2, density")->allow_extras();
     eval->footer("  --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...");
+    CLI::App* calib = app.add_subcommand("calibrate", "stereo calibration from chessboard pairs")->allow_extras();
+    calib->footer("  --list XML | --pair LEFT RIGHT ... [--board WxH] [--square S] [--alpha A] [--out FILE.yml] [--params FILE.bin]\n"
+                  "  --identity WxH --params FILE.bin\n  --check-rows LEFT RIGHT [--board WxH]");
+    // Written in Python (gen/sweep): every argument, --help too, goes to it.
+    std::vector<CLI::App*> tools;
+    for (const auto& [name, about] : {std::pair{"sweep", "run a design-space sweep: SPEC -o DIR [-j N] [--dask S]"},
+                                      {"plot", "Pareto fronts and sensitivity of a sweep: DIR"}}) {
+        CLI::App* tool = app.add_subcommand(name, about);
+        tool->prefix_command();
+        tool->set_help_flag();
+        tools.push_back(tool);
+    }
     // Everything after the first `--` is the firmware's, untouched by CLI11.
     int own = argc;
     for (int i = 1; i < argc; ++i)
@@ -208,6 +238,14 @@ int sc_main(int argc, char** argv) {
     }
     try {
         if (eval->parsed()) return stereovp::opencv_module().eval(eval->remaining());
+        if (calib->parsed()) return stereovp::opencv_module().calibrate(calib->remaining());
+        for (CLI::App* tool : tools) {
+            if (!tool->parsed()) continue;
+            std::vector<std::string> args = {tool->get_name()};
+            const auto rest = tool->remaining();
+            args.insert(args.end(), rest.begin(), rest.end());
+            stereovp::exec_python_tool("gen.sweep", args);
+        }
         return run_command(run);
     } catch (const stereovp::InputError& e) {
         std::fprintf(stderr, "%s\n", e.what());

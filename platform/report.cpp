@@ -1,8 +1,6 @@
 #include "platform/report.h"
 
-#include <fstream>
-
-#include "platform/config.h"
+#include "platform/output_file.h"
 #include "platform/pipeline_report.h"
 
 namespace stereovp {
@@ -30,17 +28,56 @@ nlohmann::json make_report(Platform& platform, const RunResult& r) {
         {"frequency_hz", cpu_cfg.at("frequency")},
         {"cpi", cpu_cfg.at("cpi")},
     };
+    j["warnings"] = platform.warnings();
+    if (r.end == RunResult::End::time_limit || r.end == RunResult::End::hang) j["blocked"] = platform.blocked();
     j["components"] = platform.component_reports();
     j["bus"] = platform.bus_report();
     j["streams"] = platform.stream_reports();
-    j["pipeline"] = pipeline_report(platform.config(), j["components"]);
+    j["pipeline"] = pipeline_report({platform.config(), j["components"], j["streams"], j["bus"]});
+    j["resources"] = resources_total(j["components"]);
     return j;
 }
 
+namespace {
+// Per-window, per-burst and per-frame series: most of a full report's bytes.
+bool is_series(const std::string& key) {
+    return key == "bandwidth" || key == "latency_histogram" || key == "frame_log_ps";
+}
+}  // namespace
+
+void strip_series(nlohmann::json& report) {
+    if (report.is_array()) {
+        for (auto& v : report) strip_series(v);
+        return;
+    }
+    if (!report.is_object()) return;
+    for (auto it = report.begin(); it != report.end();) {
+        if (is_series(it.key())) {
+            it = report.erase(it);
+        } else {
+            strip_series(it.value());
+            ++it;
+        }
+    }
+}
+
+nlohmann::json resources_total(const nlohmann::json& components) {
+    nlohmann::json total = {{"bram18k", 0}, {"lut", 0}, {"ff", 0}, {"dsp", 0}, {"components", nlohmann::json::array()},
+                            {"missing", nlohmann::json::object()}};
+    for (const auto& [name, report] : components.items()) {
+        const auto r = report.find("resources");
+        if (r == report.end() || !r->is_object()) continue;
+        total["components"].push_back(name);
+        for (const char* kind : {"bram18k", "lut", "ff", "dsp"}) {
+            if (r->contains(kind)) total[kind] = total[kind].get<int64_t>() + r->at(kind).get<int64_t>();
+            else total["missing"][kind].push_back(name);
+        }
+    }
+    return total;
+}
+
 void write_json(const nlohmann::json& report, const std::string& path) {
-    std::ofstream out(path);
-    if (!out) throw InputError(path + ": cannot open report file for writing");
-    out << report.dump(2) << "\n";
+    write_output_file("--report", path, report.dump(2) + "\n");
 }
 
 }  // namespace stereovp

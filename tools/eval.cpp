@@ -1,5 +1,7 @@
 #include "tools/eval.h"
 
+#include "tools/pfm.h"
+
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -23,7 +25,7 @@ void check_input(const cv::Mat& m, const char* what) {
 }
 
 bool estimate_invalid(double raw, const EvalOptions& opt) {
-  if (std::isnan(raw)) return true;
+  if (!std::isfinite(raw)) return true;
   if (opt.negative_estimate_invalid && raw < 0) return true;
   for (double v : opt.invalid_estimate) {
     if (raw == v) return true;
@@ -53,7 +55,8 @@ EvalResult evaluate(const cv::Mat& estimate, const cv::Mat& gt, const EvalOption
     const double* e = est64.ptr<double>(y);
     const double* g = gt64.ptr<double>(y);
     for (int x = 0; x < gt64.cols; ++x) {
-      if (g[x] == opt.invalid_gt || std::isnan(g[x])) continue;
+      // Middlebury 2014 marks unknown disparities inf; NaN is no better.
+      if (g[x] == opt.invalid_gt || !std::isfinite(g[x])) continue;
       ++r.valid_gt;
       if (estimate_invalid(e[x], opt)) {
         ++r.bad1_count;
@@ -64,11 +67,13 @@ EvalResult evaluate(const cv::Mat& estimate, const cv::Mat& gt, const EvalOption
       const double err = std::abs(e[x] * opt.scale_estimate - g[x] * opt.scale_gt);
       r.bad1_count += err > 1.0;
       r.bad2_count += err > 2.0;
+      r.within10_count += err <= 10.0;
     }
   }
   r.bad1 = percent(r.bad1_count, r.valid_gt);
   r.bad2 = percent(r.bad2_count, r.valid_gt);
   r.density = percent(r.valid_estimate, r.valid_gt);
+  r.within10 = percent(r.within10_count, r.valid_gt);
   return r;
 }
 
@@ -79,10 +84,10 @@ cv::Mat resize_ground_truth(const cv::Mat& gt, cv::Size size) {
 }
 
 std::string format_result(const EvalResult& r) {
-  char buf[160];
+  char buf[200];
   std::snprintf(buf, sizeof buf,
-                "bad-1 %6.2f%%  bad-2 %6.2f%%  density %6.2f%%  (%lld valid-GT pixels)", r.bad1,
-                r.bad2, r.density, static_cast<long long>(r.valid_gt));
+                "bad-1 %6.2f%%  bad-2 %6.2f%%  density %6.2f%%  (%lld valid-GT pixels)  within-10 %6.2f%%",
+                r.bad1, r.bad2, r.density, static_cast<long long>(r.valid_gt), r.within10);
   return buf;
 }
 
@@ -103,6 +108,13 @@ double parse_number(const std::string& flag, const std::string& text) {
 }
 
 cv::Mat read_unchanged(const std::string& flag, const std::string& path) {
+  if (is_pfm(path)) {
+    try {
+      return read_pfm(path);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(flag + ": " + e.what());
+    }
+  }
   cv::Mat m = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
   if (m.empty()) throw std::invalid_argument(flag + ": cannot read image '" + path + "'");
   return m;

@@ -18,10 +18,10 @@ registers:
   - {name: MAX_DISPARITY, reset: max_disparity, fields: [{name: VALUE, bits: "7:0"}],
      description: "largest disparity d searched at run time (candidates 0..d), at most max_disparity; a larger value searches max_disparity. Timing stays that of max_disparity"}
 streams:
-  - {name: s_axis_left, dir: in, width: 64}
-  - {name: s_axis_right, dir: in, width: 64}
-  - {name: m_axis_disp_lr, dir: out, width: 8}
-  - {name: m_axis_disp_rl, dir: out, width: 8}
+  - {name: s_axis_left, dir: in, width: 64, carries: {census_bits: census_bits}}
+  - {name: s_axis_right, dir: in, width: 64, carries: {census_bits: census_bits}}
+  - {name: m_axis_disp_lr, dir: out, width: 8, carries: {max_disparity: max_disparity}, max_value: max_disparity}
+  - {name: m_axis_disp_rl, dir: out, width: 8, carries: {max_disparity: max_disparity}, max_value: max_disparity}
 latency: "max_disparity + 1 + clog2(census_bits) + 2"
 resources:
   # Code history of the right (and left) image: max_disparity+1 codes in registers, no BRAM.

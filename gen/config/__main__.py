@@ -26,7 +26,7 @@ def main(argv=None) -> int:
         return 2
     resolved["_config_sha256"] = config_sha256(resolved)
     resolved["_catalog_hash"] = catalog_hash()
-    json.dump(resolved, sys.stdout, indent=2)
+    json.dump(resolved, sys.stdout, indent=2, allow_nan=False)  # the VP parses strict JSON
     sys.stdout.write("\n")
     return 0
 

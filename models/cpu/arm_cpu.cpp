@@ -2,12 +2,14 @@
 
 #include <unicorn/unicorn.h>
 
+#include <algorithm>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
+#include "models/common/trace_recorder.h"
 #include "models/cpu/register_dump.h"
 #include "models/cpu/unicorn_util.h"
 #include "models/debug/insn_tracer.h"
@@ -17,20 +19,19 @@ namespace stereovp {
 
 using sc_core::sc_time;
 
+using aarch64::kNoUntil;
+
 namespace {
 constexpr uint32_t kWfiEncoding = 0xD503207F;
-constexpr uint64_t kNoUntil = ~uint64_t{0};  // never a 4-byte aligned PC
-constexpr uint64_t kPstateI = 1u << 7;
 }  // namespace
 
 /// Semihosting sees guest memory and time through the CPU.
 class ArmCpu::SemihostingHost : public Semihosting::Host {
 public:
     explicit SemihostingHost(ArmCpu& cpu) : cpu_(cpu) {}
-    bool read_memory(uint64_t a, void* d, uint64_t n) override { return uc_mem_read(cpu_.uc_, a, d, n) == UC_ERR_OK; }
-    bool write_memory(uint64_t a, const void* d, uint64_t n) override {
-        return uc_mem_write(cpu_.uc_, a, d, n) == UC_ERR_OK;
-    }
+    // Semihosting passes virtual addresses: translated as the firmware's own load or store would be.
+    bool read_memory(uint64_t a, void* d, uint64_t n) override { return cpu_.read_virtual(a, d, n, MmuAccess::read); }
+    bool write_memory(uint64_t a, const void* d, uint64_t n) override { return cpu_.write_virtual(a, d, n); }
     uint64_t now_ps() override { return cpu_.now().value(); }
     void output(int fd, std::string_view text) override {
         if (fd == 2) {
@@ -60,6 +61,7 @@ struct UnicornCallbacks {
     static void semihosting(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_semihosting(a); }
     static void wfi(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_wfi(a); }
     static void trace_insn(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_trace_insn(a); }
+    static void fp_candidate(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_fp_candidate(a); }
     static bool unmapped(uc_engine*, uc_mem_type t, uint64_t a, int s, int64_t v, void* u) {
         return static_cast<ArmCpu*>(u)->on_unmapped(t, a, s, v);
     }
@@ -103,6 +105,12 @@ void ArmCpu::set_irq(bool level) {
     if (level) irq_event_.notify(sc_core::SC_ZERO_TIME);
 }
 
+void ArmCpu::set_fiq(bool level) {
+    fiq_level_ = level;
+    update_block_limit();
+    if (level) irq_event_.notify(sc_core::SC_ZERO_TIME);
+}
+
 void ArmCpu::halt(CpuStop::Kind kind, int code, std::string message) {
     if (stop_.kind != CpuStop::Kind::none) return;
     stop_ = CpuStop{kind, code, std::move(message), {}};
@@ -124,19 +132,32 @@ void ArmCpu::fault(const std::string& what) {
 }
 
 void ArmCpu::run() {
-    map_memory();
-    load_firmware();
-    if (stop_.kind == CpuStop::Kind::none) install_hooks();
+    // An exception must not leave this thread: SystemC would end the run with
+    // its own "uncaught exception" report instead of saying what was wrong.
+    try {
+        map_memory();
+        load_firmware();
+        if (stop_.kind == CpuStop::Kind::none) install_hooks();
+        if (stop_.kind == CpuStop::Kind::none && params_.start_el != 1) change_exception_level(params_.start_el, firmware_.entry);
+    } catch (const std::exception& e) {
+        halt(CpuStop::Kind::bad_image, 2, std::string("cannot load the firmware: ") + e.what());
+    }
     while (stop_.kind == CpuStop::Kind::none) {
         if (debug_stop_) {
             serve_debugger();
             if (stop_.kind != CpuStop::Kind::none) break;
         }
-        if (irq_level_ && !(read_reg(uc_, UC_ARM64_REG_PSTATE) & kPstateI)) take_irq();
-        if (stepping_)
+        if ((irq_level_ || fiq_level_) && interrupt_unmasked()) {
+            // The core runs ahead of the rest of the SoC: bring SystemC up to its time first, so an
+            // interrupt the firmware has just cleared (a timer's IMASK, a device's status) is not taken.
+            qk_.sync();
+            if ((irq_level_ || fiq_level_) && interrupt_unmasked()) take_interrupt();
+        }
+        if (gdb_step_)
             execute_step();
         else
             execute_slice();
+        take_pending_exception();
         if (stop_.kind != CpuStop::Kind::none) break;
         if (debug_stop_) continue;
         if (wfi_hit_) {
@@ -151,6 +172,9 @@ void ArmCpu::run() {
 }
 
 void ArmCpu::map_memory() {
+    check_uc(uc_mem_map(uc_, aarch64::kStepPage, aarch64::kStepPageSize, UC_PROT_READ | UC_PROT_EXEC), "map the EL step page");
+    const uint32_t eret = aarch64::kEretEncoding;
+    check_uc(uc_mem_write(uc_, aarch64::kStepPage, &eret, sizeof eret), "write the EL step");
     // Windows must not move once Unicorn holds pointers to them.
     ram_windows_.clear();
     mmio_windows_.clear();
@@ -193,9 +217,14 @@ void ArmCpu::load_firmware() {
             halt(CpuStop::Kind::bad_image, 2, msg);
             return;
         }
-        std::vector<uint8_t> image(seg.memory_size, 0);
-        std::memcpy(image.data(), seg.bytes.data(), seg.bytes.size());
-        check_uc(uc_mem_write(uc_, seg.address, image.data(), image.size()), "load segment");
+        if (!seg.bytes.empty()) check_uc(uc_mem_write(uc_, seg.address, seg.bytes.data(), seg.bytes.size()), "load segment");
+        // The zero-filled rest (.bss) in bounded pieces: p_memsz can be as large as the RAM.
+        static const std::vector<uint8_t> zeros(64 * 1024, 0);
+        for (uint64_t done = seg.bytes.size(); done < seg.memory_size;) {
+            const uint64_t n = std::min<uint64_t>(zeros.size(), seg.memory_size - done);
+            check_uc(uc_mem_write(uc_, seg.address + done, zeros.data(), n), "zero segment");
+            done += n;
+        }
     }
     write_reg(uc_, UC_ARM64_REG_PC, firmware_.entry);
 }
@@ -241,6 +270,22 @@ void ArmCpu::install_hooks() {
     }
 }
 
+// Code translated before the hook existed would not call it: drop the firmware's translated code.
+void ArmCpu::install_fp_trap_hook() {
+    check_uc(uc_hook_add(uc_, &fp_trap_hook_handle_, UC_HOOK_CODE,
+                         reinterpret_cast<void*>(&UnicornCallbacks::fp_candidate), this, 1, 0),
+             "FP trap hook");
+    for (const auto& seg : firmware_.segments)
+        if (seg.executable) uc_ctl_remove_cache(uc_, seg.address, seg.address + seg.memory_size);
+    fp_trap_hook_ = true;
+}
+
+// Unicorn drops the code translated with the hook itself.
+void ArmCpu::remove_fp_trap_hook() {
+    check_uc(uc_hook_del(uc_, fp_trap_hook_handle_), "remove the FP trap hook");
+    fp_trap_hook_ = false;
+}
+
 uint64_t ArmCpu::budget_instructions() const {
     // Running past the quantum is exact while no other process has anything
     // scheduled: nobody could observe the difference.
@@ -266,9 +311,13 @@ void ArmCpu::execute_slice() {
     if (resume_pc_) write_reg(uc_, UC_ARM64_REG_PC, *resume_pc_);
     account();
     if (e != UC_ERR_OK && stop_.kind == CpuStop::Kind::none) {
-        char buf[160];
+        char buf[200];
         std::snprintf(buf, sizeof buf, "CPU stopped: %s at PC 0x%" PRIx64, uc_strerror(e), pc());
-        fault(buf);
+        std::string message = buf;
+        // A PC in a register window (fetch from MMIO) names the device.
+        for (const auto& m : mmio_windows_)
+            if (pc() - m.window.base < m.window.size) message += ", in " + m.window.name + " (registers, not memory)";
+        fault(message);
     }
 }
 
@@ -283,35 +332,67 @@ void ArmCpu::account() {
     if (delta) qk_.inc(sc_time::from_value(delta));
 }
 
+void ArmCpu::set_trace(TraceRecorder* trace) {
+    trace_ = trace;
+    if (trace_) trace_track_ = trace_->track(trace_->process("CPU"), "core");
+}
+
+void ArmCpu::finish_trace() {
+    if (trace_ && !in_wfi_ && sc_core::sc_time_stamp() > running_since_)
+        trace_->span(trace_track_, "cpu", "running", running_since_, sc_core::sc_time_stamp() - running_since_);
+}
+
 void ArmCpu::idle_until_interrupt() {
     in_wfi_ = true;
     qk_.sync();
-    while (!irq_level_ && stop_.kind == CpuStop::Kind::none && sc_core::sc_time_stamp() < time_limit_) {
+    const sc_time idle_from = sc_core::sc_time_stamp();
+    if (trace_ && idle_from > running_since_)
+        trace_->span(trace_track_, "cpu", "running", running_since_, idle_from - running_since_, {{"pc", pc()}});
+    while (!irq_level_ && !fiq_level_ && stop_.kind == CpuStop::Kind::none && sc_core::sc_time_stamp() < time_limit_) {
+        // Every model is event driven: with nothing scheduled anywhere, no
+        // interrupt can ever come, and waiting for the time limit would hide the bug.
+        if (!sc_core::sc_pending_activity()) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf,
+                          "firmware hangs: WFI at PC 0x%" PRIx64 " waits for an interrupt that nothing will raise",
+                          pc() - 4);
+            halt(CpuStop::Kind::hang, 0, buf);
+            break;
+        }
         if (time_limit_ == sc_core::sc_max_time())
             wait(irq_event_);
         else
             wait(time_limit_ - sc_core::sc_time_stamp(), irq_event_);
     }
     in_wfi_ = false;
+    running_since_ = sc_core::sc_time_stamp();
+    if (trace_ && running_since_ > idle_from)
+        trace_->span(trace_track_, "cpu", "WFI", idle_from, running_since_ - idle_from, {{"pc", pc()}});
 }
 
 void ArmCpu::update_block_limit() {
-    // on_block must see every boundary while one of its stop reasons holds (a
-    // pending IRQ waits for the firmware to unmask it), and for GDB and the
+    // on_block must see every boundary while one of its stop reasons holds (the
+    // ERET of an EL change; a pending interrupt waits for the firmware to unmask it), and for GDB and the
     // instruction trace, which need block_address_ and block_icount_.
     const bool every_block =
-        wfi_hit_ || stop_.kind != CpuStop::Kind::none || irq_level_ || debug_stop_ || gdb_ || insn_tracer_;
+        stepping_ || wfi_hit_ || stop_.kind != CpuStop::Kind::none || irq_level_ || fiq_level_ || debug_stop_ || gdb_ ||
+        insn_tracer_;
     block_limit_ = every_block ? 0 : slice_limit_;
 }
 
 bool ArmCpu::on_block(uint64_t address, uint32_t size) {
+    if (stepping_) {
+        if (address == aarch64::kStepPage) return true;  // the ERET of an EL change
+        resume_pc_ = address;                            // the new EL's first block: not run yet
+        return false;
+    }
     const uint64_t n = size / 4;
     // uc_emu_stop from a code hook that also moved the PC does not end the
     // run; the next block boundary does. A block that would overrun the slice
     // is left for the next slice, unless it is the slice's first.
-    // A pending IRQ is taken at the first block boundary after the firmware
+    // A pending interrupt is taken at the first block boundary after the firmware
     // unmasks it (MSR DAIFClr ends a block with its ISB).
-    const bool unmasked_irq = irq_level_ && !(read_reg(uc_, UC_ARM64_REG_PSTATE) & kPstateI);
+    const bool unmasked_irq = (irq_level_ || fiq_level_) && interrupt_unmasked();
     const bool stop = wfi_hit_ || stop_.kind != CpuStop::Kind::none || unmasked_irq ||
                       (icount_ + n > slice_limit_ && icount_ > slice_start_) || debug_stop_ ||
                       (gdb_ && poll_debugger());

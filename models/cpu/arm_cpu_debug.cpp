@@ -86,7 +86,7 @@ void ArmCpu::serve_debugger() {
     account();
     switch (gdb_->stopped(*this, why)) {
     case GdbServer::Resume::cont: break;
-    case GdbServer::Resume::step: stepping_ = true; break;
+    case GdbServer::Resume::step: gdb_step_ = true; break;
     case GdbServer::Resume::detach: clear_debug_hooks(); break;
     case GdbServer::Resume::kill: halt(CpuStop::Kind::killed, 0, "killed by the debugger"); break;
     }
@@ -94,7 +94,7 @@ void ArmCpu::serve_debugger() {
 }
 
 void ArmCpu::execute_step() {
-    stepping_ = false;
+    gdb_step_ = false;
     const uint64_t before = icount_;
     slice_start_ = icount_;
     slice_limit_ = icount_ + 1;

@@ -24,15 +24,19 @@ class TraceRecorder;
 /// MM2S reads [SA, SA+LENGTH) into its stream, one packet per burst, TLAST on
 /// the last; S2MM writes stream packets to DA until TLAST and writes the
 /// received byte count back to S2MM_LENGTH. Writing LENGTH (with RS set)
-/// starts a channel. Data moves through `initiator_socket` (the router, so
+/// starts a channel with the address and length of that moment; writing
+/// LENGTH or the address of a busy channel is no start and leaves the running
+/// transfer as it was. Data moves through `initiator_socket` (the router, so
 /// b_transport memcpy speed); time comes from the channel's BusMaster on the
 /// interconnect, which keeps up to `outstanding` bursts in flight. Bursts are
 /// at most max_burst beats and never cross a 4 KiB boundary (AXI rule).
-/// Errors halt the channel (RS=0, Halted=1) and set Err_Irq:
-/// DMAIntErr for LENGTH 0 or above the length register's range, and for an
-/// S2MM packet that does not fit the remaining buffer (it is not written);
-/// DMADecErr when an address is not decoded (the router's DECERR);
-/// DMASlvErr for any other error response.
+/// LENGTH keeps its low `length_width` bits; a length of 0 starts nothing.
+/// An error clears RS on both channels (the other halts at its next burst
+/// boundary, without an error bit) and sets Err_Irq and the cause on the
+/// failing one: DMAIntErr for an S2MM packet that does not fit the remaining
+/// buffer (it is not written); DMADecErr when an address is not decoded (the
+/// router's DECERR); DMASlvErr for any other error response. Offsets of the
+/// 64 KiB window without a register read 0 and ignore writes (PG021).
 class AxiDma : public sc_core::sc_module {
 public:
     SC_HAS_PROCESS(AxiDma);
@@ -51,6 +55,8 @@ public:
 
     /// Per-channel transfers, bytes and errors for report.json.
     nlohmann::json report() const;
+    /// The channels blocked on their stream right now, and how far their transfer got.
+    std::vector<std::string> activity() const;
 
 private:
     struct Channel {
@@ -72,6 +78,9 @@ private:
         uint64_t generation = 0;  // bumped by a reset: running transfers give up
         sc_core::sc_time started;
         uint64_t transfers = 0;
+        // Address and length as they were when LENGTH started the transfer: writes
+        // while it runs are not a start (PG021) and must not change it either.
+        uint64_t address_at_start = 0, length_at_start = 0;
         uint64_t transfer_bytes = 0;  // moved so far by the current transfer
         uint64_t bytes = 0;
         uint64_t errors = 0;
@@ -79,6 +88,7 @@ private:
         std::deque<std::pair<uint64_t, StreamPacket>> in_flight;  // MM2S: (tag, data) in issue order
         std::deque<uint64_t> done_tags;
         uint64_t next_tag = 0;
+        bool on_stream = false;  // blocked in a read (S2MM) or write (MM2S) of its stream
     };
     enum class Response { ok, decode_error, slave_error };
     static uint32_t error_bit(Response r);
@@ -87,6 +97,7 @@ private:
     void attach_channel_hooks(Channel& ch);
     void on_control_write(Channel& ch, uint32_t old);
     void on_length_write(Channel& ch);
+    void halt_when_idle(Channel& ch);
     void reset_engine();
     void update_irq(Channel& ch);
     void finish(Channel& ch, uint32_t error_bit);

@@ -66,8 +66,11 @@ bool AxiDma::push_completed(Channel& ch, uint64_t generation) {
         StreamPacket packet = std::move(ch.in_flight.front().second);
         ch.in_flight.pop_front();
         if (!ch.stream) continue;
-        if (!ch.stream->write(std::move(packet), &ch.abort, [&ch, generation] { return ch.generation != generation; }))
-            return false;
+        ch.on_stream = true;
+        const bool written =
+            ch.stream->write(std::move(packet), &ch.abort, [&ch, generation] { return ch.generation != generation; });
+        ch.on_stream = false;
+        if (!written) return false;
     }
 }
 
@@ -103,8 +106,8 @@ void AxiDma::s2mm_thread() {
 
 void AxiDma::run_mm2s(uint64_t generation) {
     Channel& ch = mm2s_;
-    const uint64_t base = channel_address(ch);
-    const uint64_t length = regs_.get(ch.length);
+    const uint64_t base = ch.address_at_start;
+    const uint64_t length = ch.length_at_start;
     ch.transfer_bytes = 0;
     uint32_t error = 0;
     for (uint64_t offset = 0; offset < length && running(ch);) {
@@ -132,19 +135,29 @@ void AxiDma::run_mm2s(uint64_t generation) {
 
 void AxiDma::run_s2mm(uint64_t generation) {
     Channel& ch = s2mm_;
-    const uint64_t base = channel_address(ch);
-    const uint64_t capacity = regs_.get(ch.length);
-    auto cancelled = [&ch, generation] { return ch.generation != generation; };
+    const uint64_t base = ch.address_at_start;
+    const uint64_t capacity = ch.length_at_start;
+    // A reset abandons the transfer; RS = 0 (also from an MM2S error) ends it at a packet boundary.
+    auto cancelled = [this, &ch, generation] { return ch.generation != generation || !running(ch); };
     uint64_t received = 0;
     uint32_t error = 0;
     ch.transfer_bytes = 0;
     for (bool last = false; !last && !error && running(ch);) {
         StreamPacket packet;
         if (!ch.stream) {
-            sc_core::wait(ch.abort);  // nothing will ever arrive; only a reset ends this
-            return;
+            ch.on_stream = true;
+            sc_core::wait(ch.abort);  // nothing will ever arrive
+            ch.on_stream = false;
+            if (ch.generation != generation) return;
+            continue;
         }
-        if (!ch.stream->read(packet, &ch.abort, cancelled)) return;
+        ch.on_stream = true;
+        const bool got = ch.stream->read(packet, &ch.abort, cancelled);
+        ch.on_stream = false;
+        if (!got) {
+            if (ch.generation != generation) return;
+            continue;
+        }
         last = packet.last;
         if (received + packet.data.size() > capacity) {
             error = sr_bits::DMAINTERR::mask;  // the packet is longer than the buffer left

@@ -1,4 +1,4 @@
-// gic400 as a config component: every interrupt wire in, nIRQ out to the core.
+// gic400 as a config component: every interrupt wire in, nIRQ and nFIQ out to the core.
 #include "models/common/model_registry.h"
 #include "models/periph/gic400.h"
 #include "stereovp/model/gic400.h"
@@ -14,6 +14,7 @@ public:
         for (unsigned id = 16; id < Gic400::num_interrupts; ++id)
             ctx.interrupt(id).connect([this, id](bool level) { gic_.set_input(id, level); });
         gic_.irq_out.connect([&ctx](bool level) { ctx.cpu_irq.set(level); });
+        gic_.fiq_out.connect([&ctx](bool level) { ctx.cpu_fiq.set(level); });
     }
     tlm::tlm_target_socket<32>* target(const std::string& region) override {
         if (region == "distributor") return &gic_.distributor_socket;

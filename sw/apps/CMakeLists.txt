@@ -12,6 +12,8 @@ stereovp_firmware(undefined_instruction CONFIG zu9eg SOURCES undefined_instructi
 stereovp_firmware(semihost_calls CONFIG zu9eg SOURCES semihost_calls/main.c)
 stereovp_firmware(print_args CONFIG zu9eg SOURCES print_args/main.c)
 stereovp_firmware(timer_irq CONFIG zu9eg SOURCES timer_irq/main.c)
+# Runs at EL3 (stereovp run ... --set cpu.start_el=3): MMU, caches, IRQs and faults at EL3.
+stereovp_firmware(el3_boot CONFIG zu9eg SOURCES el3_boot/main.c EL 3)
 
 # Polling and interrupt-driven: the same loopback, different waiting code.
 stereovp_firmware(dma_loopback_poll CONFIG zu9eg SOURCES dma_loopback/main.c DEFINES DMA_LOOPBACK_IRQ=0)
@@ -20,3 +22,12 @@ stereovp_firmware(dma_loopback_irq CONFIG zu9eg SOURCES dma_loopback/main.c DEFI
 stereovp_firmware(dma_contention CONFIG zu9eg_contention SOURCES dma_contention/main.c)
 
 stereovp_firmware(census_stereo CONFIG census_640x480 SOURCES census_stereo/main.c)
+
+# The thesis system, pipelined (sw/apps/xf_stereo/system.h maps the configs' instances to their roles):
+# the same code on the StereoBM and the SemiGlobalBM SoC.
+stereovp_firmware(xf_stereo_bm CONFIG zu9eg_xf_bm_1080p SOURCES xf_stereo/main.c ../lib/stereo_calibration.c)
+stereovp_firmware(xf_stereo_sgbm CONFIG zu9eg_xf_sgbm_1080p SOURCES xf_stereo/main.c ../lib/stereo_calibration.c)
+# Misbehaving firmware (tests/integration/test_misbehave.py): `misbehave CASE`,
+# built for each config whose cases it runs (DMA loopback; HLS blocks).
+stereovp_firmware(misbehave CONFIG zu9eg SOURCES misbehave/main.c)
+stereovp_firmware(misbehave_census CONFIG census_640x480 SOURCES misbehave/main.c)

@@ -10,8 +10,10 @@
 // above 0, a byte-enable length above 0 when there is a pointer, a valid
 // command. Target side (after it): the response status set; command, address,
 // data pointer, data length, streaming width and the byte-enable pointer and
-// length as the initiator left them; on a successful read with byte enables,
-// disabled bytes of the data array untouched. With `memory` set (a target
+// length as the initiator left them; the data array of a write untouched
+// (IEEE 1666-2011 14.17); on a successful read with byte enables, disabled
+// bytes of the data array untouched; the transaction's end (time + annotated
+// delay) not moved earlier than it was when the call began. With `memory` set (a target
 // without side effects that answers transport_dbg), the data itself: a
 // successful write leaves the target holding exactly the enabled bytes, a
 // streamed write the last beat per address; a successful read returns what
@@ -57,6 +59,8 @@ private:
     void check_initiator(const tlm::tlm_generic_payload& trans);
     void check_restored(const tlm::tlm_generic_payload& trans, const Snapshot& before);
     void check_disabled_bytes_kept(const tlm::tlm_generic_payload& trans, const Snapshot& before);
+    void check_write_data_kept(const tlm::tlm_generic_payload& trans, const Snapshot& before);
+    void check_timing(const tlm::tlm_generic_payload& trans, const Snapshot& before, const sc_core::sc_time& delay);
     void check_memory_data(const tlm::tlm_generic_payload& trans, const Snapshot& before);
     bool debug_read(uint64_t address, std::vector<uint8_t>& out);
     void violation(const tlm::tlm_generic_payload& trans, const std::string& rule);
