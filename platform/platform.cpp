@@ -215,6 +215,21 @@ void Platform::finish_trace() {
     trace_->close();
 }
 
+std::vector<std::string> Platform::finish_debug_traces() {
+    std::vector<std::string> failed;
+    auto close = [&](const char* flag, auto& tracer) {
+        if (!tracer) return;
+        try {
+            tracer->close();
+        } catch (const std::runtime_error& e) {
+            failed.push_back(std::string(flag) + " " + e.what());
+        }
+    };
+    close("--trace-mmio", mmio_tracer_);
+    close("--trace-insn", insn_tracer_);
+    return failed;
+}
+
 void Platform::trace_interrupts() {
     // One track per interrupt a component drives, and the GIC's nIRQ into the core.
     const unsigned pid = trace_->process("IRQ");

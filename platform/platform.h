@@ -72,6 +72,9 @@ public:
     /// Ends the timeline (options.trace): the slices still open, the last
     /// counter windows, the closing of the JSON; throws on a write error.
     void finish_trace();
+    /// Closes the --trace-mmio and --trace-insn files; one message per file
+    /// the disk did not take ("--trace-mmio FILE: write error: ...").
+    std::vector<std::string> finish_debug_traces();
 
 private:
     void build(const ModelRegistry& registry, const PlatformOptions& options);

@@ -27,6 +27,7 @@ std::vector<std::string> write_results(Platform& platform, RunResult result, con
             throw InputError(std::string("--trace ") + e.what());
         }
     });
+    for (auto& error : platform.finish_debug_traces()) failed.push_back(std::move(error));
     if (!platform.uart_console().flush()) failed.emplace_back("UART output: write error (--uart-out or stdout)");
     if (std::fflush(stdout) != 0 || std::ferror(stdout)) failed.emplace_back("stdout: write error");
     // Last, so its shutdown figure covers everything the run does after the simulation.

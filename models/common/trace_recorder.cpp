@@ -1,11 +1,11 @@
 #include "models/common/trace_recorder.h"
 
-#include <cerrno>
 #include <cinttypes>
-#include <cstring>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
+
+#include "models/common/close_output.h"
 
 namespace stereovp {
 
@@ -99,12 +99,9 @@ void TraceRecorder::counter(unsigned pid, const std::string& name, sc_core::sc_t
 void TraceRecorder::close() {
     if (!file_) return;
     std::fputs("\n]}\n", file_);
-    // fclose writes the last buffer: only its result tells whether the disk took it all.
-    const bool written = std::fflush(file_) == 0 && !std::ferror(file_);
-    const int error = errno;
-    const bool closed = std::fclose(file_) == 0;
+    std::FILE* file = file_;
     file_ = nullptr;
-    if (!written || !closed) throw std::runtime_error(path_ + ": write error: " + std::strerror(written ? errno : error));
+    close_output(file, path_);
 }
 
 void RateCounter::add(uint64_t bytes, sc_core::sc_time end) {

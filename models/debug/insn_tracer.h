@@ -31,6 +31,11 @@ public:
     /// True once the window has closed: nothing more will be recorded.
     bool finished() const { return state_ == State::done; }
     uint64_t recorded() const { return recorded_; }
+    /// Ends the trace (nothing is recorded after); throws on a write error.
+    void close() {
+        state_ = State::done;
+        out_.close();
+    }
 
 private:
     enum class State { waiting, tracing, done };

@@ -16,6 +16,8 @@ public:
     /// Ignores accesses outside the register windows (memory traffic).
     void record(uint64_t time_ps, const std::string& master, uint64_t address, unsigned size, uint64_t value,
                 bool write, bool ok);
+    /// Ends the trace (nothing is recorded after); throws on a write error.
+    void close() { out_.close(); }
 
 private:
     TraceFile out_;

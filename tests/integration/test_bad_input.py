@@ -106,7 +106,7 @@ def test_max_time_out_of_range(stereovp, value):
     assert f"--max-time {value}: expected a duration from 1ps to 1000000s" in r.err
 
 
-@pytest.mark.parametrize("flag", ["--report", "--trace", "--uart-out"])
+@pytest.mark.parametrize("flag", ["--report", "--trace", "--uart-out", "--trace-mmio", "--trace-insn"])
 def test_an_unwritable_output_fails_before_the_run(stereovp, flag):
     r = stereovp("run", DEFAULT, flag, "no/such/dir/out", firmware="hello", report=False)
     assert r.rc == 2
@@ -136,6 +136,15 @@ def test_a_trace_on_a_full_disk_is_listed_in_the_report(stereovp):
     r = stereovp("run", DEFAULT, "--trace", "/dev/full", firmware="hello")
     assert r.rc == 2
     assert r.report["output_errors"] == ["--trace /dev/full: write error: No space left on device"]
+
+
+@pytest.mark.parametrize("flag", ["--trace-mmio", "--trace-insn"])
+def test_a_text_trace_on_a_full_disk_is_listed_in_the_report(stereovp, flag):
+    # hello's UART writes are register accesses and instructions: both traces have lines to lose.
+    r = stereovp("run", DEFAULT, flag, "/dev/full", firmware="hello")
+    assert r.rc == 2
+    assert r.report["end"] == "exit" and r.report["exit_status"] == 0
+    assert r.report["output_errors"] == [f"{flag} /dev/full: write error: No space left on device"]
 
 
 BAD = ROOT / "tests" / "configs" / "bad"
