@@ -10,19 +10,9 @@ endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SystemC REQUIRED IMPORTED_TARGET systemc)
-pkg_check_modules(Unicorn REQUIRED IMPORTED_TARGET unicorn)
-# Unicorn linked statically when its archive is there (libunicorn-dev ships one):
-# the shared library binds ~37k symbol relocations at load time (BIND_NOW), which
-# was most of stereovp's time before main (docs/PERFORMANCE.md, Start-up).
-find_library(STEREOVP_UNICORN_ARCHIVE libunicorn.a HINTS ${Unicorn_LIBRARY_DIRS})
-find_package(Threads REQUIRED)
-add_library(stereovp_unicorn INTERFACE)
-if(STEREOVP_UNICORN_ARCHIVE)
-  target_include_directories(stereovp_unicorn INTERFACE ${Unicorn_INCLUDE_DIRS})
-  target_link_libraries(stereovp_unicorn INTERFACE ${STEREOVP_UNICORN_ARCHIVE} Threads::Threads m)
-else()
-  target_link_libraries(stereovp_unicorn INTERFACE PkgConfig::Unicorn)
-endif()
+# Firmware symbols and line info (elfutils), disassembly for --trace-insn.
+pkg_check_modules(LibDw REQUIRED IMPORTED_TARGET libdw libelf)
+pkg_check_modules(Capstone REQUIRED IMPORTED_TARGET capstone)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
@@ -33,13 +23,16 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 include(CTest)
 include(cmake/stereovp.cmake)
+include(cmake/unicorn.cmake)
 
 # Generated C++ register definitions (one header per catalog block type).
 add_subdirectory(gen)
 add_subdirectory(models)
 add_subdirectory(platform)
 add_subdirectory(tools)
-add_subdirectory(sw)
+# The host side of sw/ (ExternalProject, install rules, tests) gets its own
+# binary dir: build/sw is the cross build's.
+add_subdirectory(sw ${CMAKE_BINARY_DIR}/sw-host)
 add_subdirectory(tests)
 option(STEREOVP_BENCH "build the benchmarks (bench/)" ON)
 if(STEREOVP_BENCH)

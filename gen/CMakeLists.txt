@@ -52,6 +52,7 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/config/__main__.py
   ${_gen_src}/config/buffers.py
   ${_gen_src}/config/checks.py
+  ${_gen_src}/config/digest.py
   ${_gen_src}/config/overrides.py
   ${_gen_src}/config/schema.py
   ${_gen_src}/generators/__init__.py
@@ -66,6 +67,7 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/schema/soc.yaml
   ${_gen_src}/schema/hls.yaml
   ${_gen_src}/templates/cxx_regs.h.j2
+  ${_gen_src}/templates/cxx_regs_index.h.j2
   ${_gen_src}/templates/cxx_model.h.j2
   ${_gen_src}/templates/soc.h.j2
   ${_gen_src}/templates/soc_memory.ld.j2

@@ -55,6 +55,12 @@ struct RunArgs {
     std::string report;
     std::string report_level = "full";
     std::string trace;
+    std::string trace_mmio;
+    std::string trace_insn;
+    std::string trace_insn_start;
+    std::string trace_insn_stop;
+    int gdb_port = -1;
+    bool gdb_wait = false;
     std::vector<std::string> loads;
     std::vector<std::string> dumps;
     bool timing_only = false;
@@ -77,6 +83,17 @@ void warn_size_mismatch(const nlohmann::json& config, const std::string& file, s
     }
 }
 
+// Firmware built by this project records the config its soc.h came from.
+void warn_config_mismatch(const nlohmann::json& config, const stereovp::ElfImage& elf, const RunArgs& a) {
+    const std::string running = config.value("_config_sha256", std::string());
+    if (elf.config_sha256.empty() || running.empty() || elf.config_sha256 == running) return;
+    std::fprintf(stderr,
+                 "stereovp: warning: %s was built for SoC config %.12s but %s%s resolves to %.12s; "
+                 "addresses and parameters in its soc.h may not match this SoC\n",
+                 a.firmware.c_str(), elf.config_sha256.c_str(), a.config.c_str(),
+                 a.sets.empty() && a.quantum.empty() ? "" : " with the --set overrides", running.c_str());
+}
+
 int run_command(const RunArgs& a) {
     using namespace stereovp;
     Lap lap;
@@ -86,7 +103,8 @@ int run_command(const RunArgs& a) {
     if (!max_time)
         throw InputError("--max-time " + a.max_time + ": expected a duration from 1ps to 1000000s, such as 10ms, 2s, 500us");
     // Output files are checked before anything runs; a typo costs no simulation.
-    for (const auto& [flag, path] : {std::pair{"--report", a.report}, {"--trace", a.trace}, {"--uart-out", a.uart_out}})
+    for (const auto& [flag, path] : {std::pair{"--report", a.report}, {"--trace", a.trace}, {"--uart-out", a.uart_out},
+                                     {"--trace-mmio", a.trace_mmio}, {"--trace-insn", a.trace_insn}})
         if (!path.empty()) check_output_path(flag, path);
     std::vector<std::string> sets = a.sets;
     if (!a.quantum.empty()) sets.push_back("cpu.quantum=" + a.quantum);
@@ -100,12 +118,22 @@ int run_command(const RunArgs& a) {
         throw InputError(e.what());
     }
     phases.firmware_s = lap();
+    warn_config_mismatch(config, elf, a);
     PlatformOptions options;
     options.uart_out = a.uart_out;
     options.trace = a.trace;
     options.timing_only = a.timing_only;
     options.firmware_argv = {a.firmware};
     options.firmware_argv.insert(options.firmware_argv.end(), a.firmware_args.begin(), a.firmware_args.end());
+    options.trace_mmio = a.trace_mmio;
+    options.trace_insn = a.trace_insn;
+    options.trace_insn_start = a.trace_insn_start;
+    options.trace_insn_stop = a.trace_insn_stop;
+    if (a.gdb_port >= 0) options.gdb_port = static_cast<unsigned>(a.gdb_port);
+    options.gdb_wait = a.gdb_wait;
+    if (a.gdb_wait && a.gdb_port < 0) throw InputError("--gdb-wait needs --gdb PORT");
+    if (a.trace_insn.empty() && !(a.trace_insn_start.empty() && a.trace_insn_stop.empty()))
+        throw InputError("--trace-insn-start/--trace-insn-stop need --trace-insn FILE");
     // Image options are checked before elaboration so a typo costs no simulation.
     std::vector<LoadSpec> loads;
     std::vector<DumpSpec> dumps;
@@ -124,7 +152,7 @@ int run_command(const RunArgs& a) {
     phases.simulation_s = result.wall.simulation_s;
     result.wall = phases;
     std::fflush(stdout);
-    if (!result.message.empty()) std::fprintf(stderr, "stereovp: %s\n", result.message.c_str());
+    if (!result.message.empty()) std::fprintf(stderr, "stereovp: %s\n%s", result.message.c_str(), result.registers.c_str());
     if (result.end == RunResult::End::time_limit || result.end == RunResult::End::hang) {
         const std::vector<std::string> blocked = platform.blocked();
         if (!blocked.empty()) std::fprintf(stderr, "stereovp: blocked when the run stopped:\n");
@@ -168,6 +196,16 @@ int sc_main(int argc, char** argv) {
     cmd->add_option("--trace", run.trace,
                     "write a Perfetto / Chrome trace-event timeline (CPU, interrupts, DMAs, blocks, streams, ports, "
                     "memories) to FILE while running");
+    cmd->add_option("--trace-mmio", run.trace_mmio,
+                    "write every register access (time, master, R/W, address, size, value, register) to FILE");
+    cmd->add_option("--trace-insn", run.trace_insn, "write every executed instruction, disassembled, to FILE");
+    cmd->add_option("--trace-insn-start", run.trace_insn_start,
+                    "start the instruction trace at a PC, a firmware symbol or a simulated time");
+    cmd->add_option("--trace-insn-stop", run.trace_insn_stop,
+                    "stop the instruction trace after a PC, a firmware symbol or a simulated time");
+    cmd->add_option("--gdb", run.gdb_port, "serve the GDB remote protocol on 127.0.0.1:PORT (0: a free port, printed)")
+        ->check(CLI::Range(0, 65535));
+    cmd->add_flag("--gdb-wait", run.gdb_wait, "with --gdb: wait for GDB and stop before the first instruction");
     cmd->add_option("--load", run.loads,
                     "before the run, store an image as 8-bit grey in a config buffer: FILE@BUFFER[:WxH]; a .bin file as it is (repeatable)");
     cmd->add_option("--dump", run.dumps,

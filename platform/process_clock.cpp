@@ -78,4 +78,10 @@ double process_elapsed_s() {
     return m.before_main + std::chrono::duration<double>(std::chrono::steady_clock::now() - m.at).count();
 }
 
+double process_cpu_s() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
+}
+
 }  // namespace stereovp

@@ -20,4 +20,8 @@ double before_main_s();
 /// and constructors do not).
 double process_elapsed_s();
 
+/// CPU time this process has used, in seconds: unlike wall time, not stretched
+/// by other jobs on a loaded machine.
+double process_cpu_s();
+
 }  // namespace stereovp

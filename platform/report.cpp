@@ -21,6 +21,7 @@ nlohmann::json make_report(Platform& platform, const RunResult& r) {
                                    {"firmware_s", r.wall.firmware_s},
                                    {"elaboration_s", r.wall.elaboration_s},
                                    {"images_s", r.wall.images_s}}}};
+    j["cpu_time_s"] = r.cpu_time_s;
     const auto& cpu_cfg = platform.config().at("cpu");
     j["cpu"] = {
         {"instructions", r.instructions},

@@ -15,6 +15,7 @@ const char* RunResult::end_name(End e) {
     case End::fault: return "fault";
     case End::hang: return "hang";
     case End::bad_input: return "bad_input";
+    case End::killed: return "killed";
     }
     return "?";
 }
@@ -27,9 +28,11 @@ RunResult simulate(Platform& platform, const sc_core::sc_time& max_time) {
     sc_core::sc_report_handler::set_actions(sc_core::SC_ID_SIMULATION_STOP_CALLED_TWICE_, sc_core::SC_DO_NOTHING);
     RunResult r;
     r.wall.startup_s = process_elapsed_s();
+    const double c0 = process_cpu_s();
     const auto t0 = std::chrono::steady_clock::now();
     sc_core::sc_start(max_time);
     r.simulation_end = std::chrono::steady_clock::now();
+    r.cpu_time_s = process_cpu_s() - c0;
     r.wall.simulation_s = std::chrono::duration<double>(r.simulation_end - t0).count();
     // The kernel's time: the core may have run ahead of a --max-time stop.
     r.sim_time_s = sc_core::sc_time_stamp().to_seconds();
@@ -43,6 +46,12 @@ RunResult simulate(Platform& platform, const sc_core::sc_time& max_time) {
     case CpuStop::Kind::fault:
         r.end = RunResult::End::fault;
         r.exit_status = kExitFirmwareFault;
+        r.message = stop.message;
+        r.registers = stop.registers;
+        break;
+    case CpuStop::Kind::killed:
+        r.end = RunResult::End::killed;
+        r.exit_status = kExitKilled;
         r.message = stop.message;
         break;
     case CpuStop::Kind::bad_image:
@@ -65,6 +74,12 @@ RunResult simulate(Platform& platform, const sc_core::sc_time& max_time) {
         break;
     }
     }
+    // GDB sees the exit status, or the signal that ended the run.
+    constexpr int kSigKill = 9, kSigSegv = 11, kSigAlrm = 14;
+    cpu.end_debug_session(r.end == RunResult::End::exit, r.end == RunResult::End::exit ? r.exit_status
+                                                         : r.end == RunResult::End::time_limit ? kSigAlrm
+                                                         : r.end == RunResult::End::killed ? kSigKill
+                                                                                             : kSigSegv);
     return r;
 }
 

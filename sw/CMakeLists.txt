@@ -23,8 +23,6 @@ endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CMAKE_C_FLAGS_RELEASE "-O2")
-set(CMAKE_ASM_FLAGS_RELEASE "")
 
 set(STEREOVP_GEN_DIR "" CACHE PATH "Generator output: <dir>/<config>/include/{soc.h,soc_memory.ld}")
 if(NOT STEREOVP_GEN_DIR)

@@ -8,6 +8,7 @@ import sys
 from ..errors import GenError
 from ..catalog_hash import catalog_hash
 from . import load_config
+from .digest import config_sha256
 
 
 def main(argv=None) -> int:
@@ -23,6 +24,7 @@ def main(argv=None) -> int:
         for diag in exc.diagnostics:
             print(diag, file=sys.stderr)
         return 2
+    resolved["_config_sha256"] = config_sha256(resolved)
     resolved["_catalog_hash"] = catalog_hash()
     json.dump(resolved, sys.stdout, indent=2, allow_nan=False)  # the VP parses strict JSON
     sys.stdout.write("\n")

@@ -15,7 +15,8 @@ HLS_CONTROL = _HlsControl()
 
 
 class CxxRegs(Generator):
-    """cxx/stereovp/regs/<namespace>.h for every catalog window with registers."""
+    """cxx/stereovp/regs/<namespace>.h for every catalog window with registers,
+    and stereovp/regs/index.h listing them all by type and window name."""
 
     def headers(self):
         """(relative path, block, window) of every header, independent of any config."""
@@ -35,3 +36,4 @@ class CxxRegs(Generator):
             out.write("stereovp/regs/hls_control.h", self.render(
                 "cxx_regs.h.j2", block=HLS_CONTROL, window=window, namespace="hls_control",
                 source="gen/schema/hls.yaml"))
+        out.write("stereovp/regs/index.h", self.render("cxx_regs_index.h.j2", headers=list(self.headers())))

@@ -6,6 +6,7 @@ from typing import Any, Dict, List, Optional, Tuple
 from .. import expr
 from ..config.buffers import buffers_of, linker_region
 from ..values import INT_TYPES, QUANTITY_TYPES
+from ..config.digest import config_sha256
 from .base import Generator, OutputDir
 
 
@@ -48,7 +49,8 @@ class SocHeader(Generator):
         top = next(c for c in config["components"] if c["name"] == config["cpu"]["stack_top"])
         out.write("include/soc.h", self.render("soc.h.j2", config=config, instances=instances,
                                                types=types, stack_top=linker_region(config, top)[1],
-                                               buffers=buffers_of(config)))
+                                               buffers=buffers_of(config),
+                                               config_sha256=config_sha256(config)))
 
 
 class LinkerMemory(Generator):

@@ -10,7 +10,10 @@
 #include <stdexcept>
 
 #include "models/common/trace_recorder.h"
+#include "models/cpu/register_dump.h"
 #include "models/cpu/unicorn_util.h"
+#include "models/debug/insn_tracer.h"
+#include "models/debug/symbolizer.h"
 
 namespace stereovp {
 
@@ -57,6 +60,7 @@ struct UnicornCallbacks {
     }
     static void semihosting(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_semihosting(a); }
     static void wfi(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_wfi(a); }
+    static void trace_insn(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_trace_insn(a); }
     static void fp_candidate(uc_engine*, uint64_t a, uint32_t, void* u) { static_cast<ArmCpu*>(u)->on_fp_candidate(a); }
     static bool unmapped(uc_engine*, uc_mem_type t, uint64_t a, int s, int64_t v, void* u) {
         return static_cast<ArmCpu*>(u)->on_unmapped(t, a, s, v);
@@ -79,6 +83,7 @@ ArmCpu::ArmCpu(sc_core::sc_module_name name, const CpuParams& params, std::vecto
       address_map_(std::move(address_map)),
       firmware_(std::move(firmware)),
       semihosting_host_(std::make_unique<SemihostingHost>(*this)) {
+    if (!firmware_.path.empty()) symbols_ = std::make_unique<Symbolizer>(firmware_.path);
     uc_ = open_unicorn_a53();
     quantum_instructions_ =
         static_cast<uint64_t>(params_.quantum.to_seconds() * static_cast<double>(params_.frequency_hz) / params_.cpi);
@@ -96,18 +101,34 @@ sc_time ArmCpu::now() const { return sc_core::sc_time_stamp() + qk_.get_local_ti
 
 void ArmCpu::set_irq(bool level) {
     irq_level_ = level;
+    update_block_limit();
     if (level) irq_event_.notify(sc_core::SC_ZERO_TIME);
 }
 
 void ArmCpu::set_fiq(bool level) {
     fiq_level_ = level;
+    update_block_limit();
     if (level) irq_event_.notify(sc_core::SC_ZERO_TIME);
 }
 
 void ArmCpu::halt(CpuStop::Kind kind, int code, std::string message) {
     if (stop_.kind != CpuStop::Kind::none) return;
-    stop_ = CpuStop{kind, code, std::move(message)};
+    stop_ = CpuStop{kind, code, std::move(message), {}};
+    update_block_limit();
     uc_emu_stop(uc_);
+}
+
+void ArmCpu::fault(const std::string& what) {
+    if (stop_.kind != CpuStop::Kind::none) return;
+    const std::string where = symbols_ ? symbols_->describe(pc()) : "";
+    std::string registers = dump_registers(uc_);
+    // A debugger sees the faulting state first; the run ends whatever it answers.
+    if (gdb_ && gdb_->connected()) {
+        account();
+        gdb_->stopped(*this, GdbServer::StopReason{11});
+    }
+    halt(CpuStop::Kind::fault, 0, where.empty() ? what : what + " (" + where + ")");
+    stop_.registers = std::move(registers);
 }
 
 void ArmCpu::run() {
@@ -122,15 +143,23 @@ void ArmCpu::run() {
         halt(CpuStop::Kind::bad_image, 2, std::string("cannot load the firmware: ") + e.what());
     }
     while (stop_.kind == CpuStop::Kind::none) {
+        if (debug_stop_) {
+            serve_debugger();
+            if (stop_.kind != CpuStop::Kind::none) break;
+        }
         if ((irq_level_ || fiq_level_) && interrupt_unmasked()) {
             // The core runs ahead of the rest of the SoC: bring SystemC up to its time first, so an
             // interrupt the firmware has just cleared (a timer's IMASK, a device's status) is not taken.
             qk_.sync();
             if ((irq_level_ || fiq_level_) && interrupt_unmasked()) take_interrupt();
         }
-        execute_slice();
+        if (gdb_step_)
+            execute_step();
+        else
+            execute_slice();
         take_pending_exception();
         if (stop_.kind != CpuStop::Kind::none) break;
+        if (debug_stop_) continue;
         if (wfi_hit_) {
             wfi_hit_ = false;
             idle_until_interrupt();
@@ -201,6 +230,11 @@ void ArmCpu::load_firmware() {
 }
 
 void ArmCpu::install_hooks() {
+#ifdef UC_STEREOVP_BLOCK_COUNT
+    // Counting in the generated code instead of a callback per block: the
+    // callback was most of the VP's cost over bare Unicorn (docs/PERFORMANCE.md, ISS).
+    check_uc(uc_stereovp_block_count(uc_, &icount_, &block_limit_), "inline instruction count");
+#endif
     uc_hook h;
     check_uc(uc_hook_add(uc_, &h, UC_HOOK_BLOCK, reinterpret_cast<void*>(&UnicornCallbacks::block), this, 1, 0),
              "block hook");
@@ -214,6 +248,9 @@ void ArmCpu::install_hooks() {
     check_uc(uc_hook_add(uc_, &h, UC_HOOK_INSN, reinterpret_cast<void*>(&UnicornCallbacks::msr), this, 1, 0,
                          UC_ARM64_INS_MSR),
              "MSR hook");
+    if (insn_tracer_)
+        check_uc(uc_hook_add(uc_, &h, UC_HOOK_CODE, reinterpret_cast<void*>(&UnicornCallbacks::trace_insn), this, 1, 0),
+                 "instruction trace hook");
     // HLT #0xF000 and WFI get a code hook on their own address only, so the
     // rest of the code runs without per-instruction callbacks.
     for (const auto& seg : firmware_.segments) {
@@ -268,6 +305,7 @@ uint64_t ArmCpu::budget_instructions() const {
 void ArmCpu::execute_slice() {
     slice_start_ = icount_;
     slice_limit_ = icount_ + budget_instructions();
+    update_block_limit();
     resume_pc_.reset();
     const uc_err e = uc_emu_start(uc_, read_reg(uc_, UC_ARM64_REG_PC), kNoUntil, 0, 0);
     if (resume_pc_) write_reg(uc_, UC_ARM64_REG_PC, *resume_pc_);
@@ -279,7 +317,7 @@ void ArmCpu::execute_slice() {
         // A PC in a register window (fetch from MMIO) names the device.
         for (const auto& m : mmio_windows_)
             if (pc() - m.window.base < m.window.size) message += ", in " + m.window.name + " (registers, not memory)";
-        halt(CpuStop::Kind::fault, 0, message);
+        fault(message);
     }
 }
 
@@ -332,6 +370,16 @@ void ArmCpu::idle_until_interrupt() {
         trace_->span(trace_track_, "cpu", "WFI", idle_from, running_since_ - idle_from, {{"pc", pc()}});
 }
 
+void ArmCpu::update_block_limit() {
+    // on_block must see every boundary while one of its stop reasons holds (the
+    // ERET of an EL change; a pending interrupt waits for the firmware to unmask it), and for GDB and the
+    // instruction trace, which need block_address_ and block_icount_.
+    const bool every_block =
+        stepping_ || wfi_hit_ || stop_.kind != CpuStop::Kind::none || irq_level_ || fiq_level_ || debug_stop_ || gdb_ ||
+        insn_tracer_;
+    block_limit_ = every_block ? 0 : slice_limit_;
+}
+
 bool ArmCpu::on_block(uint64_t address, uint32_t size) {
     if (stepping_) {
         if (address == aarch64::kStepPage) return true;  // the ERET of an EL change
@@ -346,15 +394,30 @@ bool ArmCpu::on_block(uint64_t address, uint32_t size) {
     // unmasks it (MSR DAIFClr ends a block with its ISB).
     const bool unmasked_irq = (irq_level_ || fiq_level_) && interrupt_unmasked();
     const bool stop = wfi_hit_ || stop_.kind != CpuStop::Kind::none || unmasked_irq ||
-                      (icount_ + n > slice_limit_ && icount_ > slice_start_);
+                      (icount_ + n > slice_limit_ && icount_ > slice_start_) || debug_stop_ ||
+                      (gdb_ && poll_debugger());
     if (stop) {
         // The block has not run. Unicorn's PC register can still hold an
         // earlier block of a chain, so remember where to resume.
         resume_pc_ = address;
         return false;
     }
+    block_address_ = address;
+    block_icount_ = icount_;
     icount_ += n;
     return true;
+}
+
+void ArmCpu::on_trace_insn(uint64_t address) {
+    // Instructions before this one that the quantum keeper has not seen yet
+    // (negative when a bus access inside this block accounted the whole block).
+    const int64_t pending = static_cast<int64_t>(block_icount_ + (address - block_address_) / 4) -
+                            static_cast<int64_t>(accounted_);
+    const double ps = static_cast<double>(pending) * params_.cpi * 1e12 / static_cast<double>(params_.frequency_hz);
+    const int64_t t = static_cast<int64_t>(now().value()) + std::llround(ps);
+    uint32_t insn = 0;
+    uc_mem_read(uc_, address, &insn, 4);
+    insn_tracer_->record(t < 0 ? 0 : static_cast<uint64_t>(t), address, insn);
 }
 
 }  // namespace stereovp

@@ -36,10 +36,10 @@ bool ArmCpu::bus_access(const AddressWindow& w, uint64_t offset, unsigned size, 
     if (trans_.is_response_ok()) return true;
     char buf[256];
     std::snprintf(buf, sizeof buf, "bus error: %s on a %u-byte %s at 0x%" PRIx64 " (%s + 0x%" PRIx64
-                  "), in the basic block at PC 0x%" PRIx64,
+                  ") by the instruction at PC 0x%" PRIx64,
                   response_name(trans_.get_response_status()), size, write ? "write" : "read", w.base + offset,
                   w.name.c_str(), offset, pc());
-    halt(CpuStop::Kind::fault, 0, buf);
+    fault(buf);
     return false;
 }
 
@@ -53,6 +53,7 @@ void ArmCpu::mmio_write(const AddressWindow& w, uint64_t offset, unsigned size, 
     if (!bus_access(w, offset, size, value, true)) return;
     // The device may have scheduled work: return to normal quantum steps.
     if (slice_limit_ > icount_ + quantum_instructions_) slice_limit_ = icount_ + quantum_instructions_;
+    update_block_limit();
 }
 
 void ArmCpu::on_semihosting(uint64_t address) {
@@ -65,7 +66,7 @@ void ArmCpu::on_semihosting(uint64_t address) {
         char buf[160];
         std::snprintf(buf, sizeof buf, "semihosting call 0x%x at PC 0x%" PRIx64 " passed a bad pointer 0x%" PRIx64, op,
                       address, param);
-        halt(CpuStop::Kind::fault, 0, buf);
+        fault(buf);
         return;
     }
     write_reg(uc_, UC_ARM64_REG_X0, r.x0);
@@ -77,21 +78,22 @@ void ArmCpu::on_wfi(uint64_t address) {
     if (stepping_) return;
     write_reg(uc_, UC_ARM64_REG_PC, address + 4);
     wfi_hit_ = true;
+    update_block_limit();
     uc_emu_stop(uc_);
 }
 
 bool ArmCpu::on_unmapped(int type, uint64_t address, int size, int64_t) {
     const bool fetch = type == UC_MEM_FETCH_UNMAPPED;
     const bool write = type == UC_MEM_WRITE_UNMAPPED;
-    // Unicorn keeps the PC of the basic block, not of the faulting load or
-    // store, so name it as such rather than pretend to more precision.
+    // Unicorn (2.1) restores the PC of the faulting load or store before
+    // calling this hook.
     char buf[200];
     if (fetch)
         std::snprintf(buf, sizeof buf, "unmapped instruction fetch at address 0x%" PRIx64, address);
     else
         std::snprintf(buf, sizeof buf, "unmapped access: %d-byte %s at address 0x%" PRIx64
-                      " (in the basic block at PC 0x%" PRIx64 ")", size, write ? "write" : "read", address, pc());
-    halt(CpuStop::Kind::fault, 0, buf);
+                      " by the instruction at PC 0x%" PRIx64, size, write ? "write" : "read", address, pc());
+    fault(buf);
     return false;
 }
 

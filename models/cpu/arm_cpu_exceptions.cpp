@@ -116,7 +116,7 @@ bool ArmCpu::take_exception(unsigned target, Vector kind, uint64_t return_addres
         std::snprintf(buf, sizeof buf, "%s to EL%u at PC 0x%" PRIx64 " (ESR 0x%" PRIx64
                       "), but the firmware installed no vector table at EL%u (VBAR_EL%u never written)",
                       vector_name(kind), target, return_address, syndrome, target, target);
-        halt(CpuStop::Kind::fault, 0, buf + detail);
+        fault(buf + detail);
         return false;
     }
     const uint64_t offset = target > el ? kVectorLowerAarch64 : (ps & kPstateSpSel ? kVectorCurrentSpx : 0);
@@ -155,9 +155,11 @@ bool ArmCpu::change_exception_level(unsigned target, uint64_t new_pc) {
     // The block hook ends the run in front of the first block after the ERET (a
     // step count would make Unicorn drop its whole translation cache later).
     stepping_ = true;
+    update_block_limit();
     resume_pc_.reset();
     const uc_err e = uc_emu_start(uc_, kStepPage, kNoUntil, 0, 0);
     stepping_ = false;
+    update_block_limit();
     const bool arrived = resume_pc_ && *resume_pc_ == new_pc;
     resume_pc_.reset();
     write_reg(uc_, UC_ARM64_REG_PC, new_pc);
@@ -167,7 +169,7 @@ bool ArmCpu::change_exception_level(unsigned target, uint64_t new_pc) {
         char buf[160];
         std::snprintf(buf, sizeof buf, "Unicorn did not change from EL%u to EL%u for PC 0x%" PRIx64 " (%s)", el, target,
                       new_pc, uc_strerror(e));
-        halt(CpuStop::Kind::fault, 0, buf);
+        fault(buf);
         return false;
     }
     return true;
@@ -212,7 +214,7 @@ void ArmCpu::on_exception(uint32_t intno) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "unsupported exception (QEMU exception %u) at PC 0x%" PRIx64 ", instruction 0x%08x",
                   intno, at, insn);
-    halt(CpuStop::Kind::fault, 0, buf);
+    fault(buf);
 }
 
 // Unicorn folds illegal execution state and undefined instructions into one
@@ -252,7 +254,7 @@ void ArmCpu::take_abort(bool fetch, uint32_t insn, bool have_insn, uint64_t at) 
     char buf[200];
     std::snprintf(buf, sizeof buf, "%s at PC 0x%" PRIx64 " (instruction 0x%08x) that the VP cannot classify",
                   fetch ? "instruction abort" : "data abort", at, insn);
-    halt(CpuStop::Kind::fault, 0, buf);
+    fault(buf);
 }
 
 // Which byte of `a` faults, and how: the first page, else the page the access

@@ -314,6 +314,7 @@ def test_no_pipeline_line_when_the_firmware_runs_none(stereovp):
 def test_runs_are_deterministic(stereovp, tmp_path, pair):
     def strip(report):
         report.pop("wall_time")
+        report.pop("cpu_time_s")  # a host measurement, like the wall time
         report["cpu"].pop("mips")
         return report
     first = run_small(stereovp, tmp_path, *pair)

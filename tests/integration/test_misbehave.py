@@ -71,7 +71,7 @@ def test_a_write_to_every_uart_offset_stops_at_the_first_without_a_register(ster
     gap = first_uart_gap()
     assert r.rc == 125
     assert re.search(rf"bus error: decode error \(no register at this offset\) on a 4-byte write at "
-                     rf"0x{0xff000000 + gap:x} \(uart0\.regs \+ 0x{gap:x}\), in the basic block at PC 0x[0-9a-f]+",
+                     rf"0x{0xff000000 + gap:x} \(uart0\.regs \+ 0x{gap:x}\) by the instruction at PC 0x[0-9a-f]+",
                      r.err), r.err
     assert r.report["end"] == "fault"
 
