@@ -23,7 +23,7 @@ kernels::AdswPreprocessParams thresholds(int low, int high) {
 
 TEST(AdswPreprocessBlock, StreamsRecordsWithTheLatchedThresholds) {
     auto block = make_hls_block(test::block_config("pre", "adsw_preprocess"));
-    AxiStreamChannel in("in", 8, 16), out("out", 16, 16);
+    AxiStreamChannel in("in", 8, 16, test::kStreamClock), out("out", 16, 16, test::kStreamClock);
     block->connect("s_axis", &in);
     block->connect("m_axis", &out);
     test::Bench bench("bench", {block.get()});
