@@ -20,7 +20,12 @@ stereovp_firmware(dma_loopback_irq CONFIG zu9eg SOURCES dma_loopback/main.c DEFI
 
 stereovp_firmware(dma_contention CONFIG zu9eg_contention SOURCES dma_contention/main.c)
 
-stereovp_firmware(census_stereo CONFIG census_640x480 SOURCES census_stereo/main.c)
+# DMA-fed pipelines of two images in, one disparity map out: one driver
+# (stereo_pipeline/main.c), a header per pipeline naming the roles and options.
+stereovp_firmware(census_stereo CONFIG census_640x480 SOURCES stereo_pipeline/main.c
+                  DEFINES PIPELINE_HEADER=apps/census_stereo/pipeline.h)
+stereovp_firmware(adsw_stereo CONFIG adsw_640x480 SOURCES stereo_pipeline/main.c
+                  DEFINES PIPELINE_HEADER=apps/adsw_stereo/pipeline.h)
 
 # The thesis system, pipelined (sw/apps/xf_stereo/system.h maps the configs' instances to their roles):
 # the same code on the StereoBM and the SemiGlobalBM SoC.

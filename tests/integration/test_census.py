@@ -43,9 +43,10 @@ def run_small(stereovp, tmp_path, left, right, *extra, argv=()):
                     firmware="census_stereo", argv=SMALL + list(argv))
 
 
-def reference(tmp_path, pair, *options):
+def reference(tmp_path, pair, *options, tool=REFERENCE):
+    """The golden map of a reference tool (tools/*_reference.cpp) on the pair."""
     ref = tmp_path / "reference.pgm"
-    subprocess.run([str(REFERENCE), str(pair[0]), str(pair[1]), str(ref), *map(str, options)], check=True,
+    subprocess.run([str(tool), str(pair[0]), str(pair[1]), str(ref), *map(str, options)], check=True,
                    capture_output=True)
     return read_pgm(ref)
 
@@ -66,7 +67,7 @@ def test_disparity_at_a_runtime_range_equals_the_kernels_at_that_range(stereovp,
     # The hardware is synthesised for D = 64; the firmware asks for 0..d at run time.
     r = run_small(stereovp, tmp_path, *pair, argv=["--max-disparity", d, "--delta", delta])
     assert r.rc == 0, r.err
-    assert f"D={d} (synthesised 64), delta {delta}" in r.out
+    assert f"--delta {delta} --max-disparity {d} (synthesised max_disparity 64)" in r.out
     got = read_pgm(tmp_path / "disparity.pgm")
     assert got == reference(tmp_path, pair, "--max-disparity", d, "--delta", delta)
     assert max(got[2]) <= d + 1, "candidates 0..d, invalid d+1"

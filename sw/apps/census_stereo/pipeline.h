@@ -57,19 +57,21 @@
 #error "hamming and lr_check must be synthesised for the same max_disparity"
 #endif
 
-/* Left-right check threshold register. */
-#define PIPE_LRCHECK_BASE SOC_LR_CHECK_BASE
-#define PIPE_LRCHECK_DELTA_OFFSET LRCHECK_DELTA_OFFSET
-#define PIPE_LRCHECK_DELTA_MASK LRCHECK_DELTA_VALUE_MASK
-#define PIPE_LRCHECK_DELTA_SHIFT LRCHECK_DELTA_VALUE_SHIFT
+/* The pipeline's own options (after --width, --height, --frames):
+ * X(field, flag, default, min, max, help). */
+#define PIPE_NAME "census_stereo"
+#define PIPE_OPTIONS(X)                                                                        \
+    X(delta, "--delta", 2, 1, 255, "left-right check: keep |D_LR - D_RL| < delta")           \
+    X(max_disparity, "--max-disparity", PIPE_MAX_DISPARITY, 0, PIPE_MAX_DISPARITY,             \
+      "largest disparity searched (invalid = D+1)")
 
-/* Run-time disparity range d (candidates 0..d, invalid d+1) of the correlation and the check. */
-#define PIPE_HAMMING_BASE SOC_HAMMING_BASE
-#define PIPE_HAMMING_MAX_DISPARITY_OFFSET HAMMING_MAX_DISPARITY_OFFSET
-#define PIPE_HAMMING_MAX_DISPARITY_MASK HAMMING_MAX_DISPARITY_VALUE_MASK
-#define PIPE_HAMMING_MAX_DISPARITY_SHIFT HAMMING_MAX_DISPARITY_VALUE_SHIFT
-#define PIPE_LRCHECK_MAX_DISPARITY_OFFSET LRCHECK_MAX_DISPARITY_OFFSET
-#define PIPE_LRCHECK_MAX_DISPARITY_MASK LRCHECK_MAX_DISPARITY_VALUE_MASK
-#define PIPE_LRCHECK_MAX_DISPARITY_SHIFT LRCHECK_MAX_DISPARITY_VALUE_SHIFT
+/* Registers the options set once before the first frame: X(field, base, offset, mask, shift).
+ * The run-time range d (candidates 0..d, invalid d+1) goes to the correlation and the check. */
+#define PIPE_SETTINGS(X)                                                                                       \
+    X(delta, SOC_LR_CHECK_BASE, LRCHECK_DELTA_OFFSET, LRCHECK_DELTA_VALUE_MASK, LRCHECK_DELTA_VALUE_SHIFT)     \
+    X(max_disparity, SOC_HAMMING_BASE, HAMMING_MAX_DISPARITY_OFFSET, HAMMING_MAX_DISPARITY_VALUE_MASK,          \
+      HAMMING_MAX_DISPARITY_VALUE_SHIFT)                                                                       \
+    X(max_disparity, SOC_LR_CHECK_BASE, LRCHECK_MAX_DISPARITY_OFFSET, LRCHECK_MAX_DISPARITY_VALUE_MASK,         \
+      LRCHECK_MAX_DISPARITY_VALUE_SHIFT)
 
 #endif

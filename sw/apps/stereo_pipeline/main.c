@@ -1,25 +1,32 @@
 /*
- * Census stereo pipeline driver (configs/census_640x480.yaml): for each of
- * --frames frames, arms the output S2MM, starts every HLS block (downstream
- * first), streams the left and right images in with two MM2S transfers,
- * sleeps in WFI until the DMA completion interrupts, checks that every block
- * finished, and prints the frame time measured with the generic timer. Exit
- * 0 if every frame completed without error, 1 on a DMA or block failure,
- * BSP_EXIT_USAGE (2) for bad arguments.
+ * Stereo pipeline driver, one source for every DMA-fed pipeline of two
+ * images in and one disparity map out (census_stereo on
+ * configs/census_640x480.yaml, adsw_stereo on configs/adsw_640x480.yaml):
+ * for each of --frames frames, arms the output S2MM, starts every HLS block
+ * (downstream first), streams the left and right images in with two MM2S
+ * transfers, sleeps in WFI until the DMA completion interrupts, checks that
+ * every block finished, and prints the frame time measured with the generic
+ * timer. Exit 0 if every frame completed without error, 1 on a DMA or block
+ * failure, BSP_EXIT_USAGE (2) for bad arguments.
+ *
+ * The pipeline header (PIPELINE_HEADER, set by sw/apps/CMakeLists.txt) maps
+ * the config's instances to their roles and lists the pipeline's own options
+ * (PIPE_OPTIONS) and the registers each sets (PIPE_SETTINGS).
  *
  * Arguments (sw/README.md): --width W --height H (at most the blocks'
- * max_width x max_height), --frames N, --delta N (the left-right threshold),
- * --max-disparity D (the run-time range, at most the synthesised one).
+ * max_width x max_height), --frames N, then the pipeline's options.
  * Images: 8-bit grey, W x H, in the config's buffers `left` and `right`
  * (`stereovp run ... --load aloeL.png@left:640x480`); the 8-bit disparity map
- * (invalid = D+1) goes to buffer `disparity`.
+ * goes to buffer `disparity`.
  */
 #include <inttypes.h>
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 
-#include "apps/census_stereo/pipeline.h"
+#define PIPE_STR(x) #x
+#define PIPE_XSTR(x) PIPE_STR(x)
+#include PIPE_XSTR(PIPELINE_HEADER)
 #include "bsp/board.h"
 #include "bsp/bsp.h"
 #include "drivers/axidma/axidma.h"
@@ -30,21 +37,22 @@
 #include "lib/options.h"
 
 #define DEFAULT_FRAMES 3u
-#define DEFAULT_LR_DELTA 2u
 #define MAX_FRAMES 100000u
-#define MAX_LR_DELTA 255u  /* the 8-bit DELTA field */
 
+#define PIPE_FIELD(field, flag, def, lo, hi, help) uint64_t field;
 static struct {
-    uint64_t width, height, frames, delta, max_disparity;
-} run = {PIPE_MAX_WIDTH, PIPE_MAX_HEIGHT, DEFAULT_FRAMES, DEFAULT_LR_DELTA, PIPE_MAX_DISPARITY};
+    uint64_t width, height, frames;
+    PIPE_OPTIONS(PIPE_FIELD)
+} run = {
+#define PIPE_DEFAULT(field, flag, def, lo, hi, help) .field = (def),
+    .width = PIPE_MAX_WIDTH, .height = PIPE_MAX_HEIGHT, .frames = DEFAULT_FRAMES, PIPE_OPTIONS(PIPE_DEFAULT)};
 
+#define PIPE_OPTION(field, flag, def, lo, hi, help) {flag, &run.field, (lo), (hi), help},
 static const option_t options[] = {
     {"--width", &run.width, 1, PIPE_MAX_WIDTH, "frame width in pixels"},
     {"--height", &run.height, 1, PIPE_MAX_HEIGHT, "frame height in lines"},
     {"--frames", &run.frames, 1, MAX_FRAMES, "frames to run"},
-    {"--delta", &run.delta, 1, MAX_LR_DELTA, "left-right check: keep |D_LR - D_RL| < delta"},
-    {"--max-disparity", &run.max_disparity, 0, PIPE_MAX_DISPARITY, "largest disparity searched (invalid = D+1)"},
-};
+    PIPE_OPTIONS(PIPE_OPTION)};
 
 static uint32_t frame_bytes(void)
 {
@@ -73,6 +81,10 @@ PIPE_BLOCKS(PIPE_LAYOUT)
 static struct pipe_block blocks[] = {PIPE_BLOCKS(PIPE_BLOCK)};
 #define NUM_BLOCKS (sizeof blocks / sizeof blocks[0])
 
+/* The pipeline's options into their registers; blocks latch them at ap_start. */
+#define PIPE_SET(field, base, offset, mask, shift) \
+    mmio_write32((base), (offset), MMIO_FIELD_PREP(run.field, (mask), (shift)));
+
 static void setup_blocks(void)
 {
     for (unsigned i = 0; i < NUM_BLOCKS; i++) {
@@ -81,12 +93,7 @@ static void setup_blocks(void)
         hls_write(&b->hls, b->width_offset, MMIO_FIELD_PREP(run.width, b->width_mask, b->width_shift));
         hls_write(&b->hls, b->height_offset, MMIO_FIELD_PREP(run.height, b->height_mask, b->height_shift));
     }
-    mmio_write32(PIPE_LRCHECK_BASE, PIPE_LRCHECK_DELTA_OFFSET,
-                 MMIO_FIELD_PREP(run.delta, PIPE_LRCHECK_DELTA_MASK, PIPE_LRCHECK_DELTA_SHIFT));
-    mmio_write32(PIPE_HAMMING_BASE, PIPE_HAMMING_MAX_DISPARITY_OFFSET,
-                 MMIO_FIELD_PREP(run.max_disparity, PIPE_HAMMING_MAX_DISPARITY_MASK, PIPE_HAMMING_MAX_DISPARITY_SHIFT));
-    mmio_write32(PIPE_LRCHECK_BASE, PIPE_LRCHECK_MAX_DISPARITY_OFFSET,
-                 MMIO_FIELD_PREP(run.max_disparity, PIPE_LRCHECK_MAX_DISPARITY_MASK, PIPE_LRCHECK_MAX_DISPARITY_SHIFT));
+    PIPE_SETTINGS(PIPE_SET)
 }
 
 /* ---- DMA ----------------------------------------------------------------- */
@@ -169,7 +176,7 @@ static uint64_t run_frame(void)
         channels[i].errors = 0;
     }
     if (axidma_simple_transfer(dma_out, PIPE_OUT_BASE, frame_bytes(), AXIDMA_S2MM) != AXIDMA_OK) {
-        printf("census_stereo: cannot arm the output DMA\n");
+        printf(PIPE_NAME ": cannot arm the output DMA\n");
         return 0;
     }
     for (unsigned i = NUM_BLOCKS; i-- > 0;)
@@ -182,7 +189,7 @@ static uint64_t run_frame(void)
         rc = axidma_simple_transfer(&dma_right, PIPE_RIGHT_BASE, frame_bytes(), AXIDMA_MM2S);
     if (rc != AXIDMA_OK) {
         bsp_irq_enable();
-        printf("census_stereo: cannot start the input DMAs (%d)\n", rc);
+        printf(PIPE_NAME ": cannot start the input DMAs (%d)\n", rc);
         return 0;
     }
     while (!frame_finished()) {
@@ -195,7 +202,7 @@ static uint64_t run_frame(void)
     bool ok = true;
     for (unsigned i = 0; i < NUM_CHANNELS; i++) {
         if (channels[i].errors) {
-            printf("census_stereo: %s error 0x%" PRIx32 "\n", channels[i].name, channels[i].errors);
+            printf(PIPE_NAME ": %s error 0x%" PRIx32 "\n", channels[i].name, channels[i].errors);
             ok = false;
         }
     }
@@ -203,7 +210,7 @@ static uint64_t run_frame(void)
         return 0;
     uint32_t received = axidma_s2mm_received(dma_out);
     if (received != frame_bytes()) {
-        printf("census_stereo: output DMA received %" PRIu32 " bytes, expected %" PRIu32 "\n", received,
+        printf(PIPE_NAME ": output DMA received %" PRIu32 " bytes, expected %" PRIu32 "\n", received,
                frame_bytes());
         return 0;
     }
@@ -212,23 +219,30 @@ static uint64_t run_frame(void)
     return channels[CH_OUT].done_ticks - start;
 }
 
+static void print_settings(void)
+{
+    printf(PIPE_NAME ": %" PRIu64 "x%" PRIu64 ", %" PRIu64 " frames,", run.width, run.height, run.frames);
+#define PIPE_PRINT(field, flag, def, lo, hi, help) printf(" " flag " %" PRIu64, run.field);
+    PIPE_OPTIONS(PIPE_PRINT)
+    printf(" (synthesised max_disparity %u); left 0x%08" PRIx64 " right 0x%08" PRIx64 " -> disparity 0x%08" PRIx64
+           "\n", (unsigned)PIPE_MAX_DISPARITY, (uint64_t)PIPE_LEFT_BASE, (uint64_t)PIPE_RIGHT_BASE,
+           (uint64_t)PIPE_OUT_BASE);
+}
+
 int main(int argc, char **argv)
 {
     int parsed = options_parse(argc, argv, options, sizeof options / sizeof options[0]);
     if (parsed != 0)
         return parsed > 0 ? 0 : BSP_EXIT_USAGE;
     if (frame_bytes() > PIPE_LEFT_SIZE || frame_bytes() > PIPE_RIGHT_SIZE || frame_bytes() > PIPE_OUT_SIZE) {
-        printf("census_stereo: a %" PRIu64 "x%" PRIu64 " frame does not fit the config's buffers\n", run.width,
+        printf(PIPE_NAME ": a %" PRIu64 "x%" PRIu64 " frame does not fit the config's buffers\n", run.width,
                run.height);
         return BSP_EXIT_USAGE;
     }
-    printf("census_stereo: %" PRIu64 "x%" PRIu64 ", D=%" PRIu64 " (synthesised %u), delta %" PRIu64 ", %" PRIu64
-           " frames; left 0x%08" PRIx64 " right 0x%08" PRIx64 " -> disparity 0x%08" PRIx64 "\n",
-           run.width, run.height, run.max_disparity, (unsigned)PIPE_MAX_DISPARITY, run.delta, run.frames,
-           (uint64_t)PIPE_LEFT_BASE, (uint64_t)PIPE_RIGHT_BASE, (uint64_t)PIPE_OUT_BASE);
+    print_settings();
     gic_init(BOARD_GIC_DIST_BASE, BOARD_GIC_CPU_BASE);
     if (setup_dma() != 0) {
-        printf("census_stereo: DMA set-up failed (reset timeout or frame too long)\n");
+        printf(PIPE_NAME ": DMA set-up failed (reset timeout or frame too long)\n");
         return 1;
     }
     setup_blocks();
@@ -242,11 +256,11 @@ int main(int argc, char **argv)
         total_ticks += ticks;
         uint64_t us = timer_ticks_to_us(ticks);
         uint64_t fps_x10 = us ? 10000000u / us : 0;
-        printf("census_stereo: frame %u: %" PRIu64 " us (%" PRIu64 ".%" PRIu64 " fps)\n", frame, us,
-               fps_x10 / 10u, fps_x10 % 10u);
+        printf(PIPE_NAME ": frame %u: %" PRIu64 " us (%" PRIu64 ".%" PRIu64 " fps)\n", frame, us, fps_x10 / 10u,
+               fps_x10 % 10u);
     }
     uint64_t mean_us = timer_ticks_to_us(total_ticks / run.frames);
-    printf("census_stereo: mean frame time %" PRIu64 " us\n", mean_us);
-    printf("census_stereo: PASS\n");
+    printf(PIPE_NAME ": mean frame time %" PRIu64 " us\n", mean_us);
+    printf(PIPE_NAME ": PASS\n");
     return 0;
 }
