@@ -34,3 +34,9 @@ add_executable(stereovp-xf-reference xf_reference.cpp)
 target_include_directories(stereovp-xf-reference PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(stereovp-xf-reference PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(stereovp-xf-reference PRIVATE stereovp_kernels stereovp_calibration_block opencv_core opencv_imgcodecs)
+
+# Golden output of the ADSW design (seed 002) on one pair (tests/integration/test_adsw.py, bench/adsw_aloe.py).
+add_executable(stereovp-adsw-reference adsw_reference.cpp)
+target_include_directories(stereovp-adsw-reference PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(stereovp-adsw-reference PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(stereovp-adsw-reference PRIVATE stereovp_kernels opencv_core opencv_imgcodecs)

@@ -10,24 +10,8 @@
 #include <cstdlib>
 #include <string>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "models/kernels/pipeline.h"
-
-namespace {
-
-stereovp::kernels::Image8 read_grey(const char* path) {
-    cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
-    if (m.empty()) {
-        std::fprintf(stderr, "stereovp-census-reference: cannot read image '%s'\n", path);
-        std::exit(2);
-    }
-    stereovp::kernels::Image8 img(m.cols, m.rows);
-    for (int y = 0; y < m.rows; ++y) std::copy(m.ptr(y), m.ptr(y) + m.cols, img.row(y));
-    return img;
-}
-
-}  // namespace
+#include "tools/reference_io.h"
 
 int main(int argc, char** argv) {
     if (argc < 4) {
@@ -47,8 +31,8 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    const auto left = read_grey(argv[1]);
-    const auto right = read_grey(argv[2]);
+    const auto left = stereovp::tools::read_grey("stereovp-census-reference", argv[1]);
+    const auto right = stereovp::tools::read_grey("stereovp-census-reference", argv[2]);
     if (left.width != right.width || left.height != right.height) {
         std::fprintf(stderr, "stereovp-census-reference: the images differ in size\n");
         return 2;
@@ -59,11 +43,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < repeat; ++i) pipeline.run(left, right);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeat;
     const auto& d = pipeline.run(left, right);
-    cv::Mat out(d.height, d.width, CV_8UC1, const_cast<uint8_t*>(d.pixels.data()));
-    if (!cv::imwrite(argv[3], out)) {
-        std::fprintf(stderr, "stereovp-census-reference: cannot write '%s'\n", argv[3]);
-        return 2;
-    }
+    stereovp::tools::write_grey("stereovp-census-reference", argv[3], d);
     std::printf("kernels: %dx%d %.3f ms per frame (%d frames)\n", d.width, d.height, s * 1e3, repeat);
     return 0;
 }
