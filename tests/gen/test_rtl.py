@@ -216,9 +216,11 @@ endmodule
 
 
 def yosys_bram(files, module, params, workdir):
+    """Block RAMs after synth_xilinx's memory mapping; the fine and LUT mapping
+    steps after it (ABC: most of the time) do not change them."""
     chparam = " ".join(f"-set {k.upper()} {v}" for k, v in params.items())
     script = (f"read_verilog {' '.join(files)}; chparam {chparam} {module}; "
-              f"synth_xilinx -flatten -top {module}; tee -o {workdir}/stat.txt stat")
+              f"synth_xilinx -flatten -top {module} -run :map_ffram; tee -o {workdir}/stat.txt stat")
     subprocess.run(["yosys", "-q", "-p", script], check=True, capture_output=True, text=True, timeout=300)
     stat = open(f"{workdir}/stat.txt").read()
     count = lambda cell: int((re.search(rf"{cell}\s+(\d+)", stat) or [0, 0])[1])
