@@ -35,6 +35,10 @@ foreach(_file IN LISTS _catalog_files)
 endforeach()
 set(STEREOVP_CATALOG_TYPES ${_catalog_types} CACHE INTERNAL "block catalog types (gen/blocks/*.yaml)")
 
+# Templates are data (one per output, datapath cores named by the catalog):
+# discovered like the catalog.
+file(GLOB_RECURSE _templates CONFIGURE_DEPENDS ${_gen_src}/templates/*.j2)
+list(SORT _templates)
 # Every input of the generator, listed so a change re-runs it.
 set(STEREOVP_GEN_DEPENDS
   ${_catalog_files}
@@ -65,19 +69,7 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/generators/pl_top.py
   ${_gen_src}/schema/soc.yaml
   ${_gen_src}/schema/hls.yaml
-  ${_gen_src}/templates/cxx_regs.h.j2
-  ${_gen_src}/templates/cxx_model.h.j2
-  ${_gen_src}/templates/soc.h.j2
-  ${_gen_src}/templates/soc_memory.ld.j2
-  ${_gen_src}/templates/block.v.j2
-  ${_gen_src}/templates/axil_regs.v.j2
-  ${_gen_src}/templates/pl_top.v.j2
-  ${_gen_src}/templates/pl_top_axil.v.j2
-  ${_gen_src}/templates/stereovp_fold.v.j2
-  ${_gen_src}/templates/stereovp_line_buffer.v.j2
-  ${_gen_src}/templates/stereovp_window.v.j2
-  ${_gen_src}/templates/memory_map.md.j2
-  ${_gen_src}/templates/resources.md.j2
+  ${_templates}
   CACHE INTERNAL "inputs of the stereovp generator")
 
 # The C++ headers of every catalog type: stereovp/regs/<window>.h (registers)
@@ -97,8 +89,13 @@ add_custom_command(
 add_custom_target(stereovp_gen_cxx DEPENDS ${_cxx_stamp})
 set(STEREOVP_GEN_CXX_DIR ${_cxx_dir} PARENT_SCOPE)
 
+# stereovp_generate_soc(NAME [CONFIG path]): CONFIG defaults to configs/NAME.yaml.
 function(stereovp_generate_soc CONFIG_NAME)
+  cmake_parse_arguments(ARG "" "CONFIG" "" ${ARGN})
   set(_config ${PROJECT_SOURCE_DIR}/configs/${CONFIG_NAME}.yaml)
+  if(ARG_CONFIG)
+    set(_config ${ARG_CONFIG})
+  endif()
   set(_out ${CMAKE_BINARY_DIR}/gen/${CONFIG_NAME})
   add_custom_command(
     OUTPUT ${_out}/include/soc.h ${_out}/include/soc_memory.ld

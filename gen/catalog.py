@@ -30,7 +30,9 @@ PARAM_SPEC_KEYS = {"type", "default", "required", "min", "max", "min_exclusive",
                    "odd", "pow2", "multiple_of", "description"}
 BLOCK_KEYS = {"type", "kind", "description", "params", "windows", "streams", "interrupts",
               "checks", "resources", "latency", "window_generator", "constants", "c_prefix",
-              "registers"}
+              "registers", "rtl_datapath"}
+# Datapath cores of the RTL block template: gen/templates/datapath/<name>.v.j2.
+DATAPATH_DIR = os.path.join(GEN_DIR, "templates", "datapath")
 
 
 @dataclass(frozen=True)
@@ -125,6 +127,7 @@ class Block:
     formulas: Dict[str, str] = field(default_factory=dict)   # lut/ff/dsp
     latency: Any = 0
     window_generator: Optional[Dict[str, Any]] = None
+    rtl_datapath: str = ""   # datapath template of the RTL block; "" = the placeholder core
 
     def stream(self, name: str) -> Optional[StreamPort]:
         return next((s for s in self.streams if s.name == name), None)
@@ -222,7 +225,20 @@ class _Loader:
         self._resources(block)
         if is_hls:
             self._latency_param(block)
+            block.rtl_datapath = self._datapath()
         return block
+
+    def _datapath(self) -> str:
+        """`rtl_datapath: NAME` picks gen/templates/datapath/NAME.v.j2 as the RTL core."""
+        name = self._str(self.node, "rtl_datapath")
+        if name is None:
+            return ""
+        if not TYPE_NAME.match(name) or not os.path.isfile(os.path.join(DATAPATH_DIR, f"{name}.v.j2")):
+            known = sorted(f[:-5] for f in os.listdir(DATAPATH_DIR) if f.endswith(".v.j2"))
+            self.err(self.node.get("rtl_datapath").loc, "rtl_datapath",
+                     f"no datapath template '{name}' (gen/templates/datapath/: {', '.join(known)})")
+            return ""
+        return name
 
     def _latency_param(self, block: Block) -> None:
         """Every HLS block takes a per-instance `latency`: the pipeline depth from its

@@ -19,3 +19,4 @@ resources:
   lut: "40 + 10 * (window * window - 1)"
   ff: "60 + window * window * pixel_bits + 64"
   dsp: "0"
+rtl_datapath: census_transform

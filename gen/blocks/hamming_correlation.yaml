@@ -28,3 +28,4 @@ resources:
   lut: "parallel_units * (census_bits + 2 * census_bits // 3) + 2 * (max_disparity + 1) * 4"
   ff: "2 * (max_disparity + 1) * census_bits + parallel_units * 16"
   dsp: "0"
+rtl_datapath: hamming_correlation

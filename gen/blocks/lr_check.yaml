@@ -24,3 +24,4 @@ resources:
   lut: "40 + (max_disparity + 1) * disparity_bits // 4"
   ff: "(max_disparity + 1) * disparity_bits + 48"
   dsp: "0"
+rtl_datapath: lr_check

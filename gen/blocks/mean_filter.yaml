@@ -17,3 +17,4 @@ resources:
   lut: "60 + 12 * window * window"
   ff: "80 + window * window * pixel_bits + 16 * window"
   dsp: "1"
+rtl_datapath: mean_filter

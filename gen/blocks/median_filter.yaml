@@ -17,3 +17,4 @@ resources:
   lut: "30 + 9 * window * window * (window * window - 1) // 4"
   ff: "40 + window * window * pixel_bits * 2"
   dsp: "0"
+rtl_datapath: median_filter

@@ -75,7 +75,7 @@ def skeleton_model(block: Block) -> Dict[str, Any]:
             "line_buffer": None if lb is None else {"rows": expr.to_verilog(lb.rows),
                                                     "depth": expr.to_verilog(lb.depth),
                                                     "bits": expr.to_verilog(lb.bits)},
-            "block": block}
+            "block": block, "datapath": block.rtl_datapath}
 
 
 class Rtl(Generator):
@@ -91,7 +91,7 @@ class Rtl(Generator):
         if any(b.kind == "hls" for b in blocks):
             shared.append("stereovp_fold")
         if any(b.kind == "hls" and b.window_generator for b in blocks):
-            shared += ["stereovp_line_buffer", "stereovp_window"]
+            shared += ["stereovp_line_buffer", "stereovp_window", "stereovp_window_clamp"]
         for name in shared:
             out.write(f"rtl/{name}.v", self.render(f"{name}.v.j2"))
             files.append(f"{name}.v")
@@ -105,8 +105,13 @@ class Rtl(Generator):
                 out.write(f"rtl/{block.type}.v", self.render(
                     "block.v.j2", source=_rel(block.file), **skeleton_model(block)))
                 files.append(f"{block.type}.v")
-        out.write("rtl/pl_top.v", self.render("pl_top.v.j2", **self.top_model(config)))
+        top = self.top_model(config)
+        out.write("rtl/pl_top.v", self.render("pl_top.v.j2", **top))
         files.append("pl_top.v")
+        for inst in top["instances"]:
+            # Verilator/simulator arguments of one instance: its module and parameters.
+            out.write(f"rtl/params/{inst['name']}.vc", f"--top-module {inst['module']}\n" +
+                      "".join(f"-G{p['name']}={p['value']}\n" for p in inst["params"]))
         out.write("rtl/files.f", "".join(f"{f}\n" for f in files))
 
     def top_model(self, config: Dict[str, Any]) -> Dict[str, Any]:
