@@ -33,6 +33,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 include(CTest)
 include(cmake/stereovp.cmake)
+include(cmake/verilator.cmake)
 
 # Generated C++ register definitions (one header per catalog block type).
 add_subdirectory(gen)
