@@ -2,12 +2,13 @@
 # (STEREOVP_REGISTER_MODEL), so they are linked whole: nothing else refers to
 # those objects and a plain static link would drop them.
 set(_model_libraries stereovp_mem stereovp_periph stereovp_dma stereovp_accel)
-# The platform library has no OpenCV: image codecs, resizing and `eval` live in
-# the module stereovp_opencv, dlopen'ed on first use (opencv_module.h).
+# The platform library has no OpenCV: image codecs, resizing, `eval` and
+# `calibrate` live in the module stereovp_opencv, dlopen'ed on first use
+# (opencv_module.h).
 stereovp_add_component(platform
   SOURCES config.cpp config_cache.cpp process.cpp install_layout.cpp sha256.cpp units.cpp platform.cpp
     simulation.cpp process_clock.cpp report.cpp image_io.cpp pgm.cpp
-    opencv_module.cpp output_file.cpp pipeline_report.cpp
+    opencv_module.cpp output_file.cpp results.cpp pipeline_report.cpp pipeline_stages.cpp python_tool.cpp
   DEPS PkgConfig::SystemC nlohmann_json::nlohmann_json stereovp_cpu stereovp_bus stereovp_stream stereovp_common
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,${_model_libraries}>" ${CMAKE_DL_LIBS})
 target_compile_definitions(stereovp_platform PRIVATE STEREOVP_PYTHON="${STEREOVP_GEN_PYTHON}")
@@ -18,7 +19,7 @@ target_compile_definitions(stereovp_platform PRIVATE STEREOVP_PYTHON="${STEREOVP
 add_library(stereovp_opencv MODULE opencv_codec.cpp)
 target_include_directories(stereovp_opencv PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(stereovp_opencv PRIVATE ${STEREOVP_WARNINGS})
-target_link_libraries(stereovp_opencv PRIVATE stereovp_eval opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(stereovp_opencv PRIVATE stereovp_eval stereovp_calibrate opencv_core opencv_imgproc opencv_imgcodecs)
 set_target_properties(stereovp_opencv PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/stereovp)
 
 # The validator package, copied whole so nothing stale survives a change in gen/.
@@ -29,7 +30,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/gen -DDST=${_python_dir}/gen
           -P ${PROJECT_SOURCE_DIR}/cmake/copy_python_package.cmake
   COMMAND ${CMAKE_COMMAND} -E touch ${_python_dir}/gen/.copied
-  DEPENDS ${STEREOVP_GEN_DEPENDS} ${PROJECT_SOURCE_DIR}/cmake/copy_python_package.cmake
+  DEPENDS ${STEREOVP_GEN_DEPENDS} ${STEREOVP_SWEEP_SOURCES} ${PROJECT_SOURCE_DIR}/cmake/copy_python_package.cmake
   COMMENT "Packaging the config validator into share/stereovp/python"
   VERBATIM)
 add_custom_target(stereovp_python_package DEPENDS ${_python_dir}/gen/.copied)

@@ -1,11 +1,10 @@
 #include "platform/image_io.h"
 
-#include <sys/stat.h>
-
 #include <cstdlib>
-#include <fstream>
+#include <string_view>
 #include <vector>
 
+#include "models/common/input_file.h"
 #include "platform/config.h"
 #include "platform/opencv_module.h"
 #include "platform/output_file.h"
@@ -16,7 +15,10 @@ namespace stereovp {
 
 namespace {
 
-const char* const kFormats = "png8, pgm8, raw8, jet, jetN (e.g. jet64)";
+const char* const kFormats = "png8, pgm8, raw8, jet, jetN (e.g. jet64), raw16, pgm16";
+constexpr uint64_t kMaxImageFile = uint64_t{1} << 30;
+
+int bytes_per_pixel(const std::string& format) { return format == "raw16" || format == "pgm16" ? 2 : 1; }
 
 // "jetN": N >= 1, the largest valid value; 0 for plain "jet"; -1 for anything else.
 int jet_range(const std::string& format) {
@@ -27,17 +29,20 @@ int jet_range(const std::string& format) {
     return *end == '\0' && n >= 1 && n <= 255 ? int(n) : -1;
 }
 
-// "WxH" with both in 1..65535.
+// One dimension of "WxH": 1..65535 in plain decimal, checked as text so that
+// no value wraps on its way to int.
+bool parse_dimension(const std::string& text, int& out) {
+    if (text.empty() || text.size() > 5 || text.find_first_not_of("0123456789") != std::string::npos) return false;
+    const long v = std::stol(text);
+    if (v < 1 || v > 65535) return false;
+    out = static_cast<int>(v);
+    return true;
+}
+
 void parse_size(const std::string& text, const std::string& option, int& w, int& h) {
     const auto x = text.find('x');
-    char* e1 = nullptr;
-    char* e2 = nullptr;
-    if (x != std::string::npos) {
-        w = static_cast<int>(std::strtol(text.substr(0, x).c_str(), &e1, 10));
-        h = static_cast<int>(std::strtol(text.c_str() + x + 1, &e2, 10));
-    }
-    if (x == std::string::npos || x == 0 || *e1 != '\0' || *e2 != '\0' || w < 1 || h < 1 || w > 65535 || h > 65535)
-        throw InputError(option + ": '" + text + "' is not a size WIDTHxHEIGHT (e.g. 640x480)");
+    if (x == std::string::npos || !parse_dimension(text.substr(0, x), w) || !parse_dimension(text.substr(x + 1), h))
+        throw InputError(option + ": '" + text + "' is not a size WIDTHxHEIGHT, each 1..65535 (e.g. 640x480)");
 }
 
 std::string bytes_text(uint64_t n) { return std::to_string(n) + " bytes"; }
@@ -46,28 +51,38 @@ bool ends_with(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-GreyImage decode(const std::string& file, std::vector<uint8_t>& bytes, const LoadSpec& spec,
-                 const std::string& option) {
-    if (ends_with(file, ".raw")) {
+void check_fits(const MemoryTarget& target, int width, int height, const std::string& option) {
+    const uint64_t bytes = uint64_t(width) * uint64_t(height);
+    if (bytes > target.limit)
+        throw InputError(option + ": the " + std::to_string(width) + "x" + std::to_string(height) + " image (" +
+                         bytes_text(bytes) + ") does not fit " + target.label + "; give a smaller :WxH");
+}
+
+}  // namespace
+
+GreyImage decode_image(std::vector<uint8_t> bytes, const LoadSpec& spec) {
+    const std::string option = "--load " + spec.file + (spec.target.empty() ? "" : "@" + spec.target);
+    if (ends_with(spec.file, ".raw")) {
         if (!spec.width) throw InputError(option + ": a .raw file needs its size, FILE@BUFFER:WxH");
         const uint64_t want = uint64_t(spec.width) * uint64_t(spec.height);
         if (bytes.size() != want)
-            throw InputError(option + ": " + file + " holds " + bytes_text(bytes.size()) + ", not the " +
+            throw InputError(option + ": " + spec.file + " holds " + bytes_text(bytes.size()) + ", not the " +
                              std::to_string(spec.width) + "x" + std::to_string(spec.height) + " = " +
                              bytes_text(want) + " of 8-bit raw pixels");
         return GreyImage{spec.width, spec.height, std::move(bytes)};
     }
     try {
-        if (auto pgm = decode_pgm(bytes)) return *pgm;
-        return opencv_module().read_grey(file);
+        std::optional<GreyImage> pgm = decode_pgm(bytes);
+        GreyImage img = pgm ? std::move(*pgm) : opencv_module().decode_grey(bytes);
+        if (spec.width && (img.width != spec.width || img.height != spec.height))
+            img = opencv_module().resize(img, spec.width, spec.height);
+        return img;
     } catch (const SetupError&) {
         throw;
     } catch (const std::runtime_error& e) {
-        throw InputError("--load " + file + ": " + e.what());
+        throw InputError("--load " + spec.file + ": " + e.what());
     }
 }
-
-}  // namespace
 
 LoadSpec parse_load(const std::string& text) {
     const std::string option = "--load " + text;
@@ -98,7 +113,8 @@ DumpSpec parse_dump(const std::string& text) {
     parse_size(text.substr(c1 + 1, c2 - c1 - 1), option, s.width, s.height);
     s.format = text.substr(c2 + 1, at - c2 - 1);
     s.file = text.substr(at + 1);
-    if (s.format != "png8" && s.format != "pgm8" && s.format != "raw8" && jet_range(s.format) < 0)
+    if (s.format != "png8" && s.format != "pgm8" && s.format != "raw8" && s.format != "raw16" &&
+        s.format != "pgm16" && jet_range(s.format) < 0)
         throw InputError(option + ": unknown format '" + s.format + "' (known: " + kFormats + ")");
     return s;
 }
@@ -123,24 +139,35 @@ MemoryTarget resolve_target(const nlohmann::json& config, const std::string& tar
 std::pair<int, int> load_image(Platform& platform, const LoadSpec& spec) {
     const std::string option = "--load " + spec.file + "@" + spec.target;
     const MemoryTarget target = resolve_target(platform.config(), spec.target, option);
-    struct stat st;
-    std::ifstream in(spec.file, std::ios::binary);
-    if (stat(spec.file.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || !in)
-        throw InputError("--load " + spec.file + ": cannot read the file as an image");
-    std::vector<uint8_t> bytes(static_cast<std::size_t>(st.st_size));
-    if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
-        throw InputError("--load " + spec.file + ": cannot read the file as an image");
-    GreyImage img = decode(spec.file, bytes, spec, option);
-    if (spec.width && (img.width != spec.width || img.height != spec.height))
-        img = opencv_module().resize(img, spec.width, spec.height);
-    const std::string size = std::to_string(img.width) + "x" + std::to_string(img.height);
-    if (img.pixels.size() > target.limit)
-        throw InputError(option + ": the " + size + " image (" + bytes_text(img.pixels.size()) + ") does not fit " +
-                         target.label + "; give a smaller :WxH");
+    const bool data = ends_with(spec.file, ".bin");
+    if (data && spec.width) throw InputError(option + ": a .bin file is stored as it is: no :WxH");
+    // With a size given, whether it fits is known before any pixel is decoded or resized.
+    if (spec.width) check_fits(target, spec.width, spec.height, option);
+    std::vector<uint8_t> bytes;
+    try {
+        bytes = read_input_file(spec.file, kMaxImageFile);
+    } catch (const InputFileError& e) {
+        throw InputError("--load " + spec.file + ": cannot read the file" + (data ? "" : " as an image") + ": " +
+                         e.what());
+    }
+    if (data) {
+        if (bytes.size() > target.limit)
+            throw InputError(option + ": " + spec.file + " (" + bytes_text(bytes.size()) + ") does not fit " +
+                             target.label);
+        try {
+            platform.debug_access(target.address, bytes.data(), bytes.size(), true);
+        } catch (const InputError& e) {
+            throw InputError("--load " + spec.file + ": " + e.what());
+        }
+        return {0, 0};
+    }
+    GreyImage img = decode_image(std::move(bytes), spec);
+    check_fits(target, img.width, img.height, option);
     try {
         platform.debug_access(target.address, img.pixels.data(), img.pixels.size(), true);
     } catch (const InputError& e) {
-        throw InputError("--load " + spec.file + " (" + size + "): " + e.what());
+        throw InputError("--load " + spec.file + " (" + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                         "): " + e.what());
     }
     return {img.width, img.height};
 }
@@ -149,30 +176,38 @@ void check_dump(const nlohmann::json& config, const DumpSpec& spec) {
     const std::string option = "--dump " + spec.target + ":" + std::to_string(spec.width) + "x" +
                                std::to_string(spec.height);
     const MemoryTarget target = resolve_target(config, spec.target, option);
-    const uint64_t bytes = uint64_t(spec.width) * uint64_t(spec.height);
+    const uint64_t bytes = uint64_t(spec.width) * uint64_t(spec.height) * bytes_per_pixel(spec.format);
     if (bytes > target.limit)
         throw InputError(option + ": " + bytes_text(bytes) + " is more than " + target.label + " holds");
     // The validator keeps buffers inside their memory: only the file can still fail, so try it now.
-    check_output_file(spec.file, "--dump");
+    check_output_path("--dump", spec.file);
 }
 
 void dump_image(Platform& platform, const DumpSpec& spec) {
     const MemoryTarget target = resolve_target(platform.config(), spec.target, "--dump " + spec.target);
-    GreyImage img{spec.width, spec.height, std::vector<uint8_t>(uint64_t(spec.width) * uint64_t(spec.height))};
+    const uint64_t pixels = uint64_t(spec.width) * uint64_t(spec.height);
+    GreyImage img{spec.width, spec.height, std::vector<uint8_t>(pixels * bytes_per_pixel(spec.format))};
     platform.debug_access(target.address, img.pixels.data(), img.pixels.size(), false);
     // Encoded by format, not by the file name's extension.
     std::vector<uint8_t> bytes;
-    if (spec.format == "raw8")
+    if (spec.format == "raw8" || spec.format == "raw16") {
         bytes = img.pixels;
-    else if (spec.format == "pgm8")
+    } else if (spec.format == "pgm16") {
+        const std::string header = "P5\n" + std::to_string(spec.width) + " " + std::to_string(spec.height) + "\n65535\n";
+        bytes.assign(header.begin(), header.end());
+        bytes.reserve(bytes.size() + img.pixels.size());
+        for (uint64_t i = 0; i < pixels; ++i) {  // memory: little-endian; PGM: most significant byte first
+            bytes.push_back(img.pixels[2 * i + 1]);
+            bytes.push_back(img.pixels[2 * i]);
+        }
+    } else if (spec.format == "pgm8") {
         bytes = encode_pgm(img);
-    else if (spec.format == "png8")
+    } else if (spec.format == "png8") {
         bytes = opencv_module().encode_png(img);
-    else
+    } else {
         bytes = opencv_module().encode_jet_png(img, jet_range(spec.format));
-    std::ofstream out(spec.file, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw InputError("--dump " + spec.file + ": cannot write the file");
+    }
+    write_output_file("--dump", spec.file, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace stereovp

@@ -1,5 +1,5 @@
 // Everything that needs OpenCV (decoding and encoding compressed images,
-// resizing, `stereovp eval`) lives in a shared module loaded on first use,
+// resizing, `stereovp eval` and `calibrate`) lives in a shared module loaded on first use,
 // so a run without such images never loads OpenCV's dependency tree.
 #pragma once
 #include <cstdint>
@@ -15,8 +15,9 @@ namespace stereovp {
 class OpenCvModule {
 public:
     virtual ~OpenCvModule() = default;
-    /// Any format OpenCV reads, converted to 8-bit grey; throws if unreadable.
-    virtual GreyImage read_grey(const std::string& path) = 0;
+    /// A file's bytes in any format OpenCV reads, converted to 8-bit grey;
+    /// throws if unreadable or over OpenCV's pixel limit.
+    virtual GreyImage decode_grey(const std::vector<uint8_t>& bytes) = 0;
     /// INTER_AREA when shrinking both ways, else bilinear.
     virtual GreyImage resize(const GreyImage& image, int width, int height) = 0;
     virtual std::vector<uint8_t> encode_png(const GreyImage& image) = 0;
@@ -25,6 +26,8 @@ public:
     virtual std::vector<uint8_t> encode_jet_png(const GreyImage& image, int max) = 0;
     /// `stereovp eval ARGS`: prints the metric; returns the exit status.
     virtual int eval(const std::vector<std::string>& args) = 0;
+    /// `stereovp calibrate ARGS` (tools/calibrate.h); returns the exit status.
+    virtual int calibrate(const std::vector<std::string>& args) = 0;
 };
 
 /// The exported factory's name and type.

@@ -14,6 +14,7 @@ CpuParams cpu_params(const nlohmann::json& cpu) {
     p.cpi = cpu.at("cpi").get<double>();
     p.quantum = config_time(cpu.at("quantum"));
     p.timer_frequency_hz = cpu.at("timer_frequency").get<uint64_t>();
+    p.start_el = cpu.at("start_el").get<unsigned>();
     return p;
 }
 }  // namespace
@@ -21,25 +22,50 @@ CpuParams cpu_params(const nlohmann::json& cpu) {
 Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, ElfImage firmware,
                    const PlatformOptions& options)
     : config_(config) {
-    console_ = options.uart_out.empty() ? std::make_unique<Console>() : std::make_unique<Console>(options.uart_out);
-    router_ = std::make_unique<Router>("bus");
-    context_ = std::make_unique<BuildContext>(config_, *router_, *console_,
-                                              config_time(config_.at("interconnect").at("mmio_latency")));
-    if (options.trace) trace_ = std::make_unique<TraceRecorder>();
-    build_interconnect();
-    build_streams();
-    build_components(registry);
-
+    build(registry, options);
     const auto& cpu_cfg = config_.at("cpu");
     cpu_ = std::make_unique<ArmCpu>("cpu", cpu_params(cpu_cfg), address_map(), std::move(firmware));
     cpu_->initiator_socket.bind(router_->add_master("cpu"));
     cpu_->set_command_line(options.firmware_argv);
     context_->cpu_irq.connect([this](bool level) { cpu_->set_irq(level); });
+    context_->cpu_fiq.connect([this](bool level) { cpu_->set_fiq(level); });
     InterruptLine& timer_line = context_->interrupt(cpu_cfg.at("timer_irq").get<unsigned>());
     cpu_->timer.physical_irq.connect([&timer_line](bool level) { timer_line.set(level); });
+    if (trace_) {
+        cpu_->set_trace(trace_.get());
+        trace_interrupts();
+    }
+}
+
+Platform::Platform(const nlohmann::json& config, const ModelRegistry& registry, const PlatformOptions& options,
+                   tlm::tlm_initiator_socket<32>& bus_master)
+    : config_(config) {
+    build(registry, options);
+    bus_master.bind(router_->add_master("cpu"));
 }
 
 Platform::~Platform() = default;
+
+void Platform::build(const ModelRegistry& registry, const PlatformOptions& options) {
+    console_ = options.uart_out.empty() ? std::make_unique<Console>() : std::make_unique<Console>(options.uart_out);
+    router_ = std::make_unique<Router>("bus");
+    context_ = std::make_unique<BuildContext>(config_, *router_, *console_,
+                                              config_time(config_.at("interconnect").at("mmio_latency")));
+    context_->warn = [this](const std::string& message) {
+        std::fprintf(stderr, "stereovp: warning: %s\n", message.c_str());
+        warnings_.push_back(message);
+    };
+    if (!options.trace.empty()) {
+        try {
+            trace_ = std::make_unique<TraceRecorder>(options.trace);
+        } catch (const std::runtime_error& e) {
+            throw InputError(std::string("--trace ") + e.what());
+        }
+    }
+    build_interconnect();
+    build_streams();
+    build_components(registry);
+}
 
 void Platform::build_components(const ModelRegistry& registry) {
     for (const auto& cfg : config_.at("components")) {
@@ -81,7 +107,9 @@ void Platform::build_interconnect() {
 void Platform::build_streams() {
     for (const auto& s : config_.at("streams")) {
         const std::string from = s.at("from"), to = s.at("to");
-        streams_.emplace_back(from + "->" + to, s.at("width").get<unsigned>(), s.at("depth").get<unsigned>());
+        streams_.emplace_back(from + "->" + to, s.at("width").get<unsigned>(), s.at("depth").get<unsigned>(),
+                              s.at("clock").get<uint64_t>());
+        streams_.back().set_trace(trace_.get());
         context_->stream_ends[from] = &streams_.back();
         context_->stream_ends[to] = &streams_.back();
     }
@@ -132,15 +160,43 @@ nlohmann::json Platform::stream_reports() const {
 
 std::string Platform::bus_summary() const { return interconnect_->summary(); }
 
-void Platform::write_trace(const std::string& path) const {
-    if (!trace_) throw std::logic_error("write_trace without PlatformOptions::trace");
-    trace_->write(path);
+void Platform::finish_trace() {
+    if (!trace_) return;
+    if (cpu_) cpu_->finish_trace();
+    interconnect_->finish_trace();
+    trace_->close();
+}
+
+void Platform::trace_interrupts() {
+    // One track per interrupt a component drives, and the GIC's nIRQ into the core.
+    const unsigned pid = trace_->process("IRQ");
+    auto watch = [this, pid](InterruptLine& line, const std::string& name) {
+        const unsigned track = trace_->track(pid, name);
+        auto since = std::make_shared<sc_core::sc_time>();
+        line.observe([this, track, since](bool level) {
+            if (level) *since = sc_core::sc_time_stamp();
+            else trace_->span(track, "irq", "asserted", *since, sc_core::sc_time_stamp() - *since);
+        });
+    };
+    for (const auto& c : config_.at("components"))
+        for (const auto& [line, id] : c.at("irqs").items())
+            if (line != "_loc")
+                watch(context_->interrupt(id.get<unsigned>()),
+                      std::to_string(id.get<unsigned>()) + " " + c.at("name").get<std::string>() + "." + line);
+    watch(context_->cpu_irq, "nIRQ to the core");
 }
 
 std::vector<AddressWindow> Platform::address_map() const {
     std::vector<AddressWindow> map;
     for (const auto& r : router_->regions()) map.push_back({r.name, r.base, r.size});
     return map;
+}
+
+std::vector<std::string> Platform::blocked() const {
+    std::vector<std::string> out;
+    for (const auto& [name, c] : components_)
+        for (const auto& what : c->activity()) out.push_back(name + ": " + what);
+    return out;
 }
 
 nlohmann::json Platform::component_reports() const {

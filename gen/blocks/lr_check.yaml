@@ -15,9 +15,9 @@ registers:
   - {name: MAX_DISPARITY, reset: max_disparity, fields: [{name: VALUE, bits: "7:0"}],
      description: "largest disparity d at run time: inputs above d and failed checks read d+1; at most max_disparity (a larger value acts as max_disparity)"}
 streams:
-  - {name: s_axis_disp_lr, dir: in, width: 8}
-  - {name: s_axis_disp_rl, dir: in, width: 8}
-  - {name: m_axis, dir: out, width: 8}
+  - {name: s_axis_disp_lr, dir: in, width: 8, carries: {max_disparity: max_disparity}}
+  - {name: s_axis_disp_rl, dir: in, width: 8, carries: {max_disparity: max_disparity}}
+  - {name: m_axis, dir: out, width: 8, carries: {max_disparity: max_disparity}}
 latency: "max_disparity + 3"
 resources:
   # The right-to-left line is delayed max_disparity+1 pixels: a shift register, no BRAM.

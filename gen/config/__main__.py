@@ -24,7 +24,7 @@ def main(argv=None) -> int:
             print(diag, file=sys.stderr)
         return 2
     resolved["_catalog_hash"] = catalog_hash()
-    json.dump(resolved, sys.stdout, indent=2)
+    json.dump(resolved, sys.stdout, indent=2, allow_nan=False)  # the VP parses strict JSON
     sys.stdout.write("\n")
     return 0
 

@@ -26,7 +26,7 @@ registers:
     reset: 0x4
     description: ap_ctrl_hs block-level handshake
     fields:
-      - {name: AP_START, bits: 0, access: rw, description: "write 1 to start; the block clears it when it accepts the start"}
+      - {name: AP_START, bits: 0, access: rw, description: "write 1 to start; SELF-CLEARS at ap_ready (the last input pixel of the frame taken) unless AUTO_RESTART"}
       - {name: AP_DONE, bits: 1, access: rc, description: "set when a frame completes; cleared by reading CTRL"}
       - {name: AP_IDLE, bits: 2, access: ro, description: "1 while not processing"}
       - {name: AP_READY, bits: 3, access: ro, description: "1 when the block can accept a new start"}

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "models/bus/trace_recorder.h"
+#include "models/common/trace_recorder.h"
 #include "models/common/register_access.h"
 #include "stereovp/regs/hls_control.h"
 
@@ -44,7 +44,7 @@ StreamBlock::StreamBlock(sc_core::sc_module_name name, const HlsBlockSpec& spec)
 
 void StreamBlock::set_trace(TraceRecorder* trace) {
     trace_ = trace;
-    if (trace_) track_ = trace_->add_track(std::string(name()) + " (HLS block)");
+    if (trace_) track_ = trace_->track(trace_->process(name()), "frames");
 }
 
 void StreamBlock::watch_parameter(uint32_t offset) {
@@ -87,40 +87,62 @@ void StreamBlock::thread() {
     }
 }
 
+void StreamBlock::set_lag(unsigned rows, unsigned pixels) {
+    params_.lag_rows = rows;
+    params_.lag_pixels = pixels;
+}
+
+void StreamBlock::delay_input(unsigned port, unsigned lines) { inputs_.at(port).delay = lines; }
+
+// Nothing to stream; clearing ap_start even with auto_restart keeps it from spinning.
+void StreamBlock::reject_start() {
+    ++stats_.rejected_starts;
+    regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_START::mask);
+    regs_.set_bits(hc::CTRL::offset, hc::CTRL::AP_READY::mask | hc::CTRL::AP_DONE::mask | hc::CTRL::AP_IDLE::mask);
+    set_event(hc::ISR::AP_READY::mask | hc::ISR::AP_DONE::mask);
+    running_ = false;
+}
+
 void StreamBlock::run_frame() {
     running_ = true;
     frame_start_ = sc_time_stamp();
-    width_ = static_cast<int>(regs_.get(hc::WIDTH::offset));
-    height_ = static_cast<int>(regs_.get(hc::HEIGHT::offset));
+    // A refused size is not this block's frame: the report keeps the last one it ran.
+    const uint32_t width = regs_.get(hc::WIDTH::offset), height = regs_.get(hc::HEIGHT::offset);
     latch_parameters();
     regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_IDLE::mask | hc::CTRL::AP_READY::mask);
-    const bool bad_size = width_ == 0 || height_ == 0 || unsigned(width_) > params_.max_width ||
-                          unsigned(height_) > params_.max_height;
+    const bool bad_size = width == 0 || height == 0 || width > params_.max_width || height > params_.max_height;
     if (bad_size) {
-        // Nothing to stream; clearing ap_start even with auto_restart keeps it from spinning.
-        ++stats_.rejected_starts;
-        regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_START::mask);
-        regs_.set_bits(hc::CTRL::offset, hc::CTRL::AP_READY::mask | hc::CTRL::AP_DONE::mask | hc::CTRL::AP_IDLE::mask);
-        set_event(hc::ISR::AP_READY::mask | hc::ISR::AP_DONE::mask);
-        running_ = false;
-        return;
+        if (warn_ && !warned_size_) {
+            warned_size_ = true;
+            warn_(std::string(name()) + " refused ap_start at " + sc_time_stamp().to_string() + ": WIDTH " +
+                  std::to_string(width) + " x HEIGHT " + std::to_string(height) + " is outside 1.." +
+                  std::to_string(params_.max_width) + " x 1.." + std::to_string(params_.max_height) +
+                  " (its max_width x max_height); the frame is skipped and ap_done set at once"
+                  " (later refusals are counted in rejected_starts)");
+        }
+        return reject_start();
     }
+    width_ = int(width);
+    height_ = int(height);
+    if (!accept_parameters()) return reject_start();
     begin_frame(width_, height_);
-    // Lines whose pixels are still in the pipeline: its depth plus the window's
-    // look-ahead into the next row, in lines, and the line being written.
+    unsigned delay = 0;
+    for (const Port& p : inputs_) delay = std::max(delay, p.delay);
+    steps_ = height_ + int(delay);
+    // Lines whose pixels are still in the pipeline: its depth plus the pixel
+    // look-ahead, in lines, and the line being written.
     const uint64_t row_cycles = uint64_t(width_) * params_.ii;
-    pending_limit_ = std::size_t((params_.depth + (params_.window / 2) * params_.ii) / row_cycles) + 2;
-    line_done_.assign(static_cast<std::size_t>(height_), sc_time());
+    pending_limit_ = std::size_t((params_.depth + params_.lag_pixels * params_.ii) / row_cycles) + 2;
+    line_done_.assign(static_cast<std::size_t>(steps_), sc_time());
     emitted_ = 0;
     saw_tlast_ = false;
     input_ended_ = false;
     std::vector<std::vector<uint8_t>> lines(inputs_.size());
     std::vector<const uint8_t*> ptrs(inputs_.size());
-    for (int y = 0; y < height_; ++y) {
-        consume_line(y, lines);
-        for (std::size_t i = 0; i < lines.size(); ++i) ptrs[i] = lines[i].data();
+    for (int step = 0; step < steps_; ++step) {
+        consume_line(step, lines, ptrs);
         process_line(ptrs);
-        emit_ready(y, false);
+        emit_ready(step, false);
     }
     // ap_ready: the last input pixel is in; HLS clears ap_start here unless auto_restart.
     if (!(regs_.get(hc::CTRL::offset) & hc::CTRL::AUTO_RESTART::mask)) regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_START::mask);
@@ -128,7 +150,7 @@ void StreamBlock::run_frame() {
     set_event(hc::ISR::AP_READY::mask);
     if (!inputs_.empty() && inputs_[0].channel && !saw_tlast_ && !input_ended_) ++stats_.tlast_missing;
     end_frame();
-    emit_ready(height_ - 1, true);
+    emit_ready(steps_ - 1, true);
     while (!pending_.empty()) sc_core::wait(pending_popped_);  // ap_done: the last pixel is out
     finish_frame();
 }
@@ -139,27 +161,42 @@ void StreamBlock::finish_frame() {
     set_event(hc::ISR::AP_DONE::mask);
     if (trace_) {
         // Started before its data arrived (the firmware starts blocks first): show the wait apart.
-        if (first_in_ > frame_start_) trace_->span(track_, "wait for input", frame_start_, first_in_ - frame_start_, 0);
-        trace_->span(track_, "frame", first_in_, sc_time_stamp() - first_in_,
-                     uint64_t(width_) * uint64_t(height_) * (outputs_.empty() ? 0 : outputs_[0].bytes_per_pixel));
+        const uint64_t frame = stats_.frames;
+        if (first_in_ > frame_start_)
+            trace_->span(track_, "block", "wait for input", frame_start_, first_in_ - frame_start_, {{"frame", frame}});
+        const uint64_t bytes = uint64_t(width_) * uint64_t(height_) * (outputs_.empty() ? 0 : outputs_[0].bytes_per_pixel);
+        trace_->span(track_, "block", "frame", first_in_, sc_time_stamp() - first_in_,
+                     {{"frame", frame}, {"width", uint64_t(width_)}, {"height", uint64_t(height_)}, {"bytes_out", bytes}});
     }
     if (stats_.frames == 0) stats_.first_start = frame_start_;
     ++stats_.frames;
     stats_.last_first_in = first_in_;
     stats_.last_done = sc_time_stamp();
+    stats_.log.push_back({frame_start_, first_in_, sc_time_stamp()});
     stats_.frame_time = sc_time_stamp() - frame_start_;
     stats_.busy += stats_.frame_time;
     running_ = false;
 }
 
-// Fills `line` with one image line of the port, reassembled from packets of any size.
-StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& line) {
+// Fills `line` with one image line of the port, reassembled from packets of any
+// size; returns once the line's last byte has crossed the link.
+// `first` is when the line's first byte crossed (now for a line of zeros).
+StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& line, sc_time& first) {
     const std::size_t need = static_cast<std::size_t>(width_) * port.bytes_per_pixel;
     line.resize(need);
+    first = sc_time_stamp();
     if (!port.channel || input_ended_) {
         std::fill(line.begin(), line.end(), 0);
         return LineEnd::none;
     }
+    sc_time ready = sc_time_stamp();
+    const LineEnd end = assemble_line(port, line, first, ready);
+    if (ready > sc_time_stamp()) sc_core::wait(ready - sc_time_stamp());
+    return end;
+}
+
+StreamBlock::LineEnd StreamBlock::assemble_line(Port& port, std::vector<uint8_t>& line, sc_time& first, sc_time& ready) {
+    const std::size_t need = line.size();
     // A short line (TLAST before its end) reads as zeros from there on.
     auto ended = [&](std::size_t have) {
         std::fill(line.begin() + static_cast<std::ptrdiff_t>(have), line.end(), 0);
@@ -167,24 +204,37 @@ StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& li
     };
     // TLAST marks the packet's last byte, which may lie beyond this line (in carry).
     std::size_t have = std::min(need, port.carry.size());
-    std::memcpy(line.data(), port.carry.data(), have);
+    if (have > 0) {
+        first = port.carry_times.of_byte(port.carry_base);
+        ready = std::max(ready, port.carry_times.of_byte(port.carry_base + have - 1));
+    }
+    std::copy_n(port.carry.begin(), have, line.begin());  // carry may be empty (no data pointer)
     port.carry.erase(port.carry.begin(), port.carry.begin() + static_cast<std::ptrdiff_t>(have));
+    port.carry_base += have;
     if (have > 0 && port.carry.empty() && port.carry_last) {
         port.carry_last = false;
         return ended(have);
     }
     while (have < need) {
         StreamPacket p;
-        port.channel->read(p);
+        BeatTimes times;
+        reading_ = {&port, current_line_};
+        port.channel->read_beats(p, times);
+        reading_ = {};
+        if (have == 0) first = times.of_byte(0);
         if (have == 0 && p.data.size() == need) {
             // A whole line in one packet (block to block): take its buffer instead of copying.
+            ready = std::max(ready, times.arrival);
             line.swap(p.data);
             port.carry.clear();
             return p.last ? LineEnd::tlast : LineEnd::none;
         }
         const std::size_t n = std::min(need - have, p.data.size());
-        std::memcpy(line.data() + have, p.data.data(), n);
+        if (n > 0) ready = std::max(ready, times.of_byte(n - 1));
+        std::copy_n(p.data.begin(), n, line.begin() + static_cast<std::ptrdiff_t>(have));
         port.carry.assign(p.data.begin() + static_cast<std::ptrdiff_t>(n), p.data.end());
+        port.carry_times = times;
+        port.carry_base = n;
         have += n;
         if (!p.last) continue;
         if (!port.carry.empty()) {
@@ -196,28 +246,38 @@ StreamBlock::LineEnd StreamBlock::read_line(Port& port, std::vector<uint8_t>& li
     return LineEnd::none;
 }
 
-void StreamBlock::consume_line(int y, std::vector<std::vector<uint8_t>>& lines) {
-    const bool final_line = y == height_ - 1;
+void StreamBlock::consume_line(int step, std::vector<std::vector<uint8_t>>& lines, std::vector<const uint8_t*>& ptrs) {
     const sc_time asked = sc_time_stamp();  // after any wait for room in the pipeline: back-pressure, not input stall
+    sc_time line_start;
     bool early = false;
     for (std::size_t i = 0; i < inputs_.size(); ++i) {
         Port& port = inputs_[i];
-        const LineEnd end = read_line(port, lines[i]);
+        const int y = step - int(port.delay);
+        ptrs[i] = nullptr;
+        if (y < 0 || y >= height_) continue;
+        current_line_ = y;
+        sc_time first = sc_time_stamp();
+        const LineEnd end = read_line(port, lines[i], first);
+        line_start = std::max(line_start, first);
+        ptrs[i] = lines[i].data();
         if (end == LineEnd::none) continue;
-        if (end == LineEnd::tlast && final_line) saw_tlast_ = true;
+        if (end == LineEnd::tlast && y == height_ - 1) saw_tlast_ = true;
         else early = true;
     }
     if (early && !input_ended_) {
         input_ended_ = true;  // a short image: the rest of the frame is zeros
         ++stats_.tlast_early;
     }
+    // A line takes W x II cycles from when the block had its previous line and the
+    // first pixel of this one, whichever is later: it cannot work ahead of its data.
     const sc_time pace = period_ * double(uint64_t(width_) * params_.ii);
-    const sc_time target = (y == 0 ? frame_start_ : line_done_[y - 1]) + pace;
-    const sc_time now = sc_time_stamp();
-    if (now < target) sc_core::wait(target - now);
-    else stats_.stall_in += now - std::max(target, asked);
-    line_done_[y] = sc_time_stamp();
-    if (y == 0) {
+    const sc_time previous = step == 0 ? frame_start_ : line_done_[step - 1];
+    const sc_time target = std::max(previous, line_start) + pace;
+    if (sc_time_stamp() < target) sc_core::wait(target - sc_time_stamp());
+    const sc_time paced = std::max(previous + pace, asked);  // where it would be with its data on time
+    if (sc_time_stamp() > paced) stats_.stall_in += sc_time_stamp() - paced;
+    line_done_[step] = sc_time_stamp();
+    if (step == 0) {
         const sc_time first = period_ * double(uint64_t(width_ - 1) * params_.ii);
         first_in_ = std::max(frame_start_, line_done_[0] > first ? line_done_[0] - first : sc_time());
     }
@@ -225,22 +285,24 @@ void StreamBlock::consume_line(int y, std::vector<std::vector<uint8_t>>& lines) 
 
 // When the last pixel of output line j leaves: in(min(p + lag, last)) + depth.
 sc_time StreamBlock::ready_time(int j) const {
-    const int64_t k = params_.window, w = width_;
-    const int64_t lag = (k - 1) * w + (k - 1) / 2;
-    const int64_t y_in = std::min<int64_t>(j + k - 1, height_ - 1);
+    const int64_t w = width_, rows = params_.lag_rows;
+    const int64_t lag = rows * w + params_.lag_pixels;
+    const int64_t y_in = std::min<int64_t>(j + rows, steps_ - 1);
     const int64_t pixels = (j + 1) * w + lag - (y_in + 1) * w;
     return line_done_[static_cast<std::size_t>(y_in)] + period_ * double(params_.depth) +
            period_ * double(uint64_t(pixels) * params_.ii);
 }
 
 void StreamBlock::emit_ready(int y_done, bool tail) {
-    const int k = static_cast<int>(params_.window);
-    while (emitted_ < height_ && (tail || emitted_ + k - 1 <= y_done)) {
+    const int rows = static_cast<int>(params_.lag_rows);
+    while (emitted_ < height_ && (tail || emitted_ + rows <= y_done)) {
         bool have = true;
         for (const Port& p : outputs_) have = have && !p.queued.empty();
         if (!have) break;
         // The pipeline is full of lines the output cannot take: the input waits.
+        waiting_room_ = pending_.size() >= pending_limit_;
         while (pending_.size() >= pending_limit_) sc_core::wait(pending_popped_);
+        waiting_room_ = false;
         OutputLine line;
         line.index = emitted_;
         line.ready = ready_time(emitted_);
@@ -277,8 +339,12 @@ void StreamBlock::write_line(OutputLine& line) {
         packet.user = line.index == 0;
         packet.last = line.index == height_ - 1;
         if (!p.channel) continue;  // unconnected output: TREADY tied high
+        // The line's pixels left the pipeline over its last W x II cycles.
+        const sc_time duration = period_ * double(uint64_t(width_) * params_.ii);
         const sc_time start = sc_time_stamp();
-        p.channel->write(std::move(packet));
+        writing_ = {&p, line.index};
+        p.channel->write_produced(std::move(packet), line.ready > duration ? line.ready - duration : sc_time());
+        writing_ = {};
         stats_.stall_out += sc_time_stamp() - start;
     }
     ++stats_.lines_out;
@@ -290,20 +356,43 @@ void StreamBlock::produce(unsigned port, const void* line) {
     p.queued.emplace_back(bytes, bytes + static_cast<std::size_t>(width_) * p.bytes_per_pixel);
 }
 
+std::vector<std::string> StreamBlock::activity() const {
+    std::vector<std::string> out;
+    auto stream = [](const Port* p) { return p->channel ? " (stream " + p->channel->name() + ")" : std::string(); };
+    if (reading_.port)
+        out.push_back("waiting for input line " + std::to_string(reading_.line) + " of " + std::to_string(height_) +
+                      " on " + reading_.port->name + stream(reading_.port));
+    if (writing_.port)
+        out.push_back("blocked writing output line " + std::to_string(writing_.line) + " of " + std::to_string(height_) +
+                      " to " + writing_.port->name + stream(writing_.port) + ": its reader takes no data");
+    else if (waiting_room_)
+        out.push_back("input held: the pipeline is full of output lines not yet written");
+    return out;
+}
+
+nlohmann::json StreamBlock::frame_log() const {
+    nlohmann::json log = nlohmann::json::array();
+    for (const auto& f : stats_.log) log.push_back({f.start.value(), f.first_in.value(), f.done.value()});
+    return log;
+}
+
 nlohmann::json StreamBlock::report() const {
     const unsigned w = width_ ? unsigned(width_) : params_.max_width;
     const unsigned h = height_ ? unsigned(height_) : params_.max_height;
-    const uint64_t lag = uint64_t(params_.window - 1) * w + (params_.window - 1) / 2;
+    const uint64_t lag = uint64_t(params_.lag_rows) * w + params_.lag_pixels;
     nlohmann::json buffers = nlohmann::json::array();
     for (const catalog::LineBuffer& b : resources_.line_buffers) buffers.push_back(b.report());
     const double cycle_s = period_.to_seconds();
-    return {{"clock_hz", params_.clock_hz},
+    nlohmann::json r = {{"clock_hz", params_.clock_hz},
             {"ii", params_.ii},
             {"window", params_.window},
+            {"lag_rows", params_.lag_rows},
+            {"lag_pixels", params_.lag_pixels},
             {"depth_cycles", params_.depth},
             {"width", w},
             {"height", h},
             {"frames", stats_.frames},
+            {"running", running_},
             {"rejected_starts", stats_.rejected_starts},
             {"writes_while_running", stats_.writes_while_running},
             {"tlast_early", stats_.tlast_early},
@@ -321,7 +410,10 @@ nlohmann::json StreamBlock::report() const {
             {"frame_time_s", double(uint64_t(w) * h * params_.ii) * cycle_s},
             {"line_buffers", buffers},
             {"bram18k", resources_.bram18k},
+            {"frame_log_ps", frame_log()},
             {"resources", resources_.report()}};
+    report_extra(r);
+    return r;
 }
 
 }  // namespace stereovp

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,10 @@
 #include <tlm_utils/tlm_quantumkeeper.h>
 
 #include "models/common/console.h"
+#include "models/cpu/a53_impdef_registers.h"
+#include "models/cpu/aarch64_insn.h"
+#include "models/cpu/aarch64_mmu.h"
+#include "models/cpu/arm_cpu_state.h"
 #include "models/cpu/elf_image.h"
 #include "models/cpu/generic_timer.h"
 #include "models/cpu/semihosting.h"
@@ -25,6 +30,7 @@ struct CpuParams {
     double cpi = 1.0;
     sc_core::sc_time quantum = sc_core::sc_time(1, sc_core::SC_US);
     uint64_t timer_frequency_hz = 100'000'000;
+    unsigned start_el = 1;  ///< exception level at reset: 1 (as after a bootloader), 2 or 3 (as on the board)
 };
 
 /// @brief One window of the physical address map the core can reach.
@@ -36,7 +42,7 @@ struct AddressWindow {
 
 /// @brief Why the core stopped, with what firmware developers need to find the bug.
 struct CpuStop {
-    enum class Kind { none, exit, fault, bad_image };
+    enum class Kind { none, exit, fault, hang, bad_image };  ///< hang: WFI that nothing can wake
     Kind kind = Kind::none;
     int exit_code = 0;
     std::string message;  ///< one line, names PC and address for a fault
@@ -48,8 +54,14 @@ struct CpuStop {
 /// uc_mmio_map'ed and each access becomes a b_transport carrying the quantum
 /// keeper's local time. Time = instructions x CPI / frequency plus what the bus
 /// annotates. WFI idles the core in simulated time until an interrupt is
-/// pending; IRQ entry (ELR/SPSR/PSTATE, VBAR_EL1 + 0x280) is done here because
-/// Unicorn has no interrupt controller input.
+/// pending. Exception entry is done here (arm_cpu_exceptions.cpp), because
+/// Unicorn has no interrupt input and reports exceptions without taking them:
+/// IRQ/FIQ routed by SCR_EL3/HCR_EL2 and masked by PSTATE, synchronous
+/// exceptions with the ESR (and FAR for aborts) of the target EL, vectors at
+/// VBAR_ELx. The core starts at `start_el`; Unicorn's own MMU translates, and
+/// its translation, permission and alignment faults reach the firmware's
+/// vectors. Firmware code must be identity-mapped for the WFI / semihosting
+/// hooks, which sit on the ELF's addresses.
 class ArmCpu : public sc_core::sc_module {
 public:
     tlm_utils::simple_initiator_socket<ArmCpu> initiator_socket;
@@ -61,6 +73,12 @@ public:
 
     /// Level of the IRQ input (the GIC's nIRQ output, active high here).
     void set_irq(bool level);
+    /// Running and WFI slices on a "CPU" process of the trace (null: none).
+    void set_trace(class TraceRecorder* trace);
+    /// Ends the last running slice at the current time.
+    void finish_trace();
+    /// Level of the FIQ input (the GIC's nFIQ output, active high here).
+    void set_fiq(bool level);
     /// The firmware's argv for semihosting SYS_GET_CMDLINE (argv[0] = its path).
     void set_command_line(const std::vector<std::string>& argv) { semihosting_.set_command_line(argv); }
     /// Simulated time after which the core stops on its own (--max-time).
@@ -68,7 +86,6 @@ public:
 
     uint64_t instructions() const { return icount_; }
     const CpuStop& stop() const { return stop_; }
-    bool waiting_for_interrupt() const { return in_wfi_; }
     uint64_t pc() const;
     /// The core's own notion of now: simulation time plus its local offset.
     sc_core::sc_time now() const;
@@ -83,11 +100,44 @@ private:
     void install_hooks();
     void execute_slice();
     void idle_until_interrupt();
-    void take_irq();
     void account();
     uint64_t budget_instructions() const;
-    void enter_exception(uint64_t vector_offset, uint64_t return_address, uint64_t esr);
     void halt(CpuStop::Kind kind, int code, std::string message);
+
+    // Exception entry (arm_cpu_exceptions.cpp).
+    using Vector = aarch64::Vector;
+    uint64_t pstate() const;
+    unsigned current_el() const;
+    unsigned interrupt_target(bool fiq) const;
+    bool interrupt_deliverable(bool fiq) const;
+    bool interrupt_unmasked() const;
+    void take_interrupt();
+    bool take_exception(unsigned target, Vector kind, uint64_t return_address, uint64_t syndrome,
+                        std::optional<uint64_t> fault_address, const std::string& detail);
+    bool change_exception_level(unsigned target, uint64_t new_pc);
+    void raise_exception(unsigned target, Vector kind, uint64_t return_address, uint64_t syndrome,
+                         std::optional<uint64_t> fault_address, const std::string& detail);
+    void take_pending_exception();
+    void take_undefined(uint64_t at);
+
+    // FP/SIMD access traps, which Unicorn does not raise (arm_cpu_fp_traps.cpp).
+    void install_fp_trap_hook();
+    void remove_fp_trap_hook();
+    void refresh_fp_traps(uint32_t written_key, uint64_t written_value);
+    void on_fp_candidate(uint64_t address);
+    void take_abort(bool fetch, uint32_t insn, bool have_insn, uint64_t at);
+    bool classify_data_abort(const MemoryAccess& access, uint64_t& far, uint32_t& status, std::string& detail);
+
+    // Memory as the core sees it (arm_cpu_memory.cpp).
+    using PageVisitor = std::function<bool(uint64_t physical, uint64_t offset, uint64_t bytes)>;
+    TranslationRegime regime(unsigned el) const;
+    MmuResult translate(uint64_t va, MmuAccess access) const;
+    bool read_physical(uint64_t pa, void* data, uint64_t n) const;
+    bool write_physical(uint64_t pa, const void* data, uint64_t n);
+    bool for_each_page(uint64_t va, uint64_t n, MmuAccess access, const PageVisitor& visit);
+    bool read_virtual(uint64_t va, void* data, uint64_t n, MmuAccess access);
+    bool write_virtual(uint64_t va, const void* data, uint64_t n);
+    uint64_t general_register(unsigned n) const;
 
     // Unicorn callbacks (static trampolines live in arm_cpu.cpp).
     bool on_block(uint64_t address, uint32_t size);
@@ -99,6 +149,7 @@ private:
     bool on_unmapped(int type, uint64_t address, int size, int64_t value);
     void on_exception(uint32_t intno);
     bool on_sysreg(bool write, int reg, uint32_t op0, uint32_t op1, uint32_t crn, uint32_t crm, uint32_t op2);
+    bool step_over_unknown_sysreg();
 
     CpuParams params_;
     std::vector<AddressWindow> address_map_;
@@ -112,6 +163,7 @@ private:
     uc_struct* uc_ = nullptr;
     tlm_utils::tlm_quantumkeeper qk_;
     Semihosting semihosting_;
+    A53ImpdefRegisters impdef_;
     std::unique_ptr<Semihosting::Host> semihosting_host_;
     Console semihosting_console_;
 
@@ -122,8 +174,27 @@ private:
     uint64_t slice_limit_ = 0;    // stop the current slice when icount_ would pass this
     uint64_t slice_start_ = 0;
     std::optional<uint64_t> resume_pc_;  // block the slice stopped in front of
+    struct PendingException {
+        unsigned target;
+        Vector kind;
+        uint64_t return_address;
+        uint64_t syndrome;
+        std::optional<uint64_t> fault_address;
+        std::string detail;
+    };
+    std::optional<PendingException> pending_exception_;  // raised in a hook, taken between slices
     bool irq_level_ = false;
+    bool fiq_level_ = false;
+    bool vbar_written_[4] = {};  // a vector table is installed at that EL
+    bool stepping_ = false;      // one instruction of an EL change: hooks stay out
+    unsigned fp_trap_el_[4] = {};  // per current EL: where FP/SIMD instructions trap, 0 = nowhere
+    bool fp_trap_hook_ = false;    // the per-instruction check is installed
+    std::size_t fp_trap_hook_handle_ = 0;
+    bool fp_control_written_[3] = {};  // CPACR_EL1, CPTR_EL2, CPTR_EL3 set by the firmware
     bool in_wfi_ = false;
+    class TraceRecorder* trace_ = nullptr;
+    unsigned trace_track_ = 0;
+    sc_core::sc_time running_since_;
     bool wfi_hit_ = false;
     sc_core::sc_event irq_event_;
     CpuStop stop_;

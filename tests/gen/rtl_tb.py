@@ -102,9 +102,11 @@ def register_ops(model):
             ops.append(("wr", off, data, strb, None, OKAY))
             ops.append(("rd", off, None, None, el.read(), OKAY))
         ops.append(("rd", off, None, None, el.read(), OKAY))       # rc bits now clear
+    # An offset without a register: SLVERR, or OKAY where the catalog declares the window RAZ/WI.
     gap = unmapped_offset(model)
-    ops.append(("wr", gap, 0xFFFFFFFF, 0xF, None, SLVERR))
-    ops.append(("rd", gap, None, None, 0, SLVERR))
+    resp = OKAY if model["window"].reserved == "raz_wi" else SLVERR
+    ops.append(("wr", gap, 0xFFFFFFFF, 0xF, None, resp))
+    ops.append(("rd", gap, None, None, 0, resp))
     return ops
 
 
@@ -150,8 +152,10 @@ def run_icarus(workdir, sources, top_text, timeout=120):
     return r.stdout + r.stderr
 
 
-def block_testbench(model, params, width, height, latency):
-    """ap_ctrl_hs + streams of one block skeleton: two frames, the second with back-pressure."""
+def block_testbench(model, params, width, height, latency, lag=0):
+    """ap_ctrl_hs + streams of one block: two frames, the second with back-pressure.
+    The first output follows the first input after `lag` more input positions (the
+    datapath's look-ahead) and LATENCY cycles."""
     aw, ins, outs = model["aw"], model["ins"], model["outs"]
     total = width * height
     p_text = ", ".join(f".{k.upper()}({v})" for k, v in params.items())
@@ -175,11 +179,12 @@ def block_testbench(model, params, width, height, latency):
             n_out{i} = n_out{i} + 1;
         end
         if ({n}_tvalid && first_out < 0) first_out = cycle;""")
-    in0 = ins[0]["name"]
+    # A source block (no input stream) makes its own beats: count those.
+    in_beat = f"{ins[0]['name']}_tvalid && {ins[0]['name']}_tready" if ins else "dut.beat_in"
     drive = "\n".join(f"            {s['name']}_tvalid = (n_in < n_goal) && (!noisy || ($random & 1));"
                       f" {s['name']}_tdata = n_in;" for s in ins)
     # All inputs are presented together, so only a common valid is meaningful.
-    drive += "\n" + "\n".join(f"            {s['name']}_tvalid = {in0}_tvalid;" for s in ins[1:])
+    drive += "\n" + "\n".join(f"            {s['name']}_tvalid = {ins[0]['name']}_tvalid;" for s in ins[1:])
     backp = "\n".join(f"            {s['name']}_tready = !noisy || ($random & 1);" for s in outs)
     out_counts = " || ".join(f"n_out{i} !== n_goal" for i in range(len(outs)))
     return f"""module tb;
@@ -200,7 +205,7 @@ def block_testbench(model, params, width, height, latency):
         {(',' + chr(10) + '        ').join(conns)});
     always @(posedge clk) begin
         cycle <= cycle + 1;
-        if ({in0}_tvalid && {in0}_tready) begin
+        if ({in_beat}) begin
             if (first_in < 0) first_in = cycle;
             n_in = n_in + 1;
         end
@@ -227,10 +232,10 @@ def block_testbench(model, params, width, height, latency):
         wr(16'h04, 32'h1, 4'hF, 2'd0);          // GIE
         n_goal = {total};
         wr(16'h0, 32'h1, 4'hF, 2'd0);           // AP_START
-        rd(16'h0, 32'h0, 2'd0);                 // AP_START cleared itself, busy
+        rd(16'h0, 32'h1, 2'd0);                 // busy; AP_START stays set until ap_ready
         wait_irq;
-        if (first_out - first_in !== {latency}) begin
-            errors = errors + 1; $display("FAIL latency %0d, expected {latency}", first_out - first_in);
+        if (first_out - first_in !== {lag + latency}) begin
+            errors = errors + 1; $display("FAIL latency %0d, expected {lag + latency}", first_out - first_in);
         end
         if ({out_counts}) begin errors = errors + 1; $display("FAIL output count"); end
         rd(16'h0, 32'hE, 2'd0);                 // AP_DONE | AP_IDLE | AP_READY
@@ -238,6 +243,7 @@ def block_testbench(model, params, width, height, latency):
         rd(16'h0C, 32'h1, 2'd0);                // ISR.AP_DONE
         wr(16'h0C, 32'h1, 4'hF, 2'd0);          // toggle it off
         rd(16'h0C, 32'h0, 2'd0);
+        rd(16'h0, 32'hC, 2'd0);                 // AP_START cleared itself at ap_ready
         if (irq !== 1'b0) begin errors = errors + 1; $display("FAIL irq still high"); end
         noisy = 1;                              // second frame: random valid/ready gaps
         n_goal = {2 * total};

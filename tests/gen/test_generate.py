@@ -179,6 +179,47 @@ def test_accepts_directories_pre_created_by_the_build(tmp_path):
     assert (out / "stereovp" / "regs" / "axi_dma.h").exists()
 
 
+def test_refuses_to_replace_a_regular_file(tmp_path):
+    out = tmp_path / "notes.txt"
+    out.write_text("keep me")
+    r = run("-m", "gen", "configs/zu9eg.yaml", "-o", str(out))
+    assert r.returncode == 2
+    assert r.stderr.splitlines() == [f"{out}:1:1: error: output path exists and is not a directory; refusing to replace it"]
+    assert out.read_text() == "keep me"
+    assert sorted(os.listdir(tmp_path)) == ["notes.txt"]
+
+
+def test_a_parent_that_is_a_file(tmp_path):
+    (tmp_path / "file").write_text("")
+    out = tmp_path / "file" / "sub" / "out"
+    r = run("-m", "gen", "--cxx-regs", str(out))
+    assert r.returncode == 2
+    assert r.stderr.splitlines() == [f"{out}:1:1: error: cannot create the output directory: "
+                                     f"{tmp_path / 'file'} is not a directory"]
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes anywhere")
+def test_an_unwritable_parent(tmp_path):
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    locked.chmod(0o500)
+    try:
+        r = run("-m", "gen", "--cxx-regs", str(locked / "out"))
+    finally:
+        locked.chmod(0o700)
+    assert r.returncode == 2
+    assert "cannot create the output directory: Permission denied" in r.stderr
+    assert "Traceback" not in r.stderr
+
+
+def test_an_unwritable_place_as_root_too():
+    # /proc refuses new entries even to root.
+    r = run("-m", "gen", "--cxx-regs", "/proc/stereovp-gen-test")
+    assert r.returncode == 2
+    assert r.stderr.startswith("/proc/stereovp-gen-test:1:1: error: cannot create the output directory: ")
+    assert "Traceback" not in r.stderr
+
+
 def _parameter_points(block):
     """The defaults, then each integer parameter alone at its minimum and maximum."""
     from gen.values import bound
@@ -253,3 +294,17 @@ def test_cxx_model_headers_compute_what_the_validator_computes(cxx, tmp_path, ca
     got = json.loads(subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout)
     for (block, point), want, have in zip(cases, expected, got):
         assert have == want, f"{block.type} at {point or 'defaults'}"
+
+
+def test_soc_h_has_boolean_parameters_as_0_or_1(tmp_path):
+    cfg = tmp_path / "rect.yaml"
+    cfg.write_text("platform: {name: rect, description: t}\ncpu: {frequency: 1.2GHz}\n"
+                   "interconnect: {ports: {hp0: {data_width: 128, clock: 250MHz}}}\n"
+                   "components:\n  ddr: {type: ddr4, base: 0x0, size: 2GiB}\n"
+                   "  rectmap: {type: rectify_map, base: 0xA0000000, wide: true}\n"
+                   "  rectmap2: {type: rectify_map, base: 0xA0010000}\n")
+    r = run("-m", "gen", str(cfg), "-o", str(tmp_path / "out"))
+    assert r.returncode == 0, r.stderr
+    text = (tmp_path / "out" / "include" / "soc.h").read_text()
+    assert re.search(r"^#define SOC_RECTMAP_WIDE 1u ", text, re.M)
+    assert re.search(r"^#define SOC_RECTMAP2_WIDE 0u ", text, re.M)

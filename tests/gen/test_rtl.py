@@ -22,7 +22,9 @@ CONFIG_NAMES = [os.path.splitext(os.path.basename(c))[0] for c in CONFIGS] + ["a
 # Narrower than the catalog defaults where the default would only make the
 # simulations and syntheses slower; any other hls type runs at its defaults.
 SMALL_PARAMS = {"hamming_correlation": {"max_disparity": 15, "census_bits": 24},
-                "lr_check": {"max_disparity": 15}, "census_transform": {"window": 5}}
+                "lr_check": {"max_disparity": 15}, "census_transform": {"window": 5},
+                "stereo_bm": {"window": 5, "ndisp": 16}, "sgbm": {"ndisp": 16, "parallel_units": 16},
+                "remap": {"win_rows": 8}, "rectify_map": {"latency": 8}}
 
 
 def all_blocks_config(catalog):
@@ -132,6 +134,17 @@ def hls_instances(generated, catalog):
     return result
 
 
+def datapath_lag(block, comp, width):
+    """Input positions a datapath must see beyond a pixel before its output, on top
+    of LATENCY: the window's R rows and R columns below and right of it
+    (models/kernels/window.h). The Hamming correlation's D codes of look-ahead are
+    part of its catalog latency (max_disparity + 1 + ...); the others have none."""
+    if block.rtl_datapath in ("mean_filter", "census_transform", "median_filter"):
+        r = comp["window"] // 2
+        return r * width + r
+    return 0
+
+
 @need
 def test_block_control_and_streams(generated, catalog, tmp_path):
     """ap_start self-clears, ap_done clear-on-read, ISR toggle, interrupt, latency, tlast/tuser."""
@@ -144,7 +157,8 @@ def test_block_control_and_streams(generated, catalog, tmp_path):
         latency = comp["latency"]
         work = tmp_path / comp["type"]
         work.mkdir()
-        tb = rtl_tb.block_testbench(model, params, width=8, height=6, latency=latency)
+        tb = rtl_tb.block_testbench(model, params, width=8, height=6, latency=latency,
+                                    lag=datapath_lag(block, comp, 8))
         return comp["type"], rtl_tb.run_icarus(str(work), files, tb)
 
     with ThreadPoolExecutor(max_workers=2) as pool:

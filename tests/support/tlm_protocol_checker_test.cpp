@@ -23,6 +23,8 @@ enum class Bug {
     write_ignores_byte_enables,
     read_writes_disabled_bytes,
     ignores_streaming_width,
+    modifies_write_data,
+    shortens_delay,
     dmi_null_pointer,
     dmi_range_misses_address,
     dmi_read_only_for_a_write,
@@ -38,7 +40,7 @@ struct Target : sc_core::sc_module {
         socket.register_transport_dbg(this, &Target::transport_dbg);
         socket.register_get_direct_mem_ptr(this, &Target::get_direct_mem_ptr);
     }
-    void b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time&) {
+    void b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay) {
         const unsigned len = t.get_data_length(), width = t.get_streaming_width();
         const uint8_t* be = t.get_byte_enable_ptr();
         for (unsigned i = 0; i < len; ++i) {
@@ -54,6 +56,8 @@ struct Target : sc_core::sc_module {
         if (bug != Bug::no_response) t.set_response_status(tlm::TLM_OK_RESPONSE);
         if (bug == Bug::moves_address) t.set_address(t.get_address() + 4);
         if (bug == Bug::changes_length) t.set_data_length(1);
+        if (bug == Bug::modifies_write_data && t.is_write()) t.get_data_ptr()[0] ^= 0xFF;
+        if (bug == Bug::shortens_delay) delay = sc_core::SC_ZERO_TIME;
     }
     unsigned transport_dbg(tlm::tlm_generic_payload& t) {
         for (unsigned i = 0; i < t.get_data_length(); ++i) t.get_data_ptr()[i] = mem[(t.get_address() + i) % mem.size()];
@@ -80,7 +84,7 @@ struct Initiator : sc_core::sc_module {
     void transfer(tlm::tlm_command cmd, uint64_t a, uint8_t* data, unsigned len, unsigned width,
                   const uint8_t* be = nullptr, unsigned be_len = 0) {
         tlm::tlm_generic_payload t;
-        sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+        sc_core::sc_time delay(20, sc_core::SC_NS);  // the initiator's own time ahead of the kernel
         t.set_command(cmd);
         t.set_address(a);
         t.set_data_ptr(data);
@@ -166,6 +170,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{Bug::write_ignores_byte_enables, "write_ignores_byte_enables", "byte enables or streaming width not honoured"},
                       Case{Bug::read_writes_disabled_bytes, "read_writes_disabled_bytes", "whose byte enable is off"},
                       Case{Bug::ignores_streaming_width, "ignores_streaming_width", "not honoured"},
+                      Case{Bug::modifies_write_data, "modifies_write_data", "target: write modified the data array"},
+                      Case{Bug::shortens_delay, "shortens_delay", "target: annotated delay moved the end earlier"},
                       Case{Bug::dmi_null_pointer, "dmi_null_pointer", "DMI: granted with a null pointer"},
                       Case{Bug::dmi_range_misses_address, "dmi_range_misses_address", "DMI: granted range does not contain the requested address"},
                       Case{Bug::dmi_read_only_for_a_write, "dmi_read_only_for_a_write", "DMI: granted without the requested access"}),
