@@ -39,12 +39,13 @@ TEST(HammingCorrelationRtl, EqualsTheKernelStreamOnAloeAndRandomCodes) {
     drv.add_output({&m.m_axis_disp_rl_tdata, 1, &m.m_axis_disp_rl_tvalid, &m.m_axis_disp_rl_tready,
                     &m.m_axis_disp_rl_tlast, &m.m_axis_disp_rl_tuser, {}, {}, {}});
 
-    CodePair aloe = aloe_codes(500, 500, 120, 12, bits);
-    if (aloe.left.empty()) aloe = {random_codes(120, 12, bits, 5), random_codes(120, 12, bits, 6)};
+    // 64 x 12: within every tested instance's MAX_WIDTH x MAX_HEIGHT (64 x 32 the smallest).
+    CodePair aloe = aloe_codes(500, 500, 64, 12, bits);
+    if (aloe.left.empty()) aloe = {random_codes(64, 12, bits, 5), random_codes(64, 12, bits, 6)};
     const uint64_t start = drv.cycle();
     check(drv, aloe, d, d);                      // full rate: exact latency, one pixel per clock
     EXPECT_EQ(drv.first_latency(), latency);
-    EXPECT_LE(drv.cycle() - start, uint64_t(120 * 12) + uint64_t(latency) + 40);
+    EXPECT_LE(drv.cycle() - start, uint64_t(64 * 12) + uint64_t(latency) + 40);
 
     drv.set_traffic(70, 60);
     check(drv, aloe, d / 3, d);                  // a smaller run-time range

@@ -42,13 +42,14 @@ TEST(LrCheckRtl, EqualsTheKernelStreamOnAloeMapsAndRandomDisparities) {
     drv.add_output({&m.m_axis_tdata, 1, &m.m_axis_tvalid, &m.m_axis_tready, &m.m_axis_tlast, &m.m_axis_tuser,
                     {}, {}, {}});
 
-    const CodePair codes = aloe_codes(450, 420, 100, 10, 48);
+    // 64 x 10: within every tested instance's MAX_WIDTH x MAX_HEIGHT (64 x 32 the smallest).
+    const CodePair codes = aloe_codes(450, 420, 64, 10, 48);
     const kernels::DisparityPair aloe =
-        codes.left.empty() ? random_maps(100, 10, d, 20) : kernels::correlate(codes.left, codes.right, {d});
+        codes.left.empty() ? random_maps(64, 10, d, 20) : kernels::correlate(codes.left, codes.right, {d});
     const uint64_t start = drv.cycle();
     check(drv, aloe, 2, d, d);
     EXPECT_EQ(drv.first_latency(), latency);
-    EXPECT_LE(drv.cycle() - start, uint64_t(100 * 10) + uint64_t(latency) + 40);
+    EXPECT_LE(drv.cycle() - start, uint64_t(64 * 10) + uint64_t(latency) + 40);
 
     drv.set_traffic(70, 60);
     for (int delta : {0, 1, 3}) check(drv, aloe, delta, d, d);

@@ -9,11 +9,13 @@
 
 namespace stereovp::rtl_test {
 
-/// The frames every window block runs: Aloe crops, random frames, degenerate sizes.
+/// The frames every window block runs: Aloe crops, random frames, degenerate sizes
+/// (narrower than the window's radius too); all within the smallest tested
+/// instance's 64 x 32 maximum.
 inline std::vector<kernels::Image8> window_frames() {
     using kernels::test::aloe_crop;
     using kernels::test::random_image;
-    std::vector<kernels::Image8> frames = {aloe_crop(600, 400, 64, 48), aloe_crop(200, 700, 57, 31),
+    std::vector<kernels::Image8> frames = {aloe_crop(600, 400, 64, 32), aloe_crop(200, 700, 57, 31),
                                            random_image(37, 23, 11), random_image(2, 2, 12),
                                            random_image(1, 7, 13), random_image(5, 1, 14),
                                            random_image(1, 1, 15), random_image(16, 9, 16, 250, 255),
