@@ -152,8 +152,10 @@ def run_icarus(workdir, sources, top_text, timeout=120):
     return r.stdout + r.stderr
 
 
-def block_testbench(model, params, width, height, latency):
-    """ap_ctrl_hs + streams of one block skeleton: two frames, the second with back-pressure."""
+def block_testbench(model, params, width, height, latency, lag=0):
+    """ap_ctrl_hs + streams of one block: two frames, the second with back-pressure.
+    The first output follows the first input after `lag` more input positions (the
+    datapath's look-ahead) and LATENCY cycles."""
     aw, ins, outs = model["aw"], model["ins"], model["outs"]
     total = width * height
     p_text = ", ".join(f".{k.upper()}({v})" for k, v in params.items())
@@ -230,10 +232,10 @@ def block_testbench(model, params, width, height, latency):
         wr(16'h04, 32'h1, 4'hF, 2'd0);          // GIE
         n_goal = {total};
         wr(16'h0, 32'h1, 4'hF, 2'd0);           // AP_START
-        rd(16'h0, 32'h0, 2'd0);                 // AP_START cleared itself, busy
+        rd(16'h0, 32'h1, 2'd0);                 // busy; AP_START stays set until ap_ready
         wait_irq;
-        if (first_out - first_in !== {latency}) begin
-            errors = errors + 1; $display("FAIL latency %0d, expected {latency}", first_out - first_in);
+        if (first_out - first_in !== {lag + latency}) begin
+            errors = errors + 1; $display("FAIL latency %0d, expected {lag + latency}", first_out - first_in);
         end
         if ({out_counts}) begin errors = errors + 1; $display("FAIL output count"); end
         rd(16'h0, 32'hE, 2'd0);                 // AP_DONE | AP_IDLE | AP_READY
@@ -241,6 +243,7 @@ def block_testbench(model, params, width, height, latency):
         rd(16'h0C, 32'h1, 2'd0);                // ISR.AP_DONE
         wr(16'h0C, 32'h1, 4'hF, 2'd0);          // toggle it off
         rd(16'h0C, 32'h0, 2'd0);
+        rd(16'h0, 32'hC, 2'd0);                 // AP_START cleared itself at ap_ready
         if (irq !== 1'b0) begin errors = errors + 1; $display("FAIL irq still high"); end
         noisy = 1;                              // second frame: random valid/ready gaps
         n_goal = {2 * total};

@@ -136,6 +136,17 @@ def hls_instances(generated, catalog):
     return result
 
 
+def datapath_lag(block, comp, width):
+    """Input positions a datapath must see beyond a pixel before its output, on top
+    of LATENCY: the window's R rows and R columns below and right of it
+    (models/kernels/window.h). The Hamming correlation's D codes of look-ahead are
+    part of its catalog latency (max_disparity + 1 + ...); the others have none."""
+    if block.rtl_datapath in ("mean_filter", "census_transform", "median_filter"):
+        r = comp["window"] // 2
+        return r * width + r
+    return 0
+
+
 @need
 def test_block_control_and_streams(generated, catalog, tmp_path):
     """ap_start self-clears, ap_done clear-on-read, ISR toggle, interrupt, latency, tlast/tuser."""
@@ -148,7 +159,8 @@ def test_block_control_and_streams(generated, catalog, tmp_path):
         latency = comp["latency"]
         work = tmp_path / comp["type"]
         work.mkdir()
-        tb = rtl_tb.block_testbench(model, params, width=8, height=6, latency=latency)
+        tb = rtl_tb.block_testbench(model, params, width=8, height=6, latency=latency,
+                                    lag=datapath_lag(block, comp, 8))
         return comp["type"], rtl_tb.run_icarus(str(work), files, tb)
 
     with ThreadPoolExecutor(max_workers=2) as pool:
