@@ -7,9 +7,9 @@ from test_xf_stereo import BM, SGBM, SMALL_BM, SMALL_SGBM, H, W, calibrate, pair
 
 
 def without_wall_time(report):
-    """The report less what depends on the host: wall time, MIPS, and the mode itself."""
+    """The report less what depends on the host (wall and CPU time, MIPS) and the mode itself."""
     if isinstance(report, dict):
-        return {k: without_wall_time(v) for k, v in report.items() if k not in ("wall_time", "mips", "timing_only")}
+        return {k: without_wall_time(v) for k, v in report.items() if k not in ("wall_time", "cpu_time_s", "mips", "timing_only")}
     if isinstance(report, list):
         return [without_wall_time(v) for v in report]
     return report
