@@ -4,6 +4,11 @@
 if(NOT TARGET stereovp_verilated)
   return()
 endif()
+# The firmware build generates census_640x480's files; a tree without firmware
+# (the sanitized one) generates them here.
+if(NOT TARGET stereovp_gen_census_640x480)
+  stereovp_generate_soc(census_640x480)
+endif()
 if(NOT TARGET stereovp_gen_pipeline_small)
   stereovp_generate_soc(pipeline_small CONFIG ${PROJECT_SOURCE_DIR}/tests/configs/pipeline_small.yaml)
 endif()
