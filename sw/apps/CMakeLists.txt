@@ -23,15 +23,15 @@ stereovp_firmware(dma_contention CONFIG zu9eg_contention SOURCES dma_contention/
 
 # DMA-fed pipelines of two images in, one disparity map out: one driver
 # (stereo_pipeline/main.c), a header per pipeline naming the roles and options.
-stereovp_firmware(census_stereo CONFIG census_640x480 SOURCES stereo_pipeline/main.c
+stereovp_firmware(census_stereo CONFIG census_640x480 SOURCES stereo_pipeline/main.c ../lib/dma_channel.c
                   DEFINES PIPELINE_HEADER=apps/census_stereo/pipeline.h)
-stereovp_firmware(adsw_stereo CONFIG adsw_640x480 SOURCES stereo_pipeline/main.c
+stereovp_firmware(adsw_stereo CONFIG adsw_640x480 SOURCES stereo_pipeline/main.c ../lib/dma_channel.c
                   DEFINES PIPELINE_HEADER=apps/adsw_stereo/pipeline.h)
 
 # The thesis system, pipelined (sw/apps/xf_stereo/system.h maps the configs' instances to their roles):
 # the same code on the StereoBM and the SemiGlobalBM SoC.
-stereovp_firmware(xf_stereo_bm CONFIG zu9eg_xf_bm_1080p SOURCES xf_stereo/main.c ../lib/stereo_calibration.c)
-stereovp_firmware(xf_stereo_sgbm CONFIG zu9eg_xf_sgbm_1080p SOURCES xf_stereo/main.c ../lib/stereo_calibration.c)
+stereovp_firmware(xf_stereo_bm CONFIG zu9eg_xf_bm_1080p SOURCES xf_stereo/main.c ../lib/stereo_calibration.c ../lib/dma_channel.c)
+stereovp_firmware(xf_stereo_sgbm CONFIG zu9eg_xf_sgbm_1080p SOURCES xf_stereo/main.c ../lib/stereo_calibration.c ../lib/dma_channel.c)
 # Misbehaving firmware (tests/integration/test_misbehave.py): `misbehave CASE`,
 # built for each config whose cases it runs (DMA loopback; HLS blocks).
 stereovp_firmware(misbehave CONFIG zu9eg SOURCES misbehave/main.c)

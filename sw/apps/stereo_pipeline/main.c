@@ -34,6 +34,7 @@
 #include "drivers/hls/hls.h"
 #include "drivers/mmio.h"
 #include "drivers/timer/timer.h"
+#include "lib/dma_channel.h"
 #include "lib/options.h"
 
 #define DEFAULT_FRAMES 3u
@@ -98,15 +99,6 @@ static void setup_blocks(void)
 
 /* ---- DMA ----------------------------------------------------------------- */
 
-struct channel {
-    const char *name;
-    axidma_t *dma;
-    axidma_dir_t dir;
-    unsigned irq;
-    volatile bool done;
-    volatile uint32_t errors;
-    volatile uint64_t done_ticks;
-};
 
 static axidma_t dma_left, dma_right, dma_out_own;
 static axidma_t *const dma_out = PIPE_DMA_OUT_BASE == PIPE_DMA_LEFT_BASE    ? &dma_left
@@ -114,25 +106,11 @@ static axidma_t *const dma_out = PIPE_DMA_OUT_BASE == PIPE_DMA_LEFT_BASE    ? &d
                                                                             : &dma_out_own;
 
 enum { CH_LEFT, CH_RIGHT, CH_OUT, NUM_CHANNELS };
-static struct channel channels[NUM_CHANNELS] = {
+static struct dma_channel channels[NUM_CHANNELS] = {
     [CH_LEFT] = {.name = "left MM2S", .dma = &dma_left, .dir = AXIDMA_MM2S, .irq = PIPE_DMA_LEFT_IRQ},
     [CH_RIGHT] = {.name = "right MM2S", .dma = &dma_right, .dir = AXIDMA_MM2S, .irq = PIPE_DMA_RIGHT_IRQ},
     [CH_OUT] = {.name = "output S2MM", .dma = NULL, .dir = AXIDMA_S2MM, .irq = PIPE_DMA_OUT_IRQ},
 };
-
-static void dma_irq_handler(unsigned irq, void *context)
-{
-    (void)irq;
-    struct channel *ch = context;
-    uint32_t pending = axidma_irq_pending(ch->dma, ch->dir);
-    axidma_irq_ack(ch->dma, pending, ch->dir);
-    if (pending & AXIDMA_IRQ_ERROR)
-        ch->errors = axidma_errors(ch->dma, ch->dir) | AXIDMA_ERROR_INTERNAL;
-    if (pending & (AXIDMA_IRQ_IOC | AXIDMA_IRQ_ERROR)) {
-        ch->done_ticks = timer_ticks();
-        ch->done = true;
-    }
-}
 
 static int setup_dma(void)
 {
@@ -144,10 +122,10 @@ static int setup_dma(void)
         axidma_init(&dma_out_own, PIPE_DMA_OUT_BASE, PIPE_DMA_OUT_LENGTH_WIDTH) != AXIDMA_OK)
         return -1;
     for (unsigned i = 0; i < NUM_CHANNELS; i++) {
-        struct channel *ch = &channels[i];
+        struct dma_channel *ch = &channels[i];
         if (frame_bytes() > ch->dma->max_length)
             return -1;
-        gic_connect(ch->irq, dma_irq_handler, ch);
+        gic_connect(ch->irq, dma_channel_irq, ch);
         gic_enable(ch->irq);
         axidma_irq_enable(ch->dma, AXIDMA_IRQ_IOC | AXIDMA_IRQ_ERROR, ch->dir);
     }
@@ -159,7 +137,7 @@ static bool frame_finished(void)
     for (unsigned i = 0; i < NUM_CHANNELS; i++) {
         if (channels[i].errors)
             return true;
-        if (!channels[i].done)
+        if (channels[i].busy)
             return false;
     }
     return true;
@@ -172,7 +150,7 @@ static bool frame_finished(void)
 static uint64_t run_frame(void)
 {
     for (unsigned i = 0; i < NUM_CHANNELS; i++) {
-        channels[i].done = false;
+        channels[i].busy = true;
         channels[i].errors = 0;
     }
     if (axidma_simple_transfer(dma_out, PIPE_OUT_BASE, frame_bytes(), AXIDMA_S2MM) != AXIDMA_OK) {

@@ -32,6 +32,7 @@
 #include "drivers/hls/hls.h"
 #include "drivers/mmio.h"
 #include "drivers/timer/timer.h"
+#include "lib/dma_channel.h"
 #include "lib/options.h"
 #include "lib/stereo_calibration.h"
 
@@ -93,15 +94,6 @@ static int take_algo(int *argc, char **argv)
 
 /* ---- DMA channels ---------------------------------------------------------- */
 
-struct channel {
-    const char *name;
-    axidma_t *dma;
-    axidma_dir_t dir;
-    unsigned irq;
-    volatile bool busy;
-    volatile uint32_t errors;
-    volatile uint64_t done_ticks;
-};
 
 static axidma_t dma_left, dma_right, dma_mapx_l, dma_mapy_l, dma_mapx_r, dma_mapy_r, dma_match_l, dma_match_r,
     dma_disp;
@@ -112,7 +104,7 @@ enum {
 };
 #define CH(id, label, engine, direction, INST, LINE) \
     [id] = {.name = label, .dma = &engine, .dir = direction, .irq = SOC_##INST##_IRQ_##LINE}
-static struct channel channels[NUM_CHANNELS] = {
+static struct dma_channel channels[NUM_CHANNELS] = {
     CH(CH_LEFT_IN, "left MM2S", dma_left, AXIDMA_MM2S, DMA_LEFT, MM2S),
     CH(CH_LEFT_OUT, "rectified left S2MM", dma_left, AXIDMA_S2MM, DMA_LEFT, S2MM),
     CH(CH_RIGHT_IN, "right MM2S", dma_right, AXIDMA_MM2S, DMA_RIGHT, MM2S),
@@ -127,20 +119,6 @@ static struct channel channels[NUM_CHANNELS] = {
     CH(CH_MATCH_R, "matcher right MM2S", dma_match_r, AXIDMA_MM2S, DMA_MATCH_R, MM2S),
     CH(CH_DISP, "disparity S2MM", dma_disp, AXIDMA_S2MM, DMA_DISP, S2MM),
 };
-
-static void dma_irq_handler(unsigned irq, void *context)
-{
-    (void)irq;
-    struct channel *ch = context;
-    uint32_t pending = axidma_irq_pending(ch->dma, ch->dir);
-    axidma_irq_ack(ch->dma, pending, ch->dir);
-    if (pending & AXIDMA_IRQ_ERROR)
-        ch->errors = axidma_errors(ch->dma, ch->dir) | AXIDMA_ERROR_INTERNAL;
-    if (pending & (AXIDMA_IRQ_IOC | AXIDMA_IRQ_ERROR)) {
-        ch->done_ticks = timer_ticks();
-        ch->busy = false;
-    }
-}
 
 static int setup_dma(void)
 {
@@ -163,8 +141,8 @@ static int setup_dma(void)
         if (axidma_init(engines[i].dma, engines[i].base, engines[i].length_width) != AXIDMA_OK)
             return -1;
     for (unsigned i = 0; i < NUM_CHANNELS; i++) {
-        struct channel *ch = &channels[i];
-        gic_connect(ch->irq, dma_irq_handler, ch);
+        struct dma_channel *ch = &channels[i];
+        gic_connect(ch->irq, dma_channel_irq, ch);
         gic_enable(ch->irq);
         axidma_irq_enable(ch->dma, AXIDMA_IRQ_IOC | AXIDMA_IRQ_ERROR, ch->dir);
     }
@@ -173,7 +151,7 @@ static int setup_dma(void)
 
 static int start(unsigned id, uint64_t address, uint64_t bytes)
 {
-    struct channel *ch = &channels[id];
+    struct dma_channel *ch = &channels[id];
     ch->errors = 0;
     ch->busy = true;
     if (bytes > ch->dma->max_length || axidma_simple_transfer(ch->dma, address, (uint32_t)bytes, ch->dir) != AXIDMA_OK) {
