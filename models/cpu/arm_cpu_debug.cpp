@@ -27,11 +27,21 @@ struct SysReg {
     int uc_reg;  // 0: through the CP interface below
     uint32_t op0, op1, crn, crm, op2;
 };
+// EL2 and EL3 too: firmware started at EL3 (cpu.start_el) takes its
+// exceptions there, and its MMU is set up through the EL3 registers.
 constexpr SysReg kSysRegs[] = {
     {"elr_el1", UC_ARM64_REG_ELR_EL1, 0, 0, 0, 0, 0}, {"esr_el1", UC_ARM64_REG_ESR_EL1, 0, 0, 0, 0, 0},
     {"far_el1", UC_ARM64_REG_FAR_EL1, 0, 0, 0, 0, 0}, {"spsr_el1", 0, 3, 0, 4, 0, 0},
     {"vbar_el1", UC_ARM64_REG_VBAR_EL1, 0, 0, 0, 0, 0}, {"sctlr_el1", 0, 3, 0, 1, 0, 0},
     {"sp_el0", UC_ARM64_REG_SP_EL0, 0, 0, 0, 0, 0},   {"tpidr_el0", UC_ARM64_REG_TPIDR_EL0, 0, 0, 0, 0, 0},
+    {"ttbr0_el1", 0, 3, 0, 2, 0, 0},  {"tcr_el1", 0, 3, 0, 2, 0, 2},  {"mair_el1", 0, 3, 0, 10, 2, 0},
+    {"elr_el2", 0, 3, 4, 4, 0, 1},    {"esr_el2", 0, 3, 4, 5, 2, 0},  {"far_el2", 0, 3, 4, 6, 0, 0},
+    {"spsr_el2", 0, 3, 4, 4, 0, 0},   {"vbar_el2", 0, 3, 4, 12, 0, 0}, {"sctlr_el2", 0, 3, 4, 1, 0, 0},
+    {"hcr_el2", 0, 3, 4, 1, 1, 0},    {"sp_el1", 0, 3, 4, 4, 1, 0},
+    {"elr_el3", 0, 3, 6, 4, 0, 1},    {"esr_el3", 0, 3, 6, 5, 2, 0},  {"far_el3", 0, 3, 6, 6, 0, 0},
+    {"spsr_el3", 0, 3, 6, 4, 0, 0},   {"vbar_el3", 0, 3, 6, 12, 0, 0}, {"sctlr_el3", 0, 3, 6, 1, 0, 0},
+    {"scr_el3", 0, 3, 6, 1, 1, 0},    {"sp_el2", 0, 3, 6, 4, 1, 0},   {"ttbr0_el3", 0, 3, 6, 2, 0, 0},
+    {"tcr_el3", 0, 3, 6, 2, 0, 2},    {"mair_el3", 0, 3, 6, 10, 2, 0},
 };
 constexpr int kRegCount = kRegSys + static_cast<int>(std::size(kSysRegs));
 

@@ -111,3 +111,27 @@ def test_ctrl_c_interrupts_and_monitor_reports_time(tmp_path):
     assert re.search(r"uart0\.CR\s+0xff000000 = 0x00000014", log), log
     assert "in main" in log or "endless" in log, log
     assert rc == 137, err
+
+
+def test_el3_system_registers_after_a_translation_fault(tmp_path):
+    # el3_boot starts at EL3 and takes a translation fault on a load from a
+    # hole in its own page tables; its handler steps ELR_EL3 past the load.
+    # The architecture (ARM DDI 0487, D17.2.37 ESR_ELx) gives ESR_EL3: EC 0x25
+    # (data abort, same EL), IL 1, DFSC 0b000110 (translation fault, level 2).
+    vp = Vp(tmp_path, "el3_boot", "--gdb-wait", "--set", "cpu.start_el=3")
+    g = vp.gdb("break expect_fault", "continue", "print/x $esr_el3", "print/x $far_el3",
+               "print $elr_el3 - fault.elr", "print/x $scr_el3", "print $vbar_el3 == (long)&__vectors_start",
+               "print/x $cpsr & 0xc", "info registers system", "delete", "continue")
+    rc, out, err = vp.wait()
+    log = g.stdout + g.stderr
+    assert "Breakpoint 1, expect_fault" in log, log
+    assert "$1 = 0x96000006" in log, log
+    assert "$2 = 0x20000000" in log, log  # HOLE_VA in el3_boot/main.c
+    assert "$3 = 4" in log, log
+    assert "$4 = 0x436" in log, log  # SCR_EL3_AT_EL3 in sw/bsp/start.S
+    assert "$5 = 1" in log, log
+    assert "$6 = 0xc" in log, log  # PSTATE.EL = 3
+    for name in ("elr_el1", "sctlr_el2", "hcr_el2", "sp_el1", "sctlr_el3", "ttbr0_el3", "tcr_el3", "mair_el3"):
+        assert re.search(rf"^{name}\s+0x", log, re.M), (name, log)
+    assert "el3_boot: PASS" in out, out
+    assert rc == 0, err
