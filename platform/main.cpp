@@ -16,6 +16,7 @@
 #include "platform/opencv_module.h"
 #include "platform/output_file.h"
 #include "platform/platform.h"
+#include "platform/batch.h"
 #include "platform/process_clock.h"
 #include "platform/python_tool.h"
 #include "platform/report.h"
@@ -269,8 +270,10 @@ int sc_main(int argc, char** argv) {
 
 // Our own main instead of libsystemc's: SystemC prints its banner in
 // sc_elab_and_sim before sc_main unless this variable is set.
+// `stereovp batch` forks its runs from here, before SystemC is entered.
 int main(int argc, char** argv) {
     stereovp::mark_main_entry();
     setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+    if (argc >= 2 && std::string(argv[1]) == "batch") return stereovp::batch_server(argc, argv, sc_core::sc_elab_and_sim);
     return sc_core::sc_elab_and_sim(argc, argv);
 }

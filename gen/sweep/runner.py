@@ -3,7 +3,7 @@
 DIR/points/<id>/ holds each finished point (result.json, the report, the
 run's last stderr lines); <id> hashes what the run depends on (design.point_id),
 so an interrupted or extended sweep reruns nothing it has.  Points run on
-local worker threads (each drives one stereovp process) or on a Dask
+local worker threads (each forks its runs from one `stereovp batch` process) or on a Dask
 distributed cluster; either way run_point does the work and this process
 writes the files, so both give the same table.
 """
@@ -24,7 +24,7 @@ from ..errors import GenError
 from ..yamlnode import Node, load_file
 from . import design as design_mod
 from . import table
-from .point import run_point
+from .point import BatchServer, run_point
 from .progress import Progress
 from .rows import row
 from .spec import Spec, load_spec
@@ -150,15 +150,30 @@ Prepare = Callable[[design_mod.Point], Dict[str, Any]]
 
 
 def _local_results(points: List[design_mod.Point], prepare: Prepare, workers: int) -> Outcomes:
-    """Validation runs in the workers too, beside the other points' runs."""
+    """Validation runs in the workers too, beside the other points' runs; each
+    worker thread forks its runs from its own `stereovp batch` server."""
+    local = threading.local()
+    servers: List[BatchServer] = []
+    servers_lock = threading.Lock()
+
     def work(point: design_mod.Point) -> Dict[str, Any]:
         job = prepare(point)
-        return run_point(job) if "config" in job else {"row": job}
+        if "config" not in job:
+            return {"row": job}
+        if not hasattr(local, "server"):
+            local.server = BatchServer(job["bin"])
+            with servers_lock:
+                servers.append(local.server)
+        return run_point(job, local.server)
 
-    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
-        futures = {pool.submit(work, point): point for point in points}
-        for future in concurrent.futures.as_completed(futures):
-            yield futures[future], future.result()
+    try:
+        with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
+            futures = {pool.submit(work, point): point for point in points}
+            for future in concurrent.futures.as_completed(futures):
+                yield futures[future], future.result()
+    finally:
+        for server in servers:
+            server.close()
 
 
 def _dask_results(points: List[design_mod.Point], prepare: Prepare, scheduler: str) -> Outcomes:
