@@ -322,13 +322,14 @@ void ArmCpu::execute_slice() {
 }
 
 void ArmCpu::account() {
-    // Time from the instruction count, rounded once per call so the sum is exact.
-    auto ps = [this](uint64_t n) {
-        return static_cast<uint64_t>(std::llround(static_cast<double>(n) * params_.cpi * 1e12 /
-                                                  static_cast<double>(params_.frequency_hz)));
-    };
-    const uint64_t delta = ps(icount_) - ps(accounted_);
+    // Time from the instruction count, rounded once per call so the sum is
+    // exact. A timer-polling loop (usleep) calls this on every counter read:
+    // the rounded time of what is already accounted is kept, not recomputed.
+    const uint64_t total_ps = static_cast<uint64_t>(std::llround(static_cast<double>(icount_) * params_.cpi * 1e12 /
+                                                                 static_cast<double>(params_.frequency_hz)));
+    const uint64_t delta = total_ps - accounted_ps_;
     accounted_ = icount_;
+    accounted_ps_ = total_ps;
     if (delta) qk_.inc(sc_time::from_value(delta));
 }
 

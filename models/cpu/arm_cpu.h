@@ -218,6 +218,7 @@ private:
     sc_core::sc_time time_limit_ = sc_core::sc_max_time();
     uint64_t icount_ = 0;         // instructions executed
     uint64_t accounted_ = 0;      // instructions already added to the quantum keeper
+    uint64_t accounted_ps_ = 0;   // their time, rounded as account() rounds it
     uint64_t slice_limit_ = 0;    // stop the current slice when icount_ would pass this
     uint64_t slice_start_ = 0;
     // With the bundled Unicorn, translated blocks add their instructions to

@@ -7,7 +7,9 @@ using sc_core::sc_time;
 __extension__ typedef unsigned __int128 uint128;
 
 GenericTimer::GenericTimer(sc_core::sc_module_name name, uint64_t frequency_hz)
-    : sc_module(name), frequency_(frequency_hz) {
+    : sc_module(name),
+      frequency_(frequency_hz),
+      period_ps_(frequency_hz && 1'000'000'000'000ull % frequency_hz == 0 ? 1'000'000'000'000ull / frequency_hz : 0) {
     phys_.line = &physical_irq;
     virt_.line = &virtual_irq;
     SC_HAS_PROCESS(GenericTimer);
@@ -22,6 +24,10 @@ GenericTimer::GenericTimer(sc_core::sc_module_name name, uint64_t frequency_hz)
 uint64_t GenericTimer::count(const sc_time& now) const {
     // Integer arithmetic in picoseconds keeps the count exact and deterministic.
     const uint64_t ps = now.value();
+    // The same floor without a 128-bit division when a tick is a whole number
+    // of picoseconds (100 MHz: 10,000 ps); firmware polling the counter reads it
+    // in every iteration.
+    if (period_ps_) return ps / period_ps_;
     const uint128 ticks = static_cast<uint128>(ps) * frequency_ / 1'000'000'000'000ull;
     return static_cast<uint64_t>(ticks);
 }

@@ -63,6 +63,7 @@ private:
     void update_virtual() { update(virt_); }
 
     uint64_t frequency_;
+    uint64_t period_ps_;  // 10^12 / frequency_ when that is whole, else 0
     Channel phys_;
     Channel virt_;
 };
