@@ -6,8 +6,9 @@ from .cxx_regs import CxxRegs
 from .docs import Docs
 from .rtl import Rtl
 from .soc_header import LinkerMemory, SocHeader
+from .xparameters import XParameters
 
-CONFIG_GENERATORS = (SocHeader, LinkerMemory, Rtl, Docs)
+CONFIG_GENERATORS = (SocHeader, LinkerMemory, XParameters, Rtl, Docs)
 
-__all__ = ["Generator", "OutputDir", "make_env", "CxxModel", "CxxRegs", "CatalogHashHeader", "SocHeader", "LinkerMemory", "Rtl", "Docs",
+__all__ = ["Generator", "OutputDir", "make_env", "CxxModel", "CxxRegs", "CatalogHashHeader", "SocHeader", "LinkerMemory", "XParameters", "Rtl", "Docs",
            "CONFIG_GENERATORS"]
