@@ -4,10 +4,12 @@ from .catalog_hash import CatalogHashHeader
 from .cxx_model import CxxModel
 from .cxx_regs import CxxRegs
 from .docs import Docs
+from .fusesoc import FuseSoc
+from .ipxact import IpXact
 from .rtl import Rtl
 from .soc_header import LinkerMemory, SocHeader
 
-CONFIG_GENERATORS = (SocHeader, LinkerMemory, Rtl, Docs)
+CONFIG_GENERATORS = (SocHeader, LinkerMemory, Rtl, Docs, FuseSoc, IpXact)
 
-__all__ = ["Generator", "OutputDir", "make_env", "CxxModel", "CxxRegs", "CatalogHashHeader", "SocHeader", "LinkerMemory", "Rtl", "Docs",
+__all__ = ["Generator", "OutputDir", "make_env", "CxxModel", "CxxRegs", "CatalogHashHeader", "SocHeader", "LinkerMemory", "Rtl", "Docs", "FuseSoc", "IpXact",
            "CONFIG_GENERATORS"]

@@ -83,6 +83,23 @@ def skeleton_model(block: Block) -> Dict[str, Any]:
             "memories": memories, "block": block, "datapath": block.rtl_datapath}
 
 
+def shared_modules(blocks: List[Block]) -> List[str]:
+    """The shared RTL modules (stereovp_*.v) the hls blocks among `blocks` instantiate."""
+    hls = [b for b in blocks if b.kind == "hls"]
+    shared = ["stereovp_fold"] if hls else []
+    if any(b.window_generator or b.line_buffers for b in hls):
+        shared.append("stereovp_line_buffer")
+    if any(b.window_generator for b in hls):
+        shared += ["stereovp_window", "stereovp_window_clamp"]
+    return shared
+
+
+def block_modules(block: Block) -> List[str]:
+    """Every module of one hls block's RTL, leaves first (its files.f order)."""
+    regs = [f"{block.namespace(w)}_regs" for w in block.register_windows()]
+    return shared_modules([block]) + regs + [block.type]
+
+
 class Rtl(Generator):
     def generate(self, config: Optional[Dict[str, Any]], out: OutputDir) -> None:
         assert config is not None
@@ -92,14 +109,7 @@ class Rtl(Generator):
             if comp["type"] not in types:
                 types.append(comp["type"])
         blocks = [self.catalog.get(t) for t in types]
-        shared = []
-        if any(b.kind == "hls" for b in blocks):
-            shared.append("stereovp_fold")
-        if any(b.kind == "hls" and (b.window_generator or b.line_buffers) for b in blocks):
-            shared.append("stereovp_line_buffer")
-        if any(b.kind == "hls" and b.window_generator for b in blocks):
-            shared += ["stereovp_window", "stereovp_window_clamp"]
-        for name in shared:
+        for name in shared_modules(blocks):
             out.write(f"rtl/{name}.v", self.render(f"{name}.v.j2"))
             files.append(f"{name}.v")
         for block in blocks:
