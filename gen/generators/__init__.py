@@ -6,10 +6,11 @@ from .cxx_regs import CxxRegs
 from .docs import Docs
 from .fusesoc import FuseSoc
 from .ipxact import IpXact
+from .vivado import Vivado
 from .rtl import Rtl
 from .soc_header import LinkerMemory, SocHeader
 
-CONFIG_GENERATORS = (SocHeader, LinkerMemory, Rtl, Docs, FuseSoc, IpXact)
+CONFIG_GENERATORS = (SocHeader, LinkerMemory, Rtl, Docs, FuseSoc, IpXact, Vivado)
 
-__all__ = ["Generator", "OutputDir", "make_env", "CxxModel", "CxxRegs", "CatalogHashHeader", "SocHeader", "LinkerMemory", "Rtl", "Docs", "FuseSoc", "IpXact",
+__all__ = ["Generator", "OutputDir", "make_env", "CxxModel", "CxxRegs", "CatalogHashHeader", "SocHeader", "LinkerMemory", "Rtl", "Docs", "FuseSoc", "IpXact", "Vivado",
            "CONFIG_GENERATORS"]

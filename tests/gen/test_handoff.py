@@ -1,0 +1,186 @@
+"""Hand-off files (fusesoc/, ipxact/, vivado/, constraints/, tb/) of census_640x480,
+checked with the tools that read them: FuseSoC's CAPI2 parser, xmllint against the
+IEEE 1685-2014 schema, tclsh (Vivado commands recorded, not run), Icarus. The
+expectations come from the resolved config and the catalog, not from the generators."""
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT, run
+
+CONFIG = "configs/census_640x480.yaml"
+SCHEMA = os.path.join(ROOT, "third_party", "ipxact-1685-2014", "index.xsd")
+STUB = os.path.join(ROOT, "tests", "gen", "tcl_stub.tcl")
+
+
+@pytest.fixture(scope="module")
+def out(tmp_path_factory):
+    d = tmp_path_factory.mktemp("handoff") / "census"
+    r = run("-m", "gen", CONFIG, "-o", str(d))
+    assert r.returncode == 0, r.stderr
+    return d
+
+
+@pytest.fixture(scope="module")
+def config(catalog):
+    from gen.config import load_config
+    return load_config(os.path.join(ROOT, CONFIG), catalog=catalog)
+
+
+def hls(config):
+    return [c for c in config["components"] if c["kind"] == "hls"]
+
+
+def fusesoc_env():
+    """An environment whose python imports fusesoc: build/pydeps (run.sh), or this one."""
+    env = dict(os.environ)
+    deps = os.environ.get("STEREOVP_PYDEPS", os.path.join(ROOT, "build", "pydeps"))
+    if os.path.isdir(os.path.join(deps, "fusesoc")):
+        env["PYTHONPATH"] = deps
+        return env
+    probe = subprocess.run([sys.executable, "-c", "import fusesoc"], capture_output=True)
+    return env if probe.returncode == 0 else None
+
+
+def test_fusesoc_parses_every_core(out, config):
+    env = fusesoc_env()
+    if env is None:
+        pytest.skip("fusesoc not installed (run.sh installs it into build/pydeps)")
+    cores = sorted(str(p) for p in (out / "fusesoc").glob("*.core"))
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "tests", "gen", "fusesoc_probe.py"), *cores],
+                       capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    info = json.loads(r.stdout)
+    plat = config["platform"]["name"]
+    assert set(info) == {f"stereovp:{plat}:{c['name']}:1.0" for c in hls(config)} | {f"stereovp:{plat}:pl_top:1.0"}
+    rtl = out / "fusesoc"
+    for comp in hls(config):
+        targets = info[f"stereovp:{plat}:{comp['name']}:1.0"]
+        assert {t: targets[t]["tool"] for t in ("lint", "sim", "synth")} == \
+            {"lint": "verilator", "sim": "icarus", "synth": "vivado"}
+        assert targets["lint"]["toplevel"] == comp["type"] and targets["sim"]["toplevel"] == "tb"
+        assert targets["synth"]["parameters"]["MAX_WIDTH"] == comp["max_width"]
+        assert targets["synth"]["parameters"]["LATENCY"] == comp["latency"]
+        files = [f for f, _ in targets["sim"]["files"]]
+        assert f"../tb/{comp['name']}_tb.v" in files and f"../rtl/{comp['type']}.v" in files
+        assert all((rtl / f).resolve().is_file() for f in files), files
+    top = info[f"stereovp:{plat}:pl_top:1.0"]["synth"]
+    assert ("../constraints/clocks.xdc", "xdc") in [tuple(f) for f in top["files"]]
+    listed = [f"../rtl/{f}" for f in (out / "rtl" / "files.f").read_text().split()]
+    assert [f for f, t in top["files"] if t == "verilogSource"] == listed
+
+
+def verilog_ports(text, module):
+    body = re.search(rf"module\s+{module}\b.*?\);", text, re.S)[0]
+    return {m[2]: m[1] for m in re.finditer(r"\b(input|output)\s+wire\s+(?:\[[^\]]*\]\s*)?(\w+)", body)}
+
+
+@pytest.mark.skipif(shutil.which("xmllint") is None, reason="xmllint (libxml2-utils) not installed")
+def test_ipxact_validates_and_matches_catalog_and_rtl(out, config, catalog, tmp_path):
+    import xml.etree.ElementTree as ET
+    ns = {"i": "http://www.accellera.org/XMLSchema/IPXACT/1685-2014"}
+    types = sorted({c["type"] for c in hls(config)})
+    files = [str(out / "ipxact" / t / "component.xml") for t in types]
+    r = subprocess.run(["xmllint", "--noout", "--schema", SCHEMA, *files], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    for t, path in zip(types, files):
+        root = ET.parse(path).getroot()
+        regs = {r.find("i:name", ns).text: r for r in root.iterfind(".//i:register", ns)}
+        window = catalog.get(t).register_windows()[0]
+        assert set(regs) == {reg.name for reg in window.registers}
+        for reg in window.registers:
+            el = regs[reg.name]
+            assert int(el.find("i:addressOffset", ns).text[2:], 16) == reg.offset
+            got = {f.find("i:name", ns).text: (int(f.find("i:bitOffset", ns).text), int(f.find("i:bitWidth", ns).text),
+                                               int(f.find(".//i:value", ns).text[2:], 16))
+                   for f in el.iterfind("i:field", ns)}
+            assert got == {f.name: (f.lsb, f.width, (reg.reset & f.mask) >> f.lsb) for f in reg.fields}, reg.name
+        ports = {p.find("i:name", ns).text: p.find(".//i:direction", ns).text + "put"
+                 for p in root.iterfind(".//i:model/i:ports/i:port", ns)}
+        assert ports == verilog_ports((out / "rtl" / f"{t}.v").read_text(), t), t
+        buses = {b.find("i:name", ns).text for b in root.iterfind(".//i:busInterface", ns)}
+        assert {"s_axi_control"} | {s.name for s in catalog.get(t).streams} <= buses
+    # The schema check is real: a misspelt element fails it.
+    bad = tmp_path / "bad.xml"
+    bad.write_text(open(files[0]).read().replace("<ipxact:bitOffset>", "<ipxact:bitOfset>", 1)
+                   .replace("</ipxact:bitOffset>", "</ipxact:bitOfset>", 1))
+    assert subprocess.run(["xmllint", "--noout", "--schema", SCHEMA, str(bad)], capture_output=True).returncode != 0
+
+
+def tcl_calls(path):
+    r = subprocess.run(["tclsh", STUB, str(path)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    return r.stdout.splitlines()
+
+
+@pytest.mark.skipif(shutil.which("tclsh") is None, reason="tclsh (tcl) not installed")
+def test_vivado_script_builds_the_config(out, config, catalog):
+    lines = tcl_calls(out / "vivado" / "build_bd.tcl")
+    calls = "\n".join(lines)
+    comps = {c["name"]: c for c in config["components"]}
+    for c in hls(config):
+        assert f"CALL create_bd_cell -type ip -vlnv stereovp:hls:{c['type']}:1.0 {c['name']}" in lines
+        assert f"CONFIG.LATENCY {c['latency']}" in calls and f"CALL connect_bd_net ps/pl_clk0 {c['name']}/ap_clk" in lines
+        assert f"-offset 0x{c['base']:08X} -range 0x10000 -target_address_space ps/Data " \
+               f"{c['name']}/s_axi_control/Reg" in calls
+    for t in {c["type"] for c in hls(config)}:
+        for reg in catalog.get(t).register_windows()[0].registers:
+            assert f"CALL ipx::add_register {reg.name} " in calls
+    dmas = [c for c in config["components"] if c["type"] == "axi_dma"]
+    for d in dmas:
+        i = lines.index(f"CALL create_bd_cell -type ip -vlnv xilinx.com:ip:axi_dma {d['name']}")
+        props = lines[i + 2]
+        for key, value in (("c_include_sg", 0), ("c_m_axi_mm2s_data_width", d["data_width"]),
+                           ("c_m_axis_mm2s_tdata_width", d["stream_width"]), ("c_sg_length_width", d["length_width"]),
+                           ("c_mm2s_burst_size", d["max_burst"])):
+            assert f"CONFIG.{key} {value}" in props, (key, props)
+        assert f"-target_address_space {d['name']}/Data_MM2S ps/SAXIGP{2 + int(d['port'][2:])}/" \
+               f"HP{d['port'][2:]}_DDR_LOW" in calls
+    # Every stream of the config: source to sink, through one FIFO of at least its depth.
+    edges = {}
+    for line in lines:
+        m = re.match(r"CALL connect_bd_intf_net (\S+) (\S+)$", line)
+        if m:
+            edges[m[1]] = m[2]
+    for s in config["streams"]:
+        pin = lambda inst, port: f"{inst}/{port.upper() if comps[inst]['kind'] == 'dma' else port}"
+        src, dst = pin(s["from_instance"], s["from_port"]), pin(s["to_instance"], s["to_port"])
+        fifo = edges[src].split("/")[0]
+        assert edges[src] == f"{fifo}/S_AXIS" and edges[f"{fifo}/M_AXIS"] == dst, s
+        depth = int(re.search(rf"CONFIG.FIFO_DEPTH (\d+) .*{fifo}$", calls, re.M)[1])
+        assert depth >= s["depth"]
+    # Interrupts: GIC SPI 121-128 on pl_ps_irq0, 136-143 on pl_ps_irq1; the rest is said.
+    for c in hls(config) + dmas:
+        for line, irq in ((k, v) for k, v in c["irqs"].items() if not k.startswith("_")):
+            pin = f"{c['name']}/interrupt" if c["kind"] == "hls" else f"{c['name']}/{line}_introut"
+            if 121 <= irq <= 128:
+                assert f"CALL connect_bd_net {pin} irq_concat0/In{irq - 121}" in lines
+            else:
+                assert f"WARNING: {pin} uses GIC ID {irq}" in calls
+    assert "CALL connect_bd_net irq_concat0/dout ps/pl_ps_irq0" in lines
+    assert "CONFIG.PSU__CRL_APB__PL0_REF_CTRL__FREQMHZ 100" in calls
+    assert "CONFIG.PSU__CRL_APB__PL1_REF_CTRL__FREQMHZ 250" in calls
+
+
+@pytest.mark.skipif(shutil.which("tclsh") is None, reason="tclsh (tcl) not installed")
+def test_xdc_constrains_the_block_clock(out, config):
+    lines = tcl_calls(out / "constraints" / "clocks.xdc")
+    period = 1e9 / hls(config)[0]["clock"]
+    assert f"CALL create_clock -name ap_clk -period {period:.3f} ap_clk" in lines
+
+
+@pytest.mark.skipif(shutil.which("iverilog") is None, reason="iverilog not installed")
+def test_emitted_testbench_passes(out, tmp_path):
+    """The bench a user gets for hamming (D = 64, 48-bit codes), run as its header says."""
+    rtl = [str(out / "rtl" / f) for f in (out / "rtl" / "files.f").read_text().split()]
+    exe = str(tmp_path / "tb.vvp")
+    subprocess.run(["iverilog", "-g2005", "-s", "tb", "-o", exe, str(out / "tb" / "hamming_tb.v"), *rtl],
+                   check=True, capture_output=True, text=True)
+    r = subprocess.run(["vvp", "-n", exe], capture_output=True, text=True, timeout=120)
+    assert r.stdout.strip().endswith("PASS"), r.stdout
+    assert len(list((out / "tb").glob("*_tb.v"))) == 7
