@@ -12,9 +12,9 @@ PACKAGES=(
   libdw-dev libcapstone-dev gdb-multiarch
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   gcc-aarch64-linux-gnu picolibc-aarch64-linux-gnu
-  python3 python3-yaml python3-jinja2 python3-pytest
+  python3 python3-yaml python3-jinja2 python3-pytest python3-pip
   python3-matplotlib python3-dask python3-distributed
-  verilator iverilog yosys
+  verilator iverilog yosys libxml2-utils tcl
   clang libclang-rt-14-dev
 )
 
@@ -29,6 +29,15 @@ install_missing() {
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
   $sudo apt-get update
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
+}
+
+# PyPI packages, pinned, into build/pydeps (pip --target works beside Debian's
+# externally managed interpreter); tests/gen puts it on the PYTHONPATH of the
+# subprocess that uses it. FuseSoC parses the generated .core files.
+PYDEPS=(fusesoc==2.4.7)
+install_pydeps() {
+  [ -d build/pydeps/fusesoc ] && return
+  python3 -m pip install --quiet --target build/pydeps "${PYDEPS[@]}"
 }
 
 build() {
@@ -63,6 +72,7 @@ case "${1:-}" in
   test)
     install_missing
     build
+    install_pydeps
     ctest --test-dir build --output-on-failure -j 2
     # The whole suite again, sanitized; the first ASan/UBSan report fails it.
     # Labels gen and sw run no C++ of ours (the generator, RTL tools, readelf).

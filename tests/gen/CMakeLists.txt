@@ -5,4 +5,6 @@
 add_test(NAME gen_pytest
   COMMAND ${STEREOVP_GEN_PYTHON} -m pytest -q ${PROJECT_SOURCE_DIR}/tests/gen
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(gen_pytest PROPERTIES LABELS "gen" TIMEOUT 1200)
+# FuseSoC (PyPI) lives in build/pydeps (run.sh); test_handoff.py skips without it.
+set_tests_properties(gen_pytest PROPERTIES LABELS "gen" TIMEOUT 1200
+  ENVIRONMENT "STEREOVP_PYDEPS=${PROJECT_BINARY_DIR}/pydeps")
