@@ -75,6 +75,19 @@ def test_fusesoc_parses_every_core(out, config):
     assert [f for f, t in top["files"] if t == "verilogSource"] == listed
 
 
+def test_fusesoc_sim_target_runs_the_bench(out, config, tmp_path):
+    """`fusesoc run --target sim` of one instance: FuseSoC and edalize build the
+    core's file list with Icarus and the bench passes."""
+    env = fusesoc_env()
+    if env is None or shutil.which("iverilog") is None:
+        pytest.skip("fusesoc or iverilog not installed")
+    name = f"stereovp:{config['platform']['name']}:lr_check"
+    r = subprocess.run([sys.executable, "-m", "fusesoc.main", "--cores-root", str(out / "fusesoc"), "run",
+                        "--build-root", str(tmp_path / "build"), "--target", "sim", name],
+                       capture_output=True, text=True, env=env, cwd=tmp_path, timeout=300)
+    assert r.returncode == 0 and "\nPASS\n" in r.stdout, r.stdout + r.stderr
+
+
 def verilog_ports(text, module):
     body = re.search(rf"module\s+{module}\b.*?\);", text, re.S)[0]
     return {m[2]: m[1] for m in re.finditer(r"\b(input|output)\s+wire\s+(?:\[[^\]]*\]\s*)?(\w+)", body)}
