@@ -160,9 +160,10 @@ def _parameters(parent: ET.Element, block: Block, tag: str) -> None:
     the module parameters, whose values are those IDs: port widths and the
     instantiation follow what the user sets."""
     for p in verilog_params(block):
-        attrib = {"parameterId": p["name"]} if tag == "parameter" else {"usageType": "nontyped"}
-        el = _sub(parent, tag, resolve="user", type="int", **attrib) if tag == "parameter" else \
-            _sub(parent, tag, **attrib)
+        if tag == "parameter":
+            el = _sub(parent, tag, parameterId=p["name"], resolve="user", type="int")
+        else:
+            el = _sub(parent, tag, usageType="nontyped")
         _sub(el, "name", p["name"])
         if p["description"]:
             _sub(el, "description", p["description"])

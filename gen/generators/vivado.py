@@ -90,6 +90,37 @@ def _tcl_text(text: str) -> str:
     return "{" + text.replace("{", "(").replace("}", ")").replace("\\", "/") + "}"
 
 
+def _interrupts(comps: List[Dict[str, Any]]) -> Tuple[List[Dict[str, Any]], List[Dict[str, Any]]]:
+    """(connected, unconnectable) interrupt pins: on a pl_ps_irq line, or outside those IDs."""
+    irqs, unmapped = [], []
+    for c in comps:
+        for line, irq in sorted((k, v) for k, v in c["irqs"].items() if not k.startswith("_")):
+            pin = f"{c['name']}/interrupt" if c["kind"] == "hls" else f"{c['name']}/{line}_introut"
+            where = irq_pin(irq)
+            (irqs if where else unmapped).append({"pin": pin, "irq": irq, "group": where[0] if where else "",
+                                                   "bit": where[1] if where else 0})
+    return irqs, unmapped
+
+
+def _streams(config: Dict[str, Any], comps: Dict[str, Dict[str, Any]], dom: Dict[int, int]) -> List[Dict[str, Any]]:
+    """Each config stream's two pins (Xilinx IP names theirs in upper case) and its FIFO."""
+    streams = []
+    for i, s in enumerate(config.get("streams") or []):
+        ends = []
+        for inst, port in ((s["from_instance"], s["from_port"]), (s["to_instance"], s["to_port"])):
+            comp = comps[inst]
+            ends.append({"pin": f"{inst}/{port.upper() if comp['kind'] == 'dma' else port}",
+                         "domain": dom.get(comp.get("clock"), 0)})
+        depth = s.get("depth") or 0
+        fifo = None
+        if depth:
+            fifo = {"name": f"fifo_st{i}", "depth": max(16, 1 << expr.clog2(depth)), "bytes": (s["width"] + 7) // 8,
+                    "async": int(ends[0]["domain"] != ends[1]["domain"])}
+        streams.append({"from": s["from"], "to": s["to"], "src": ends[0], "dst": ends[1], "fifo": fifo,
+                        "depth": depth})
+    return streams
+
+
 def bd_model(config: Dict[str, Any], catalog: Any) -> Dict[str, Any]:
     domains = clock_domains(config)
     dom = {f: i for i, f in enumerate(domains)}
@@ -141,27 +172,8 @@ def bd_model(config: Dict[str, Any], catalog: Any) -> Dict[str, Any]:
                     "domain": pdom, "clocks": clocks, "dmas": users, "smc": f"smc_{pname}",
                     "ddr_seg": f"ps/SAXIGP{hp[1]}/{hp[0].split('_')[2]}_DDR_LOW"})
     ddr = [c for c in config["components"] if c["type"] == "ddr4"]
-    irqs, unmapped = [], []
-    for c in hls + dmas:
-        for line, irq in sorted((k, v) for k, v in c["irqs"].items() if not k.startswith("_")):
-            pin = f"{c['name']}/interrupt" if c["kind"] == "hls" else f"{c['name']}/{line}_introut"
-            where = irq_pin(irq)
-            (irqs if where else unmapped).append({"pin": pin, "irq": irq, "group": where[0] if where else "",
-                                                   "bit": where[1] if where else 0})
-    streams = []
-    for i, s in enumerate(config.get("streams") or []):
-        ends = []
-        for inst, port in ((s["from_instance"], s["from_port"]), (s["to_instance"], s["to_port"])):
-            comp = comps[inst]
-            ends.append({"pin": f"{inst}/{port.upper() if comp['kind'] == 'dma' else port}",
-                         "domain": dom.get(comp.get("clock"), 0)})
-        depth = s.get("depth") or 0
-        fifo = None
-        if depth:
-            fifo = {"name": f"fifo_st{i}", "depth": max(16, 1 << expr.clog2(depth)), "bytes": (s["width"] + 7) // 8,
-                    "async": int(ends[0]["domain"] != ends[1]["domain"])}
-        streams.append({"from": s["from"], "to": s["to"], "src": ends[0], "dst": ends[1], "fifo": fifo,
-                        "depth": depth})
+    irqs, unmapped = _interrupts(hls + dmas)
+    streams = _streams(config, comps, dom)
     if len(domains) > MAX_PL_CLOCKS:
         errors.append(f"{len(domains)} clock domains; the PS has {MAX_PL_CLOCKS} PL clocks (pl_clk0..3)")
     return {"config": config, "platform": config["platform"]["name"], "part": PART, "version": VERSION,
