@@ -68,6 +68,10 @@ set(STEREOVP_GEN_DEPENDS
   ${_gen_src}/generators/rtl.py
   ${_gen_src}/generators/docs.py
   ${_gen_src}/generators/pl_top.py
+  ${_gen_src}/generators/fusesoc.py
+  ${_gen_src}/generators/ipxact.py
+  ${_gen_src}/generators/vivado.py
+  ${_gen_src}/testbench.py
   ${_gen_src}/schema/soc.yaml
   ${_gen_src}/schema/hls.yaml
   ${_templates}
