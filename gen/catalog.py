@@ -24,6 +24,13 @@ HLS_FILE = os.path.join(GEN_DIR, "schema", "hls.yaml")
 
 ACCESS_MODES = ("rw", "ro", "wo", "w1c", "w1s", "tow", "rc")
 RESERVED_MODES = ("error", "raz_wi")
+# Which side wins when hardware and a bus access change a field in the same
+# cycle (PeakRDL's `precedence`). Fields software can only clear, toggle or not
+# write at all hold hardware events (done, ready, interrupt status): hardware
+# first, so that no event is lost to a same-cycle read or write. Stored fields:
+# software first, so that a command written in the cycle hardware clears it stays.
+PRECEDENCES = ("hw", "sw")
+HW_FIRST_ACCESS = ("ro", "rc", "w1c", "tow")
 KINDS = ("memory", "peripheral", "dma", "hls")
 C_NAME = re.compile(r"^[A-Z][A-Z0-9_]*$")
 TYPE_NAME = re.compile(r"^[a-z][a-z0-9_]*$")
@@ -43,6 +50,11 @@ class Field:
     msb: int
     access: str
     description: str = ""
+    precedence: str = ""   # "hw" or "sw"; "" = the default of the access mode
+
+    @property
+    def hw_first(self) -> bool:
+        return (self.precedence or ("hw" if self.access in HW_FIRST_ACCESS else "sw")) == "hw"
 
     @property
     def width(self) -> int:
@@ -83,7 +95,9 @@ class Register:
 
     def spec_masks(self) -> Dict[str, int]:
         """The RegisterSpec masks (models/common/register_spec.h)."""
-        return {m: self.mask(m) for m in ("rw", "w1c", "w1s", "tow", "wo", "rc")}
+        masks = {m: self.mask(m) for m in ("rw", "w1c", "w1s", "tow", "wo", "rc")}
+        masks["hw_first"] = sum(f.mask for f in self.fields if f.hw_first)
+        return masks
 
 
 @dataclass(frozen=True)
@@ -242,8 +256,10 @@ class _Loader:
         name = self._str(self.node, "rtl_datapath")
         if name is None:
             return ""
-        if not TYPE_NAME.match(name) or not os.path.isfile(os.path.join(DATAPATH_DIR, f"{name}.v.j2")):
-            known = sorted(f[:-5] for f in os.listdir(DATAPATH_DIR) if f.endswith(".v.j2"))
+        # `placeholder` is the default core and `_*` are fragments the datapaths include.
+        known = sorted(f[:-5] for f in os.listdir(DATAPATH_DIR)
+                       if f.endswith(".v.j2") and TYPE_NAME.match(f[:-5]) and f[:-5] != "placeholder")
+        if name not in known:
             self.err(self.node.get("rtl_datapath").loc, "rtl_datapath",
                      f"no datapath template '{name}' (gen/templates/datapath/: {', '.join(known)})")
             return ""
@@ -471,6 +487,7 @@ class _Loader:
             f = fnode.plain()
             fpath = f"{path}.fields[{i}]"
             name, bits, mode = f.get("name"), f.get("bits"), f.get("access", access)
+            precedence = f.get("precedence", "")
             if not isinstance(name, str) or not C_NAME.match(name):
                 self.err(fnode.loc, fpath, f"field names are UPPER_CASE identifiers, got '{name}'")
                 continue
@@ -481,7 +498,11 @@ class _Loader:
             if mode not in ACCESS_MODES:
                 self.err(fnode.loc, f"{fpath}.access", f"unknown access '{mode}' (one of {', '.join(ACCESS_MODES)})")
                 continue
-            new = Field(name, msb_lsb[1], msb_lsb[0], mode, str(f.get("description", "")))
+            if precedence not in ("",) + PRECEDENCES:
+                self.err(fnode.loc, f"{fpath}.precedence",
+                         f"precedence must be hw (hardware wins a same-cycle access) or sw, got '{precedence}'")
+                continue
+            new = Field(name, msb_lsb[1], msb_lsb[0], mode, str(f.get("description", "")), precedence)
             for old in fields:
                 if old.name == name:
                     self.err(fnode.loc, fpath, f"field '{name}' defined twice")

@@ -26,6 +26,7 @@ def element_model(reg: Register, index: int) -> Dict[str, Any]:
     return {"id": f"r_{ident}", "reg": reg.name, "index": index, "offset": offset,
             "word": offset // 4, "label": ident, "reset": reg.reset, "reset_param": reg.reset_param, "store": store,
             "w1c": m["w1c"], "w1s": m["w1s"], "tow": m["tow"], "wo": m["wo"], "rc": m["rc"],
+            "hw_first": m["hw_first"] & owned,
             "owned": owned, "writable": bool(store | m["w1c"] | m["w1s"] | m["tow"])}
 
 

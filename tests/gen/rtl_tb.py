@@ -1,8 +1,9 @@
 """Builds Icarus testbenches for the generated RTL, with expectations from the catalog.
 
 The register-semantics model here mirrors models/common/register_bank.cpp
-(rw/wo stored, w1c, w1s, tow, wo reads 0, rc cleared by a read), so the RTL is
-checked against the same rules the VP uses.
+(rw/wo stored, w1c, w1s, tow, wo reads 0, rc cleared by a read, and the
+per-field precedence of a hardware change in the cycle of a bus access), so
+the RTL is checked against the same rules the VP uses.
 """
 import os
 import subprocess
@@ -23,14 +24,31 @@ class Element:
         return value
 
     def write(self, data, strb=0xF):
+        self.v = self._bus(self.v, data, strb) & self.e["owned"] & 0xFFFFFFFF
+
+    def _bus(self, v, data, strb):
         e = self.e
         mask = sum(0xFF << (8 * i) for i in range(4) if strb >> i & 1)
         bits = data & mask
-        v = (self.v & ~(e["store"] & mask)) | (bits & e["store"])
+        v = (v & ~(e["store"] & mask)) | (bits & e["store"])
         v &= ~(bits & e["w1c"])
         v |= bits & e["w1s"]
-        v ^= bits & e["tow"]
-        self.v = v & e["owned"] & 0xFFFFFFFF
+        return v ^ (bits & e["tow"])
+
+    def same_cycle(self, op, hw_set, hw_clr, data=0, strb=0xF):
+        """One bus access `op` ("rd" or "wr") with a hardware set/clear in the same
+        cycle; returns what a read returns (the value before the cycle)."""
+        e, v = self.e, self.v
+        before = v & ~e["wo"] & e["owned"]
+
+        def access(x):
+            x = self._bus(x, data, strb) if op == "wr" else x
+            return x & ~e["rc"] if op == "rd" else x
+
+        sw = access((v & ~hw_clr) | hw_set)           # software first: hardware, then the bus
+        hw = (access(v) & ~hw_clr) | hw_set           # hardware first: the bus, then hardware
+        self.v = ((sw & ~e["hw_first"]) | (hw & e["hw_first"])) & e["owned"] & 0xFFFFFFFF
+        return before if op == "rd" else None
 
 
 def master_tasks(prefix, aw):
@@ -140,6 +158,61 @@ endmodule
 """
 
 
+def same_cycle_ops(model):
+    """(element, op, data, hw_set, hw_clr, read value or None, value after) for every
+    element: a read and writes of ones and of zeros, each with every owned bit set,
+    then cleared, by hardware in the cycle the access is accepted."""
+    steps = []
+    for e in model["elements"]:
+        el = Element(e)
+        for op, data in (("rd", 0), ("wr", 0xFFFFFFFF), ("wr", 0)):
+            for hw_set, hw_clr in ((e["owned"], 0), (0, e["owned"])):
+                got = el.same_cycle(op, hw_set, hw_clr, data)
+                steps.append((e, op, data, hw_set, hw_clr, got, el.read()))
+    return steps
+
+
+def same_cycle_testbench(model):
+    """Drives <REG>_hw_set/_hw_clr from the <REG>_rd/_wr pulses (the cycle the
+    element's bus access is accepted) and checks the read value and the result."""
+    aw, module = model["aw"], model["module"]
+    conns = [f".s_axi_{n}({n})" for n in (
+        "awaddr", "awvalid", "awready", "wdata", "wstrb", "wvalid", "wready", "bresp", "bvalid",
+        "bready", "araddr", "arvalid", "arready", "rdata", "rresp", "rvalid", "rready")]
+    decl = []
+    for r in model["registers"]:
+        n, w, c = r["name"], 32 * r["count"], r["count"]
+        decl.append(f"    reg  [{w - 1}:0] {n}_arm_set = 0, {n}_arm_clr = 0; wire [{c - 1}:0] {n}_wr, {n}_rd;")
+        pulse = f"(|{n}_wr || |{n}_rd)"
+        conns += [f".{n}_hw_set({pulse} ? {n}_arm_set : {w}'d0)", f".{n}_hw_clr({pulse} ? {n}_arm_clr : {w}'d0)",
+                  f".{n}_q()", f".{n}_wr({n}_wr)", f".{n}_rd({n}_rd)"]
+    lines = []
+    for e, op, data, hw_set, hw_clr, got, after in same_cycle_ops(model):
+        sl = f"[{32 * e['index'] + 31}:{32 * e['index']}]"
+        lines.append(f"        {e['reg']}_arm_set{sl} = 32'h{hw_set:08X}; {e['reg']}_arm_clr{sl} = 32'h{hw_clr:08X};")
+        if op == "rd":
+            lines.append(f"        rd({aw}'h{e['offset']:X}, 32'h{got:08X}, 2'd0);")
+        else:
+            lines.append(f"        wr({aw}'h{e['offset']:X}, 32'h{data:08X}, 4'hF, 2'd0);")
+        lines.append(f"        {e['reg']}_arm_set{sl} = 0; {e['reg']}_arm_clr{sl} = 0;")
+        lines.append(f"        rd({aw}'h{e['offset']:X}, 32'h{after:08X}, 2'd0);")
+    return f"""module tb;
+    reg clk = 0, rstn = 0;
+    always #5 clk = !clk;
+{master_tasks('', aw)}
+{chr(10).join(decl)}
+    {module} dut (.s_axi_aclk(clk), .s_axi_aresetn(rstn), {', '.join(conns)});
+    initial begin
+        repeat (3) @(negedge clk);
+        rstn = 1;
+{chr(10).join(lines)}
+        if (errors == 0) $display("PASS");
+        $finish;
+    end
+endmodule
+"""
+
+
 def run_icarus(workdir, sources, top_text, timeout=120):
     """Compile with iverilog -g2005 and run; returns vvp's stdout."""
     tb = os.path.join(workdir, "tb.v")
@@ -152,8 +225,10 @@ def run_icarus(workdir, sources, top_text, timeout=120):
     return r.stdout + r.stderr
 
 
-def block_testbench(model, params, width, height, latency, lag=0):
-    """ap_ctrl_hs + streams of one block: two frames, the second with back-pressure.
+def block_testbench(model, params, width, height, latency, lag=0, polled_frames=12):
+    """ap_ctrl_hs + streams of one block: two frames, the second with back-pressure,
+    then `polled_frames` back to back (AUTO_RESTART) while CTRL is read without a
+    pause: every AP_DONE must reach a read, even one set in the cycle a read is accepted.
     The first output follows the first input after `lag` more input positions (the
     datapath's look-ahead) and LATENCY cycles."""
     aw, ins, outs = model["aw"], model["ins"], model["outs"]
@@ -193,7 +268,8 @@ def block_testbench(model, params, width, height, latency, lag=0):
 {master_tasks('', aw)}
 {chr(10).join(decl)}
     wire irq;
-    integer cycle = 0, n_in = 0, n_goal = 0, first_in = -1, first_out = -1, t;
+    integer cycle = 0, n_in = 0, n_goal = 0, first_in = -1, first_out = -1, t, dones = 0;
+    reg  [31:0] ctrl_v = 0;
     reg noisy = 0;
     {model['module']} #({p_text}) dut (.ap_clk(clk), .ap_rst_n(rstn), .interrupt(irq),
         .s_axi_control_awaddr(awaddr), .s_axi_control_awvalid(awvalid), .s_axi_control_awready(awready),
@@ -215,6 +291,17 @@ def block_testbench(model, params, width, height, latency, lag=0):
 {drive}
 {backp}
     end
+    task rd_ctrl;                               // CTRL into ctrl_v; counts the AP_DONEs seen
+        begin
+            @(negedge clk); araddr = 0; arvalid = 1;
+            while (!arready) @(negedge clk);
+            @(negedge clk); arvalid = 0; rready = 1;
+            while (!rvalid) @(negedge clk);
+            ctrl_v = rdata;
+            if (rdata[1]) dones = dones + 1;
+            @(negedge clk); rready = 0;
+        end
+    endtask
     task wait_irq;
         begin
             t = 0;
@@ -251,6 +338,17 @@ def block_testbench(model, params, width, height, latency, lag=0):
         wait_irq;
         if ({out_counts}) begin errors = errors + 1; $display("FAIL output count, frame 2"); end
         rd(16'h400, 32'h0, 2'd2);               // unmapped offset: SLVERR, reads 0
+        rd(16'h0, 32'hE, 2'd0);                 // frame 2's AP_DONE, read away
+        n_goal = {(3 + polled_frames) * total};     // one frame more for the one in flight at the stop
+        wr(16'h0, 32'h81, 4'hF, 2'd0);          // AP_START | AUTO_RESTART
+        while (n_out0 < {(2 + polled_frames) * total}) rd_ctrl;
+        wr(16'h0, 32'h0, 4'hF, 2'd0);           // stop after the frame in flight
+        t = 0;
+        while (!ctrl_v[2] && t < 20000) begin rd_ctrl; t = t + 1; end
+        if (!ctrl_v[2] || dones !== n_out0 / {total} - 2) begin
+            errors = errors + 1;
+            $display("FAIL %0d AP_DONE read for %0d frames", dones, n_out0 / {total} - 2);
+        end
         if (errors == 0) $display("PASS");
         $finish;
     end

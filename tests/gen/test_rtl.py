@@ -108,6 +108,41 @@ def find_rtl(generated, module):
 
 
 @need
+def test_same_cycle_precedence_of_every_register(generated, catalog, tmp_path):
+    """A hardware set/clear in the cycle a read or write is accepted, on every element:
+    hw-first fields keep the hardware change, sw-first fields the bus's."""
+    def one(item):
+        block, window = item
+        model = regs_model(block, window)
+        work = tmp_path / model["module"]
+        work.mkdir()
+        out = rtl_tb.run_icarus(str(work), [find_rtl(generated, model["module"])],
+                                rtl_tb.same_cycle_testbench(model))
+        return model["module"], out
+
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        for module, out in pool.map(one, all_windows(catalog)):
+            assert out.strip().endswith("PASS"), f"{module}:\n{out}"
+
+
+def test_same_cycle_cases_of_the_hls_control_registers(catalog):
+    """The races found on the bus (issue 16 item 5), as the model states them."""
+    model = regs_model(catalog.get("mean_filter"), catalog.get("mean_filter").register_windows()[0])
+    el = {e["reg"]: e for e in model["elements"]}
+    ctrl = rtl_tb.Element(el["CTRL"])
+    ctrl.v = 0x0                                   # running
+    assert ctrl.same_cycle("rd", hw_set=0x2, hw_clr=0) == 0x0   # AP_DONE set as CTRL is read
+    assert ctrl.read() & 0x2                      # ... is not lost: the next read sees it
+    ctrl.v = 0x0
+    ctrl.same_cycle("wr", hw_set=0, hw_clr=0x1, data=0x1)      # AP_START written as hardware clears it
+    assert ctrl.read() & 0x1
+    isr = rtl_tb.Element(el["ISR"])
+    isr.v = 0x1
+    isr.same_cycle("wr", hw_set=0x1, hw_clr=0, data=0x1)       # toggled off as hardware sets it
+    assert isr.read() == 0x1
+
+
+@need
 def test_every_register_of_every_block(generated, catalog, tmp_path):
     """reset values, rw read-back, ro unchanged, wo reads 0, w1c/w1s/tow, rc, byte strobes, SLVERR."""
     def one(item):
