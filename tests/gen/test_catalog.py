@@ -65,6 +65,10 @@ def test_hls_layout(catalog):
     m = ctrl.spec_masks()
     assert (m["rw"], m["rc"]) == (0x81, 0x2)
     assert reg(lr, "ISR").spec_masks()["tow"] == 0x3
+    # Same-cycle precedence (issue 16): the events AP_DONE (rc), AP_IDLE and AP_READY (ro) and
+    # the ISR bits (tow) are hardware first; AP_START and AUTO_RESTART (rw) software first.
+    assert (m["hw_first"], reg(lr, "ISR").spec_masks()["hw_first"], reg(lr, "GIE").spec_masks()["hw_first"]) == (
+        0x2 | 0x4 | 0x8, 0x3, 0x0)
     assert [(r.name, r.offset) for r in lr.register_windows()[0].registers][4:] == [
         ("WIDTH", 0x10), ("HEIGHT", 0x18), ("DELTA", 0x20), ("MAX_DISPARITY", 0x28)]
     # The run-time range resets to the instance's synthesised max_disparity (catalog default 64).
@@ -73,10 +77,18 @@ def test_hls_layout(catalog):
     assert (reg(catalog.get("hamming_correlation"), "MAX_DISPARITY").offset, reg(lr, "DELTA").reset_param) == (0x20, "")
 
 
+@pytest.mark.parametrize("access,precedence,hw_first", [
+    ("rc", "", True), ("tow", "", True), ("w1c", "", True), ("ro", "", True),
+    ("rw", "", False), ("w1s", "", False), ("wo", "", False), ("rc", "sw", False), ("rw", "hw", True)])
+def test_field_precedence_defaults_and_overrides(access, precedence, hw_first):
+    assert cat.Field("F", 0, 0, access, "", precedence).hw_first is hw_first
+
+
 def test_dma_registers(catalog):
     dma = catalog.get("axi_dma")
     sr = reg(dma, "S2MM_DMASR")
     assert sr.offset == 0x34 and sr.spec_masks()["w1c"] == 0x7000
+    assert sr.spec_masks()["hw_first"] & 0x7000 == 0x7000
     assert reg(dma, "S2MM_LENGTH").offset == 0x58
     # PG021: DMACR resets to 0x00010002 (bit 1 reads as 1), reserved offsets read 0 with OKAY.
     assert reg(dma, "MM2S_DMACR").reset == 0x00010002 and reg(dma, "MM2S_DMACR").mask("ro") == 0x2
