@@ -33,6 +33,8 @@ StreamBlock::StreamBlock(sc_core::sc_module_name name, const HlsBlockSpec& spec)
         port_names_.push_back(s.name);
     }
     target_socket.register_b_transport(this, &StreamBlock::b_transport);
+    // A bus access happens at its annotated time, a hardware change at the kernel's.
+    regs_.set_instant_source([this] { return (sc_time_stamp() + access_delay_).value(); });
     regs_.on_write(hc::CTRL::offset, [this](uint32_t, uint32_t old, uint32_t) { on_ctrl_write(old); });
     for (uint32_t r : {hc::GIE::offset, hc::IER::offset, hc::ISR::offset})
         regs_.on_write(r, [this](uint32_t, uint32_t, uint32_t) { update_irq(); });
@@ -63,7 +65,11 @@ void StreamBlock::connect(const std::string& port, AxiStreamChannel* channel) {
     throw std::invalid_argument(std::string(name()) + ": no stream port '" + port + "'");
 }
 
-void StreamBlock::b_transport(tlm::tlm_generic_payload& trans, sc_time&) { serve_register_access(regs_, trans); }
+void StreamBlock::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay) {
+    access_delay_ = delay;
+    serve_register_access(regs_, trans);
+    access_delay_ = sc_core::SC_ZERO_TIME;
+}
 
 void StreamBlock::on_ctrl_write(uint32_t old) {
     const bool start = regs_.get(hc::CTRL::offset) & hc::CTRL::AP_START::mask;

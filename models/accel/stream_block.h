@@ -202,6 +202,7 @@ private:
     catalog::Resources resources_;
     RegisterBank regs_;
     sc_core::sc_time period_;
+    sc_core::sc_time access_delay_;   ///< the annotated delay of the bus access being served
     std::vector<std::string> port_names_;
     std::vector<Port> inputs_, outputs_;
     sc_core::sc_event start_;

@@ -15,7 +15,10 @@ RegisterBank::RegisterBank(std::string name, const RegisterSpec* specs, std::siz
 }
 
 void RegisterBank::reset() {
-    for (auto& s : slots_) s.value = s.spec->reset;
+    for (auto& s : slots_) {
+        s.value = s.spec->reset;
+        begin_instant(s, true);
+    }
 }
 
 const RegisterBank::Slot* RegisterBank::find(uint64_t offset) const {
@@ -43,10 +46,44 @@ RegisterBank::Slot& RegisterBank::slot(uint32_t spec_offset, uint32_t index) {
 }
 
 uint32_t RegisterBank::get(uint32_t spec_offset, uint32_t index) const { return slot(spec_offset, index).value; }
-void RegisterBank::set(uint32_t spec_offset, uint32_t value, uint32_t index) { slot(spec_offset, index).value = value; }
-void RegisterBank::set_bits(uint32_t spec_offset, uint32_t bits, uint32_t index) { slot(spec_offset, index).value |= bits; }
+// The device's own value overrides this instant's changes as well.
+void RegisterBank::set(uint32_t spec_offset, uint32_t value, uint32_t index) {
+    Slot& s = slot(spec_offset, index);
+    s.value = value;
+    begin_instant(s, true);
+}
+
+void RegisterBank::set_bits(uint32_t spec_offset, uint32_t bits, uint32_t index) {
+    change(slot(spec_offset, index), {bits, bits, 0}, true);
+}
+
 void RegisterBank::clear_bits(uint32_t spec_offset, uint32_t bits, uint32_t index) {
-    slot(spec_offset, index).value &= ~bits;
+    change(slot(spec_offset, index), {bits, 0, 0}, true);
+}
+
+RegisterBank::Change RegisterBank::Change::then(const Change& next) const {
+    // Bits `next` assigns take its value; bits only this one assigns, this
+    // value toggled by `next`; the rest toggle by both.
+    Change c;
+    c.assign = assign | next.assign;
+    c.value = (next.assign & (next.value ^ next.toggle)) | (assign & ~next.assign & (value ^ toggle ^ next.toggle));
+    c.toggle = (toggle ^ next.toggle) & ~c.assign;
+    return c;
+}
+
+void RegisterBank::begin_instant(Slot& s, bool restart) {
+    const uint64_t now = now_ ? now_() : s.instant + 1;
+    if (now == s.instant && !restart) return;
+    s.instant = now;
+    s.start = s.value;
+    s.hw = s.bus = Change{};
+}
+
+void RegisterBank::change(Slot& s, const Change& c, bool by_hardware) {
+    begin_instant(s);
+    (by_hardware ? s.hw : s.bus) = (by_hardware ? s.hw : s.bus).then(c);
+    const uint32_t hw_first = s.spec->hw_first;
+    s.value = (s.bus.apply(s.hw.apply(s.start)) & ~hw_first) | (s.hw.apply(s.bus.apply(s.start)) & hw_first);
 }
 
 void RegisterBank::on_write(uint32_t spec_offset, WriteHook hook) {
@@ -94,8 +131,11 @@ RegisterBank::Status RegisterBank::read_word(uint64_t offset, uint8_t* data, uns
     }
     for (auto& [spec, hook] : read_hooks_)
         if (spec == s->spec) hook(s->index);
+    begin_instant(*s);
     const uint32_t visible = s->value & ~s->spec->wo;
+    // The rc bits returned are consumed; the instant's later changes start from here.
     s->value &= ~s->spec->rc;
+    begin_instant(*s, true);
     const uint32_t lane_value = (visible & mask) >> shift;
     for (unsigned i = 0; i < length; ++i) data[i] = static_cast<uint8_t>(lane_value >> (8 * i));
     return Status::ok;
@@ -112,13 +152,8 @@ RegisterBank::Status RegisterBank::write_word(uint64_t offset, const uint8_t* da
     const uint32_t written = (raw << shift) & mask;
     const RegisterSpec& sp = *s->spec;
     const uint32_t old = s->value;
-    uint32_t v = old;
-    v = (v & ~(sp.rw & mask)) | (written & sp.rw);
-    v &= ~(written & sp.w1c);
-    v |= written & sp.w1s;
-    v ^= written & sp.tow;
-    v = (v & ~(sp.wo & mask)) | (written & sp.wo);
-    s->value = v;
+    const uint32_t stored = (sp.rw | sp.wo) & mask;
+    change(*s, {stored | (written & (sp.w1c | sp.w1s)), (written & (stored | sp.w1s)), written & sp.tow}, false);
     for (auto& [spec, hook] : write_hooks_)
         if (spec == s->spec) hook(s->index, old, written);
     return Status::ok;

@@ -18,6 +18,19 @@ namespace stereovp {
 /// behind the interconnect's width converter. Anything else is an error
 /// reply. Offsets without a register answer as the window's ReservedOffsets
 /// policy says.
+///
+/// Same-instant precedence: a TLM model has no clock edge at which a
+/// hardware event and a bus access meet, so the bank takes a time source and
+/// calls two changes of a register at the same instant simultaneous, as the
+/// generated RTL (gen/templates/axil_regs.v.j2) does two in one clock cycle,
+/// whatever order the simulation calls them in: on RegisterSpec::hw_first bits
+/// the bus access, then the hardware changes (set_bits, clear_bits): an
+/// interrupt bit set as software toggles or clears it stays set; on the others
+/// the hardware, then the bus: AP_START written as hardware clears it stays
+/// set. A read returns the current value and clears only the rc bits it
+/// returns, and later changes of that instant start from what it returned, so
+/// each event is seen by one read. Without a time source every call is an
+/// instant of its own.
 class RegisterBank {
 public:
     enum class Status { ok, unmapped, bad_size };
@@ -43,6 +56,11 @@ public:
     void set_bits(uint32_t spec_offset, uint32_t bits, uint32_t index = 0);
     void clear_bits(uint32_t spec_offset, uint32_t bits, uint32_t index = 0);
 
+    /// The current simulated instant in any unit (a StreamBlock's is the
+    /// picosecond, a bus access at its annotated time), for the precedence
+    /// above; called on every access and hardware change.
+    void set_instant_source(std::function<uint64_t()> now) { now_ = std::move(now); }
+
     void on_write(uint32_t spec_offset, WriteHook hook);
     void on_read(uint32_t spec_offset, ReadHook hook);
 
@@ -52,11 +70,28 @@ public:
     const std::string& name() const { return name_; }
 
 private:
+    /// x -> ((x & ~assign) | value) ^ toggle: what a bus access or the
+    /// hardware does to a register at an instant (`value` lies within `assign`).
+    struct Change {
+        uint32_t assign = 0, value = 0, toggle = 0;
+        uint32_t apply(uint32_t x) const { return ((x & ~assign) | value) ^ toggle; }
+        /// This change, then `next`.
+        Change then(const Change& next) const;
+    };
     struct Slot {
         const RegisterSpec* spec;
         uint32_t index;
         uint32_t value;
+        // The current instant: the value before it and its changes so far.
+        uint64_t instant = ~uint64_t{0};
+        uint32_t start = 0;
+        Change hw, bus;
     };
+    /// Starts `s`'s record of an instant at its current value (when time has
+    /// moved on, on `restart`, or always without a time source).
+    void begin_instant(Slot& s, bool restart = false);
+    /// Adds a change of this instant and recomputes the value with the precedence.
+    void change(Slot& s, const Change& c, bool by_hardware);
     Status read_word(uint64_t offset, uint8_t* data, unsigned length);
     Status write_word(uint64_t offset, const uint8_t* data, unsigned length);
     Slot* find(uint64_t offset);
@@ -69,6 +104,7 @@ private:
     std::vector<Slot> slots_;  // sorted by address
     std::vector<std::pair<const RegisterSpec*, WriteHook>> write_hooks_;
     std::vector<std::pair<const RegisterSpec*, ReadHook>> read_hooks_;
+    std::function<uint64_t()> now_;
 };
 
 }  // namespace stereovp

@@ -26,6 +26,10 @@ struct RegisterSpec {
     uint32_t tow;      ///< bits toggled by writing 1 (HLS ISR)
     uint32_t wo;       ///< bits that read as 0 (write-only)
     uint32_t rc;       ///< bits cleared by a read (HLS ap_done)
+    /// Bits where a hardware change wins over a bus access in the same clock
+    /// cycle (catalog `precedence: hw`, the default of the event fields: ro, rc,
+    /// w1c, tow); the others are software first. See RegisterBank.
+    uint32_t hw_first;
 };
 
 }  // namespace stereovp

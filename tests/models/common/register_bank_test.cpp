@@ -10,15 +10,18 @@ namespace {
 // A hand-written table with one register per access mode; expected values
 // follow from the mode definitions, bit by bit.
 const RegisterSpec kSpecs[] = {
-    // name, offset, count, stride, reset, rw, w1c, w1s, tow, wo, rc
-    {"RW", 0x00, 1, 4, 0x00000012, 0x000000FF, 0, 0, 0, 0, 0},
-    {"RO", 0x04, 1, 4, 0xCAFEF00D, 0, 0, 0, 0, 0, 0},
-    {"W1C", 0x08, 1, 4, 0x0000000F, 0, 0x0000000F, 0, 0, 0, 0},
-    {"TOW", 0x0C, 1, 4, 0x00000001, 0, 0, 0, 0x3, 0, 0},
-    {"ARR", 0x100, 4, 4, 0, 0xFFFFFFFF, 0, 0, 0, 0, 0},
-    {"WO", 0x200, 1, 4, 0, 0, 0, 0, 0, 0xFFFFFFFF, 0},
-    {"RC", 0x204, 1, 4, 0x2, 0, 0, 0, 0, 0, 0x2},
-    {"SET", 0x208, 1, 4, 0x0, 0, 0, 0xF0, 0, 0, 0},
+    // name, offset, count, stride, reset, rw, w1c, w1s, tow, wo, rc, hw_first
+    {"RW", 0x00, 1, 4, 0x00000012, 0x000000FF, 0, 0, 0, 0, 0, 0},
+    {"RO", 0x04, 1, 4, 0xCAFEF00D, 0, 0, 0, 0, 0, 0, 0xFFFFFFFF},
+    {"W1C", 0x08, 1, 4, 0x0000000F, 0, 0x0000000F, 0, 0, 0, 0, 0x0000000F},
+    {"TOW", 0x0C, 1, 4, 0x00000001, 0, 0, 0, 0x3, 0, 0, 0x3},
+    {"ARR", 0x100, 4, 4, 0, 0xFFFFFFFF, 0, 0, 0, 0, 0, 0},
+    {"WO", 0x200, 1, 4, 0, 0, 0, 0, 0, 0xFFFFFFFF, 0, 0},
+    {"RC", 0x204, 1, 4, 0x2, 0, 0, 0, 0, 0, 0x2, 0x2},
+    {"SET", 0x208, 1, 4, 0x0, 0, 0, 0xF0, 0, 0, 0, 0x30},   // bits 5:4 hardware first, 7:6 software first
+    // Every mode in one register, each in a hardware-first and a software-first
+    // nibble: rw 7:0, w1c 15:8, w1s 23:16, tow 31:24; bits 3:0 of each byte hw first.
+    {"MIX", 0x300, 1, 4, 0x0, 0x000000FF, 0x0000FF00, 0x00FF0000, 0xFF000000, 0, 0, 0x0F0F0F0F},
 };
 
 uint32_t read32(RegisterBank& b, uint64_t off) {
@@ -125,6 +128,132 @@ TEST(RegisterBank, HooksSeeOldAndWritten) {
     write32(b, 0x00, 0x77);
     EXPECT_EQ(seen_old, 0x12u);
     EXPECT_EQ(seen_written, 0x77u);
+}
+
+// Same-instant precedence. Each case is one instant of the bank's time source;
+// `next()` moves it on. Expected values are the generated RTL's rule for one
+// clock cycle (gen/templates/axil_regs.v.j2): hardware-first bits end as
+// hardware(bus(v)), software-first bits as bus(hardware(v)), whichever call
+// comes first.
+class SameInstant : public ::testing::Test {
+protected:
+    SameInstant() { b.set_instant_source([this] { return instant; }); }
+    void next() { ++instant; }
+    uint64_t instant = 0;
+    RegisterBank b{"t", kSpecs};
+};
+
+TEST_F(SameInstant, AnInterruptBitSetWhileSoftwareTogglesItStaysSet) {
+    EXPECT_EQ(b.get(0x0C), 0x1u);        // ISR-like tow, bit 0 pending
+    next();
+    write32(b, 0x0C, 0x1);               // software acknowledges it ...
+    b.set_bits(0x0C, 0x1);               // ... as hardware raises it again
+    EXPECT_EQ(b.get(0x0C), 0x1u);
+    next();
+    b.set_bits(0x0C, 0x1);               // the other call order
+    write32(b, 0x0C, 0x1);
+    EXPECT_EQ(b.get(0x0C), 0x1u);
+    next();
+    write32(b, 0x0C, 0x1);               // a toggle at an instant of its own clears it
+    EXPECT_EQ(b.get(0x0C), 0x0u);
+}
+
+TEST_F(SameInstant, AWriteOneToClearDoesNotClearAnEventOfTheSameInstant) {
+    write32(b, 0x08, 0xF);
+    next();
+    b.set_bits(0x08, 0x4);
+    write32(b, 0x08, 0x4);
+    EXPECT_EQ(b.get(0x08), 0x4u);
+    next();
+    b.clear_bits(0x08, 0x4);             // a hardware clear stands over a write too
+    write32(b, 0x08, 0x0);
+    EXPECT_EQ(b.get(0x08), 0x0u);
+}
+
+TEST_F(SameInstant, ACommandWrittenAsHardwareClearsItStays) {
+    write32(b, 0x00, 0x01);              // rw, software first: like AP_START ...
+    b.clear_bits(0x00, 0x01);            // ... cleared at ap_ready at the same instant
+    EXPECT_EQ(b.get(0x00), 0x01u);
+    next();
+    b.clear_bits(0x00, 0x01);
+    write32(b, 0x00, 0x01);
+    EXPECT_EQ(b.get(0x00), 0x01u);
+    next();
+    b.clear_bits(0x00, 0x01);            // alone at its instant, the clear wins
+    EXPECT_EQ(b.get(0x00), 0x00u);
+}
+
+TEST_F(SameInstant, AClearOnReadSeesEveryEventOnce) {
+    EXPECT_EQ(read32(b, 0x204), 0x2u);
+    next();
+    EXPECT_EQ(read32(b, 0x204), 0x0u);   // the read, then AP_DONE-like set at the same instant:
+    b.set_bits(0x204, 0x2);
+    next();
+    EXPECT_EQ(read32(b, 0x204), 0x2u) << "the next read sees it";
+    next();
+    b.set_bits(0x204, 0x2);              // set, then read at the same instant: this read sees it
+    EXPECT_EQ(read32(b, 0x204), 0x2u);
+    EXPECT_EQ(b.get(0x204), 0x0u) << "and only this one";
+}
+
+TEST_F(SameInstant, PrecedenceIsPerField) {
+    b.set_bits(0x208, 0xF0);
+    next();
+    b.clear_bits(0x208, 0xF0);           // hardware clears all four, software sets all four (w1s)
+    write32(b, 0x208, 0xF0);
+    EXPECT_EQ(b.get(0x208), 0xC0u) << "bits 5:4 take the hardware clear, 7:6 the bus set";
+}
+
+// Bit by bit, one mode at a time, what the RTL's two orders give.
+uint32_t rtl_next(uint32_t v, uint32_t data, uint32_t set, uint32_t clr) {
+    uint32_t out = 0;
+    for (unsigned bit = 0; bit < 32; ++bit) {
+        const bool x = v >> bit & 1, d = data >> bit & 1, s = set >> bit & 1, c = clr >> bit & 1;
+        const unsigned mode = bit / 8;   // rw, w1c, w1s, tow
+        auto bus = [&](bool y) { return mode == 0 ? d : mode == 1 ? (y && !d) : mode == 2 ? (y || d) : (y != d); };
+        auto hw = [&](bool y) { return s || (y && !c); };
+        const bool hw_first = (bit % 8) < 4;
+        out |= uint32_t(hw_first ? hw(bus(x)) : bus(hw(x))) << bit;
+    }
+    return out;
+}
+
+TEST_F(SameInstant, EveryModeEitherOrderMatchesTheRtl) {
+    // Per nibble: a start value, bus data and a hardware set and clear (set
+    // wins over clear in one call, as hw_set | (v & ~hw_clr) does).
+    const uint32_t starts[] = {0x00000000, 0xFFFFFFFF, 0x5A5A5A5A, 0xC3C3C3C3};
+    const uint32_t datas[] = {0x00000000, 0xFFFFFFFF, 0x33333333, 0x0F0F0F0F};
+    const uint32_t hws[][2] = {{0xFFFFFFFF, 0}, {0, 0xFFFFFFFF}, {0x11111111, 0x22222222}, {0x66666666, 0x0}};
+    unsigned checked = 0;
+    for (uint32_t start : starts)
+        for (uint32_t data : datas)
+            for (const auto& h : hws)
+                for (bool hw_call_first : {true, false}) {
+                    next();
+                    b.set(0x300, start);
+                    next();
+                    if (hw_call_first) {
+                        b.clear_bits(0x300, h[1]);
+                        b.set_bits(0x300, h[0]);
+                    }
+                    write32(b, 0x300, data);
+                    if (!hw_call_first) {
+                        b.clear_bits(0x300, h[1]);
+                        b.set_bits(0x300, h[0]);
+                    }
+                    EXPECT_EQ(b.get(0x300), rtl_next(start, data, h[0], h[1]))
+                        << std::hex << "start " << start << " data " << data << " set " << h[0] << " clr " << h[1]
+                        << (hw_call_first ? " hardware call first" : " bus call first");
+                    ++checked;
+                }
+    EXPECT_EQ(checked, 4u * 4u * 4u * 2u);
+}
+
+TEST(RegisterBank, WithoutATimeSourceEveryCallIsAnInstantOfItsOwn) {
+    RegisterBank b("t", kSpecs);
+    b.set_bits(0x0C, 0x2);
+    write32(b, 0x0C, 0x2);
+    EXPECT_EQ(b.get(0x0C) & 0x2, 0u);
 }
 
 }  // namespace
