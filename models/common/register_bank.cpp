@@ -8,7 +8,7 @@ namespace stereovp {
 RegisterBank::RegisterBank(std::string name, const RegisterSpec* specs, std::size_t count, ReservedOffsets reserved)
     : name_(std::move(name)), reserved_(reserved) {
     for (std::size_t i = 0; i < count; ++i) {
-        for (uint32_t e = 0; e < specs[i].count; ++e) slots_.push_back({&specs[i], e, specs[i].reset});
+        for (uint32_t e = 0; e < specs[i].count; ++e) slots_.push_back({&specs[i], e, specs[i].reset, ~uint64_t{0}, specs[i].reset, {}, {}});
     }
     auto address = [](const Slot& s) { return uint64_t{s.spec->offset} + uint64_t{s.index} * s.spec->stride; };
     std::sort(slots_.begin(), slots_.end(), [&](const Slot& a, const Slot& b) { return address(a) < address(b); });
@@ -79,11 +79,15 @@ void RegisterBank::begin_instant(Slot& s, bool restart) {
     s.hw = s.bus = Change{};
 }
 
+// Software-first bits change in call order: a hardware change after a bus
+// access at its instant is taken as its consequence (a zero-time reaction,
+// such as a refused start clearing AP_START), which in RTL is a later cycle.
 void RegisterBank::change(Slot& s, const Change& c, bool by_hardware) {
     begin_instant(s);
+    const uint32_t in_order = c.apply(s.value);
     (by_hardware ? s.hw : s.bus) = (by_hardware ? s.hw : s.bus).then(c);
     const uint32_t hw_first = s.spec->hw_first;
-    s.value = (s.bus.apply(s.hw.apply(s.start)) & ~hw_first) | (s.hw.apply(s.bus.apply(s.start)) & hw_first);
+    s.value = (in_order & ~hw_first) | (s.hw.apply(s.bus.apply(s.start)) & hw_first);
 }
 
 void RegisterBank::on_write(uint32_t spec_offset, WriteHook hook) {

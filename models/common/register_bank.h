@@ -23,11 +23,12 @@ namespace stereovp {
 /// hardware event and a bus access meet, so the bank takes a time source and
 /// calls two changes of a register at the same instant simultaneous, as the
 /// generated RTL (gen/templates/axil_regs.v.j2) does two in one clock cycle,
-/// whatever order the simulation calls them in: on RegisterSpec::hw_first bits
-/// the bus access, then the hardware changes (set_bits, clear_bits): an
-/// interrupt bit set as software toggles or clears it stays set; on the others
-/// the hardware, then the bus: AP_START written as hardware clears it stays
-/// set. A read returns the current value and clears only the rc bits it
+/// whatever order the simulation calls them in, on RegisterSpec::hw_first bits:
+/// the bus access, then the hardware changes (set_bits, clear_bits), so an
+/// interrupt bit set as software toggles or clears it stays set. The other
+/// bits change in call order: a hardware change after a bus access at its
+/// instant may be its zero-time consequence (a refused start clears AP_START),
+/// so the RTL's software-first rule for that order is not modelled. A read returns the current value and clears only the rc bits it
 /// returns, and later changes of that instant start from what it returned, so
 /// each event is seen by one read. Without a time source every call is an
 /// instant of its own.

@@ -131,10 +131,9 @@ TEST(RegisterBank, HooksSeeOldAndWritten) {
 }
 
 // Same-instant precedence. Each case is one instant of the bank's time source;
-// `next()` moves it on. Expected values are the generated RTL's rule for one
-// clock cycle (gen/templates/axil_regs.v.j2): hardware-first bits end as
-// hardware(bus(v)), software-first bits as bus(hardware(v)), whichever call
-// comes first.
+// `next()` moves it on. Hardware-first bits end as the generated RTL ends a
+// clock cycle (gen/templates/axil_regs.v.j2), hardware(bus(v)), whichever
+// call comes first; software-first bits change in call order.
 class SameInstant : public ::testing::Test {
 protected:
     SameInstant() { b.set_instant_source([this] { return instant; }); }
@@ -170,17 +169,14 @@ TEST_F(SameInstant, AWriteOneToClearDoesNotClearAnEventOfTheSameInstant) {
     EXPECT_EQ(b.get(0x08), 0x0u);
 }
 
-TEST_F(SameInstant, ACommandWrittenAsHardwareClearsItStays) {
-    write32(b, 0x00, 0x01);              // rw, software first: like AP_START ...
-    b.clear_bits(0x00, 0x01);            // ... cleared at ap_ready at the same instant
+TEST_F(SameInstant, SoftwareFirstBitsChangeInCallOrder) {
+    b.clear_bits(0x00, 0x01);            // rw, software first: like AP_START, cleared at ap_ready ...
+    write32(b, 0x00, 0x01);              // ... as software writes it: the write stands
     EXPECT_EQ(b.get(0x00), 0x01u);
     next();
-    b.clear_bits(0x00, 0x01);
-    write32(b, 0x00, 0x01);
+    write32(b, 0x00, 0x00);              // a write, then hardware's zero-time reaction to it
+    b.set_bits(0x00, 0x01);
     EXPECT_EQ(b.get(0x00), 0x01u);
-    next();
-    b.clear_bits(0x00, 0x01);            // alone at its instant, the clear wins
-    EXPECT_EQ(b.get(0x00), 0x00u);
 }
 
 TEST_F(SameInstant, AClearOnReadSeesEveryEventOnce) {
@@ -204,8 +200,9 @@ TEST_F(SameInstant, PrecedenceIsPerField) {
     EXPECT_EQ(b.get(0x208), 0xC0u) << "bits 5:4 take the hardware clear, 7:6 the bus set";
 }
 
-// Bit by bit, one mode at a time, what the RTL's two orders give.
-uint32_t rtl_next(uint32_t v, uint32_t data, uint32_t set, uint32_t clr) {
+// Bit by bit, one mode at a time: hardware-first bits as the RTL ends a cycle,
+// software-first bits in call order.
+uint32_t expected_next(uint32_t v, uint32_t data, uint32_t set, uint32_t clr, bool hw_call_first) {
     uint32_t out = 0;
     for (unsigned bit = 0; bit < 32; ++bit) {
         const bool x = v >> bit & 1, d = data >> bit & 1, s = set >> bit & 1, c = clr >> bit & 1;
@@ -213,12 +210,12 @@ uint32_t rtl_next(uint32_t v, uint32_t data, uint32_t set, uint32_t clr) {
         auto bus = [&](bool y) { return mode == 0 ? d : mode == 1 ? (y && !d) : mode == 2 ? (y || d) : (y != d); };
         auto hw = [&](bool y) { return s || (y && !c); };
         const bool hw_first = (bit % 8) < 4;
-        out |= uint32_t(hw_first ? hw(bus(x)) : bus(hw(x))) << bit;
+        out |= uint32_t(hw_first || !hw_call_first ? hw(bus(x)) : bus(hw(x))) << bit;
     }
     return out;
 }
 
-TEST_F(SameInstant, EveryModeEitherOrderMatchesTheRtl) {
+TEST_F(SameInstant, EveryModeInEitherCallOrder) {
     // Per nibble: a start value, bus data and a hardware set and clear (set
     // wins over clear in one call, as hw_set | (v & ~hw_clr) does).
     const uint32_t starts[] = {0x00000000, 0xFFFFFFFF, 0x5A5A5A5A, 0xC3C3C3C3};
@@ -241,7 +238,7 @@ TEST_F(SameInstant, EveryModeEitherOrderMatchesTheRtl) {
                         b.clear_bits(0x300, h[1]);
                         b.set_bits(0x300, h[0]);
                     }
-                    EXPECT_EQ(b.get(0x300), rtl_next(start, data, h[0], h[1]))
+                    EXPECT_EQ(b.get(0x300), expected_next(start, data, h[0], h[1], hw_call_first))
                         << std::hex << "start " << start << " data " << data << " set " << h[0] << " clr " << h[1]
                         << (hw_call_first ? " hardware call first" : " bus call first");
                     ++checked;
