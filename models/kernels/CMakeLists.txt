@@ -1,6 +1,12 @@
+# AER words and event files: also used by the event metric in the dlopen'ed
+# OpenCV module, hence a library of its own, position independent.
+stereovp_add_component(aer SOURCES aer.cpp)
+set_target_properties(stereovp_aer PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # Bit-exact integer kernels: no SystemC, no OpenCV. A kernel named after its
 # catalog type (models/kernels/<type>.cpp) is found by that name; the shared
-# ones (used by several blocks or by the frame pipeline) are listed.
+# ones (used by several blocks, by the frame pipeline or by the event
+# sources and benchmarks) are listed.
 stereovp_catalog_sources(_type_kernels ${CMAKE_CURRENT_SOURCE_DIR} .cpp)
 stereovp_add_component(kernels
   SOURCES
@@ -9,7 +15,10 @@ stereovp_add_component(kernels
     simd.cpp
     validation.cpp
     pipeline.cpp
-    ${_type_kernels})
+    stereo_dvs.cpp
+    spiking_stereo.cpp
+    ${_type_kernels}
+  DEPS stereovp_aer)
 
 # The loops are written for the auto-vectoriser, which GCC runs fully only at
 # -O3; keep that even in RelWithDebInfo builds (the VP's speed is these loops).

@@ -7,6 +7,9 @@ stereovp_add_gtest(kernels_test
     correlation_test.cpp
     validation_test.cpp
     pipeline_test.cpp
+    aer_test.cpp
+    stereo_dvs_test.cpp
+    spiking_stereo_test.cpp
     ${_type_kernel_tests}
   DEPS stereovp_kernels opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d stereovp_calibration_block
   LABELS kernels unit)
