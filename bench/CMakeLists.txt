@@ -42,3 +42,10 @@ add_executable(xf_peer xf_peer.cpp)
 target_include_directories(xf_peer PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(xf_peer PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(xf_peer PRIVATE stereovp_eval opencv_core opencv_imgcodecs opencv_calib3d)
+
+# Event-camera stereo (issue 12): the spiking network and the event-SAD
+# baseline on the dynamic RDS and Aloe saccades, PCM side by side (docs/FIDELITY.md).
+add_executable(event_stereo event_stereo.cpp)
+target_include_directories(event_stereo PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(event_stereo PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(event_stereo PRIVATE stereovp_kernels stereovp_eval opencv_core opencv_imgproc opencv_imgcodecs)

@@ -1,6 +1,7 @@
-# Accuracy metric (bad-1, bad-2, density): one implementation for every user.
+# Accuracy metrics (bad-1, bad-2, density; PCM of disparity events) and the
+# event-SAD reference baseline: one implementation for every user.
 stereovp_add_component(eval
-  SOURCES eval.cpp pfm.cpp pcm.cpp
+  SOURCES eval.cpp pfm.cpp pcm.cpp event_sad.cpp
   DEPS stereovp_aer opencv_core opencv_imgproc opencv_imgcodecs)
 # Linked into the dlopen'ed module stereovp_opencv as well.
 set_target_properties(stereovp_eval PROPERTIES POSITION_INDEPENDENT_CODE ON)

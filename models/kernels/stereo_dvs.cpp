@@ -255,7 +255,8 @@ void crossings(const std::vector<double>& l0, const std::vector<double>& l1, dou
         saccade_offset(p, t, ox, oy);
         const int sx = int(std::lround(e.x - ox)), sy = int(std::lround(e.y - oy));
         const int g = sx >= 0 && sy >= 0 && sx < gt->width && sy < gt->height ? gt->at(sx, sy) : 0;
-        e.gt = g ? std::uint8_t(std::min(g, 254)) : aer::kUnknownDisparity;
+        // A point whose right image falls off the right sensor is not seen by it: no match exists.
+        e.gt = g && e.x - g >= 0 ? std::uint8_t(std::min(g, 254)) : aer::kUnknownDisparity;
       }
       out.push_back({t, e});
     }

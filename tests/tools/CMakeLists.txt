@@ -1,5 +1,5 @@
 stereovp_add_gtest(eval_test
-  SOURCES eval_test.cpp pcm_test.cpp
+  SOURCES eval_test.cpp pcm_test.cpp event_sad_test.cpp
   DEPS stereovp_eval opencv_imgcodecs
   LABELS tools unit)
 
