@@ -215,8 +215,9 @@ int sc_main(int argc, char** argv) {
                  "model time, handshakes and traffic without computing pixels (block outputs are zeros): "
                  "the same timing in a fraction of the wall time, for sweeps");
     cmd->footer("Arguments after -- go to the firmware's main(argc, argv) (semihosting SYS_GET_CMDLINE).");
-    CLI::App* eval = app.add_subcommand("eval", "accuracy of a disparity map: bad-1, bad-2, density")->allow_extras();
-    eval->footer("  --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...");
+    CLI::App* eval = app.add_subcommand("eval", "accuracy of a disparity map (bad-1, bad-2, density) or of disparity events (PCM)")->allow_extras();
+    eval->footer("  --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...\n"
+                 "  --events OUT (--gt-events RECORDING | --gt MAP [--gt-scale S])");
     CLI::App* calib = app.add_subcommand("calibrate", "stereo calibration from chessboard pairs")->allow_extras();
     calib->footer("  --list XML | --pair LEFT RIGHT ... [--board WxH] [--square S] [--alpha A] [--out FILE.yml] [--params FILE.bin]\n"
                   "  --identity WxH --params FILE.bin\n  --check-rows LEFT RIGHT [--board WxH]");

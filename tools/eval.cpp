@@ -1,7 +1,9 @@
 #include "tools/eval.h"
 
+#include "tools/pcm.h"
 #include "tools/pfm.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -123,6 +125,7 @@ cv::Mat read_unchanged(const std::string& flag, const std::string& path) {
 }  // namespace
 
 int run_eval_cli(const std::vector<std::string>& args) {
+  if (std::find(args.begin(), args.end(), "--events") != args.end()) return run_pcm_cli(args);
   try {
     std::string est_path, gt_path;
     EvalOptions opt;

@@ -56,6 +56,7 @@ std::string format_result(const EvalResult& r);
 /// reads both images unchanged (8/16-bit PNG, or PFM by its magic), resizes GT to the estimate when
 /// sizes differ (setting the GT scale from the width ratio unless --gt-scale
 /// is given), prints format_result. Returns 0, or 2 with a message on stderr.
+/// With --events the arguments are disparity events' (run_pcm_cli, tools/pcm.h).
 int run_eval_cli(const std::vector<std::string>& args);
 
 }  // namespace stereovp::eval

@@ -168,6 +168,8 @@ def test_bad_configs_reach_the_binary_with_their_location(stereovp, name):
     (["eval", "--disparity", "x"], "eval: error: usage: eval --disparity D --gt G [--scale S] [--gt-scale S] "
                                    "[--invalid V]..."),
     (["eval", "--", "x"], "--: only `stereovp run` takes firmware arguments after --"),
+    (["eval", "--events", "x"], "eval: error: usage: eval --events OUT (--gt-events RECORDING | --gt MAP "
+                                "[--gt-scale S])"),
 ])
 def test_bad_command_lines(stereovp, args, message):
     r = stereovp(*args, report=False)
