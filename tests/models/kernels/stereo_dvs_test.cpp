@@ -175,6 +175,29 @@ TEST(Saccade, AStepEdgeFiresOnlyWhereItMovesWithItsPolarity) {
   EXPECT_EQ(at_11, int(std::floor(std::log(208.0 / 28.0) / 0.15)));
 }
 
+TEST(Saccade, GroundTruthIsUnknownWhereTheRightImageFallsOffTheSensor) {
+  // The same edge with a GT of 11: left pixels 10 (10 - 11 < 0) have no right
+  // partner on the sensor; 11 and 12 do.
+  Image8 img(24, 4, 20), gt(24, 4, 11);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 10; x < 24; ++x) img.at(x, y) = 200;
+  SaccadeParams p;
+  p.duration_ps = p.saccade_ps = 10'000'000'000;
+  int known = 0, unknown = 0;
+  for (const aer::Event& e : saccade_events(p, img, img, gt)) {
+    if (e.eye != Eye::left) continue;
+    if (e.x < 11) {
+      EXPECT_EQ(e.gt, aer::kUnknownDisparity);
+      ++unknown;
+    } else {
+      EXPECT_EQ(e.gt, 11);
+      ++known;
+    }
+  }
+  EXPECT_GT(known, 0);
+  EXPECT_GT(unknown, 0);
+}
+
 TEST(ResizeArea, MeansTheCoveredPixels) {
   Image8 in(4, 2);
   const std::uint8_t v[] = {0, 10, 20, 30, 40, 50, 60, 70};
