@@ -52,7 +52,8 @@ class Decay {
   std::uint64_t horizon_us_ = 0;
 };
 
-/// @brief Network parameters (the accelerator's config keys; defaults as the catalog's).
+/// @brief Network parameters (to become the accelerator block's config keys);
+/// the defaults are the RDS settings of docs/FIDELITY.md.
 struct SpikingStereoParams {
   int width = 250, height = 250;  ///< sensor size (events outside are dropped)
   int max_disparity = 15;         ///< D: disparities 0..D
