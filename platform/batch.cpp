@@ -1,6 +1,8 @@
 #include "platform/batch.h"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <sys/pidfd.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -74,6 +76,29 @@ int open_output(const std::string& path) { return open(path.c_str(), O_WRONLY | 
     _exit(rc);
 }
 
+// Waits for the run, or kills it when nobody reads the answers any more (the
+// sweep has gone: our stdout's reader closed), and then ends the server.
+bool wait_run(pid_t pid, int& status) {
+    const int child = pidfd_open(pid, 0);
+    while (child >= 0) {
+        pollfd fds[2] = {{child, POLLIN, 0}, {1, 0, 0}};
+        if (poll(fds, 2, -1) < 0) {
+            if (errno == EINTR) continue;
+            break;
+        }
+        if (fds[1].revents & (POLLERR | POLLHUP)) {
+            kill(pid, SIGKILL);
+            waitpid(pid, &status, 0);
+            _exit(0);
+        }
+        if (fds[0].revents) break;
+    }
+    if (child >= 0) close(child);
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR) return false;
+    return true;
+}
+
 nlohmann::json serve(const std::string& self, const std::string& line, int (*entry)(int, char**)) {
     const nlohmann::json req = nlohmann::json::parse(line, nullptr, false);
     if (req.is_discarded() || !req.is_object() || !req.contains("argv") || !req["argv"].is_array() ||
@@ -99,8 +124,7 @@ nlohmann::json serve(const std::string& self, const std::string& line, int (*ent
     close(err);
     if (pid < 0) return {{"error", std::string("fork: ") + std::strerror(errno)}};
     int status = 0;
-    while (waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR) return {{"error", std::string("waitpid: ") + std::strerror(errno)}};
+    if (!wait_run(pid, status)) return {{"error", std::string("waitpid: ") + std::strerror(errno)}};
     if (WIFSIGNALED(status)) return {{"signal", WTERMSIG(status)}};
     return {{"status", WEXITSTATUS(status)}};
 }

@@ -10,7 +10,8 @@
 // a fresh simulation context. One JSON line answers each request on stdout:
 //     {"status": N}  (the run's exit status)  or  {"signal": S}
 // A request that cannot be run (bad JSON, an output file that cannot be
-// opened) is answered {"error": "..."}. The server ends at the end of stdin.
+// opened) is answered {"error": "..."}. The server ends at the end of stdin,
+// or, killing the run in progress, when the reader of its answers has gone.
 #pragma once
 
 namespace stereovp {

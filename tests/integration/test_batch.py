@@ -61,32 +61,57 @@ def test_bad_input_keeps_its_status_and_bad_requests_are_answered(tmp_path):
     assert answers[4] == {"status": 0} and "stereovp" in (tmp_path / "version.out").read_text()
 
 
-def test_killing_the_server_ends_its_run(tmp_path):
-    # endless spins until --max-time: only the server's death can end it here.
+def state(pid):
+    """The fields of /proc/PID/stat after the command name (state first), None once it is gone."""
+    try:
+        stat = open(f"/proc/{pid}/stat").read()
+    except OSError:
+        return None
+    return stat[stat.rindex(")") + 2:].split()
+
+
+def wait_for(condition, what, timeout=30):
+    deadline = time.monotonic() + timeout
+    while not condition():
+        assert time.monotonic() < deadline, what
+        time.sleep(0.05)
+
+
+def endless_run(tmp_path):
+    """A server running `endless` (it spins until --max-time): the server and its run's pid."""
     argv = ["run", "configs/zu9eg.yaml", "--firmware", str(FIRMWARE / "endless.elf"), "--max-time", "1000s"]
     server = subprocess.Popen([str(BIN), "batch"], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, cwd=ROOT)
     server.stdin.write(json.dumps(request(argv, tmp_path, "endless")) + "\n")
     server.stdin.flush()
 
-    def state(pid):
-        """The process's state letter (/proc/PID/stat), None once it is gone."""
-        try:
-            stat = open(f"/proc/{pid}/stat").read()
-        except OSError:
-            return None
-        return stat[stat.rindex(")") + 2:].split()
-
     def children():
         return [int(p) for p in os.listdir("/proc") if p.isdigit() and (state(p) or [None, 0])[1] == str(server.pid)]
 
-    deadline = time.monotonic() + 30
-    while not children():
-        assert time.monotonic() < deadline, "the run never started"
-        time.sleep(0.05)
-    [run] = children()
+    try:
+        wait_for(children, "the run never started")
+    except AssertionError:
+        server.kill()
+        raise
+    return server, children()[0]
+
+
+def gone(pid):
+    return (state(pid) or ["Z"])[0] == "Z"
+
+
+def test_killing_the_server_ends_its_run(tmp_path):
+    server, run = endless_run(tmp_path)
     server.kill()
     server.wait()
-    deadline = time.monotonic() + 30
-    while (state(run) or ["Z"])[0] != "Z":
-        assert time.monotonic() < deadline, "the run outlived its server"
-        time.sleep(0.05)
+    wait_for(lambda: gone(run), "the run outlived its server")
+
+
+def test_a_server_nobody_reads_ends_with_its_run(tmp_path):
+    # The sweep was killed: the pipe of answers has no reader.
+    server, run = endless_run(tmp_path)
+    try:
+        server.stdout.close()
+        wait_for(lambda: gone(run), "the run went on with nobody to answer")
+        assert server.wait(timeout=30) == 0
+    finally:
+        server.kill()
