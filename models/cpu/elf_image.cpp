@@ -20,24 +20,30 @@ T read_le(const std::vector<uint8_t>& f, uint64_t off) {
     return v;
 }
 
+// [off, off + len) inside a buffer of `size` bytes, without the sum wrapping
+// (offsets come from the file and may be anything).
+bool fits(uint64_t off, uint64_t len, uint64_t size) { return off <= size && len <= size - off; }
+
 // The desc of note section .note.stereovp.config, if present and well formed.
 std::string config_note(const std::vector<uint8_t>& f) {
     const uint64_t shoff = read_le<uint64_t>(f, 0x28);
     const uint16_t shentsize = read_le<uint16_t>(f, 0x3A), shnum = read_le<uint16_t>(f, 0x3C),
                    shstrndx = read_le<uint16_t>(f, 0x3E);
-    if (shoff == 0 || shentsize < 64 || shstrndx >= shnum || shoff + uint64_t{shnum} * shentsize > f.size()) return "";
+    if (shoff == 0 || shentsize < 64 || shstrndx >= shnum || !fits(shoff, uint64_t{shnum} * shentsize, f.size())) return "";
     auto section = [&](uint16_t i, uint64_t field) { return shoff + uint64_t{i} * shentsize + field; };
     const uint64_t strtab = read_le<uint64_t>(f, section(shstrndx, 0x18));
     const std::string wanted = ".note.stereovp.config";
     for (uint16_t i = 0; i < shnum; ++i) {
-        const uint64_t name = strtab + read_le<uint32_t>(f, section(i, 0));
-        if (name + wanted.size() + 1 > f.size() || std::memcmp(f.data() + name, wanted.c_str(), wanted.size() + 1) != 0)
+        const uint32_t name_off = read_le<uint32_t>(f, section(i, 0));
+        if (!fits(strtab, name_off, f.size())) continue;
+        const uint64_t name = strtab + name_off;
+        if (!fits(name, wanted.size() + 1, f.size()) || std::memcmp(f.data() + name, wanted.c_str(), wanted.size() + 1) != 0)
             continue;
         const uint64_t off = read_le<uint64_t>(f, section(i, 0x18)), size = read_le<uint64_t>(f, section(i, 0x20));
-        if (size < 12 || off + size > f.size()) return "";
+        if (size < 12 || !fits(off, size, f.size())) return "";
         const uint32_t namesz = read_le<uint32_t>(f, off), descsz = read_le<uint32_t>(f, off + 4);
         const uint64_t desc = off + 12 + ((namesz + 3u) & ~3u);
-        if (desc + descsz > off + size) return "";
+        if (!fits(desc, descsz, off + size)) return "";
         return std::string(reinterpret_cast<const char*>(f.data() + desc), descsz);
     }
     return "";
