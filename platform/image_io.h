@@ -16,8 +16,8 @@ class Platform;
 /// resized to WxH if given (INTER_AREA when shrinking, else bilinear), stored
 /// row-major with stride = width. TARGET is a buffer of the config's
 /// `buffers:`. PGM (P5, maxval 255) and `.raw` files (8-bit,
-/// exactly W x H bytes, :WxH required) are read natively; PNG, JPG and
-/// anything else OpenCV reads, and resizing, go through the OpenCV module.
+/// exactly W x H bytes, :WxH required) are read natively; the formats of
+/// platform/image_format.h, and resizing, go through the OpenCV module.
 /// A `.bin` file is data, not an image: its bytes are stored as they are (no
 /// :WxH), e.g. a calibration block from `stereovp calibrate --params`.
 struct LoadSpec {

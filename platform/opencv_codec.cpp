@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "platform/image_format.h"
 #include "platform/opencv_module.h"
 #include "tools/calibrate.h"
 #include "tools/eval.h"
@@ -42,6 +43,8 @@ std::vector<uint8_t> encode(const cv::Mat& m) {
 class OpenCvCodec : public OpenCvModule {
 public:
     GreyImage decode_grey(const std::vector<uint8_t>& bytes) override {
+        if (!decodable_image_format(bytes.data(), bytes.size()))
+            throw std::runtime_error(std::string("not a ") + kDecodableImageFormats + " file");
         cv::Mat img;
         try {
             img = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE);

@@ -2,6 +2,7 @@
 
 #include "tools/pcm.h"
 #include "tools/pfm.h"
+#include "platform/image_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -117,8 +118,11 @@ cv::Mat read_unchanged(const std::string& flag, const std::string& path) {
       throw std::invalid_argument(flag + ": " + e.what());
     }
   }
-  cv::Mat m = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
-  if (m.empty()) throw std::invalid_argument(flag + ": cannot read image '" + path + "'");
+  cv::Mat m;
+  if (decodable_image_file(path)) m = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
+  if (m.empty())
+    throw std::invalid_argument(flag + ": cannot read image '" + path + "' (expected a PFM, " +
+                                kDecodableImageFormats + " file)");
   return m;
 }
 

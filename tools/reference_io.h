@@ -10,13 +10,15 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "models/kernels/image.h"
+#include "platform/image_format.h"
 
 namespace stereovp::tools {
 
 inline kernels::Image8 read_grey(const char* tool, const char* path) {
-    cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
+    cv::Mat m;
+    if (decodable_image_file(path)) m = cv::imread(path, cv::IMREAD_GRAYSCALE);
     if (m.empty()) {
-        std::fprintf(stderr, "%s: cannot read image '%s'\n", tool, path);
+        std::fprintf(stderr, "%s: cannot read image '%s' (expected a %s file)\n", tool, path, kDecodableImageFormats);
         std::exit(2);
     }
     kernels::Image8 img(m.cols, m.rows);

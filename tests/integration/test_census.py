@@ -155,6 +155,8 @@ def test_640x480_accelerator_is_about_325_fps(stereovp, tmp_path):
     (["--load", "LEFT@left:4294967297x1"], "'4294967297x1' is not a size WIDTHxHEIGHT, each 1..65535"),
     (["--load", "configs@left"], "--load configs: cannot read the file as an image: is a directory"),
     (["--load", "/dev/zero@left"], "--load /dev/zero: cannot read the file as an image: is not a regular file"),
+    # A DICOM file (OpenCV's GDCM reader aborts the process on a corrupt one) is refused unread.
+    (["--load", "DCM@left"], "--load DCM: not a PNG, JPEG, TIFF, BMP, WebP or PNM (P1-P6) file"),
     (["--set", "components.census_left.window=6"],
      "components.census_left.window: '6' must be odd"),
     (["--set", "components.lr_check.max_disparity=255"],
@@ -165,10 +167,18 @@ def test_640x480_accelerator_is_about_325_fps(stereovp, tmp_path):
 def test_bad_image_options_and_parameters_exit_2_with_a_message(stereovp, tmp_path, pair, option, message):
     raw = tmp_path / "left.raw"
     raw.write_bytes(read_pgm(pair[0])[2])
-    option = [o.replace("LEFT", str(pair[0])).replace("RAW", str(raw)) for o in option]
+    dcm = tmp_path / "scan.dcm"
+    dcm.write_bytes(bytes(128) + b"DICM" + b"\xff" * 16)
+    names = {"LEFT": str(pair[0]), "RAW": str(raw), "DCM": str(dcm)}
+
+    def fill(text):
+        for k, v in names.items():
+            text = text.replace(k, v)
+        return text
+    option = [fill(o) for o in option]
     if option[0] == "--set":
         option += ["--load", f"{pair[0]}@left"]
-    message = message.replace("LEFT", str(pair[0])).replace("RAW", str(raw))
+    message = fill(message)
     r = stereovp("run", CONFIG, *option, firmware="census_stereo", report=False)
     assert r.rc == 2, r.err
     assert message in r.err

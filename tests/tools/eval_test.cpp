@@ -136,10 +136,17 @@ TEST(EvalCli, PrintsFiguresAndRejectsBadInput) {
   EXPECT_NE(out.find("density  75.00%"), std::string::npos) << out;
   ::testing::internal::CaptureStderr();
   EXPECT_EQ(run_eval_cli({"--disparity", dir + "missing.png", "--gt", gt}), 2);
+  // OpenCV's DICOM reader aborts on a corrupt header: such a file is not handed to it.
+  const std::string dcm = dir + "scan.dcm";
+  std::ofstream(dcm, std::ios::binary) << std::string(128, '\0') << "DICM" << std::string(16, '\xff');
+  EXPECT_EQ(run_eval_cli({"--disparity", dcm, "--gt", gt}), 2);
   EXPECT_EQ(run_eval_cli({"--disparity", est, "--gt", gt, "--scale", "x"}), 2);
   EXPECT_EQ(run_eval_cli({"--bogus", "1"}), 2);
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("cannot read image"), std::string::npos) << err;
+  EXPECT_NE(err.find("cannot read image '" + dcm + "' (expected a PFM, PNG, JPEG, TIFF, BMP, WebP or PNM (P1-P6) file)"),
+            std::string::npos)
+      << err;
   EXPECT_NE(err.find("--scale: 'x' is not a number"), std::string::npos) << err;
   EXPECT_NE(err.find("unknown option '--bogus'"), std::string::npos) << err;
 }
