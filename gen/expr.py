@@ -7,6 +7,7 @@ whitelist of AST nodes so that a catalog file can never run arbitrary code.
 from __future__ import annotations
 
 import ast
+import functools
 import math
 import operator
 from typing import Any, Callable, Dict, Mapping
@@ -40,8 +41,15 @@ class ExprError(ValueError):
 
 
 def compile_expr(text: str) -> ast.Expression:
+    """The expression's tree, shared by every caller (none of them changes it)."""
+    return _parse(str(text))
+
+
+# The catalog's formulas are evaluated once per point of a sweep: parsed once.
+@functools.lru_cache(maxsize=4096)
+def _parse(text: str) -> ast.Expression:
     try:
-        tree = ast.parse(str(text), mode="eval")
+        tree = ast.parse(text, mode="eval")
     except SyntaxError as exc:
         raise ExprError(f"bad expression '{text}': {exc.msg}") from None
     return tree

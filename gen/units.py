@@ -6,6 +6,7 @@ taken as the base unit.  A ValueError carries the message shown to the user.
 """
 from __future__ import annotations
 
+import functools
 import re
 from fractions import Fraction
 from typing import Dict, Tuple
@@ -40,22 +41,32 @@ def parse_int(value: object) -> int:
 
 def parse_quantity(kind: str, value: object) -> int:
     """Resolve '2GiB', '1.2GHz', '1us', '2400MT/s' or a plain integer."""
-    base, example, suffixes = UNITS[kind]
-    expected = f"expected a {kind.replace('_', ' ')} such as '{example}' or an integer in {base}"
     if isinstance(value, bool) or value is None:
-        raise ValueError(f"{expected}, got {describe(value)}")
+        raise ValueError(f"{_expected(kind)}, got {describe(value)}")
     if isinstance(value, int):
         return value
     if isinstance(value, float):
-        raise ValueError(f"{expected}, got {describe(value)} (add a unit)")
-    text = str(value)
+        raise ValueError(f"{_expected(kind)}, got {describe(value)} (add a unit)")
+    return _parse_quantity_text(kind, str(value))
+
+
+def _expected(kind: str) -> str:
+    base, example, _ = UNITS[kind]
+    return f"expected a {kind.replace('_', ' ')} such as '{example}' or an integer in {base}"
+
+
+# A sweep validates every point against the same catalog ranges and config
+# texts: each text is parsed once (a failure raises and is not kept).
+@functools.lru_cache(maxsize=4096)
+def _parse_quantity_text(kind: str, text: str) -> int:
+    base, _, suffixes = UNITS[kind]
     try:
         return parse_int(text)
     except ValueError:
         pass
     match = _NUM_RE.match(text)
     if not match:
-        raise ValueError(f"{expected}, got {describe(value)}")
+        raise ValueError(f"{_expected(kind)}, got {describe(text)}")
     number, unit = match.groups()
     if unit not in suffixes:
         units = ", ".join(suffixes)
@@ -63,7 +74,7 @@ def parse_quantity(kind: str, value: object) -> int:
     try:
         scaled = Fraction(number) * suffixes[unit]
     except ValueError:   # more digits than Python converts (int_max_str_digits)
-        raise ValueError(f"{expected}, got {describe(value)}") from None
+        raise ValueError(f"{_expected(kind)}, got {describe(text)}") from None
     if scaled.denominator != 1:
         raise ValueError(f"{text} is not a whole number of {base}")
     return int(scaled)

@@ -87,20 +87,19 @@ def range_problem(spec: Dict[str, Any], raw: Any, value: Any) -> Optional[str]:
 def _spec_problem(spec: Dict[str, Any], raw: Any, value: Any) -> Optional[str]:
     lo, hi = bound(spec, "min"), bound(spec, "max")
     lo_x = spec.get("min_exclusive", False)
-    shown = describe(raw)
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         if (lo is not None and (value < lo or (lo_x and value == lo))) or \
                 (hi is not None and value > hi):
             lo_text, hi_text = spec.get("min", ""), spec.get("max", "")
             excluded = f" ({lo_text} excluded)" if lo_x else ""
-            return f"{shown} is out of range {lo_text}..{hi_text}{excluded}"
+            return f"{describe(raw)} is out of range {lo_text}..{hi_text}{excluded}"
         if spec.get("odd") and value % 2 == 0:
-            return f"{shown} must be odd"
+            return f"{describe(raw)} must be odd"
         if spec.get("pow2") and (value <= 0 or value & (value - 1)):
-            return f"{shown} must be a power of two"
+            return f"{describe(raw)} must be a power of two"
         mult = spec.get("multiple_of")
         if mult and value % parse_int(mult):
-            return f"{shown} must be a multiple of {mult}"
+            return f"{describe(raw)} must be a multiple of {mult}"
     return None
 
 

@@ -81,7 +81,8 @@ def _spawn(argv: List[str], binary: str, err_path: str) -> Tuple[int, str]:
 def run_point(job: Dict[str, Any], server: Optional[BatchServer] = None) -> Dict[str, Any]:
     """job: bin, firmware, args, max_time, config (resolved JSON text), extra (flags).
 
-    Returns exit_status, report (dict or None), stderr (its last lines), and
+    Returns exit_status, report (dict or None) and report_text (the file as the
+    VP wrote it), stderr (its last lines), and
     the wall time of the run split into start-up, simulation and the rest."""
     started = time.monotonic()
     with tempfile.TemporaryDirectory(prefix="stereovp-point-") as tmp:
@@ -103,11 +104,13 @@ def run_point(job: Dict[str, Any], server: Optional[BatchServer] = None) -> Dict
         except OSError:
             err = ""
         err = "\n".join(line for line in (err.strip(), why) if line)
-        data = None
+        data, text = None, None
         try:
             with open(report, encoding="utf-8") as fh:
-                data = json.load(fh)
+                text = fh.read()
+            data = json.loads(text)
         except (OSError, ValueError):
-            pass   # no report, or a cut one: the row says the run failed
-    return {"exit_status": status, "report": data, "stderr": "\n".join(err.strip().splitlines()[-20:]),
-            "wall_s": time.monotonic() - started, "pid": os.getpid()}
+            text = None   # no report, or a cut one: the row says the run failed
+    return {"exit_status": status, "report": data, "report_text": text,
+            "stderr": "\n".join(err.strip().splitlines()[-20:]), "wall_s": time.monotonic() - started,
+            "pid": os.getpid()}

@@ -128,8 +128,8 @@ def _store(points_dir: str, point: design_mod.Point, r: Dict[str, Any],
     d = os.path.join(points_dir, point.id)
     os.makedirs(d, exist_ok=True)
     if result is not None:
-        if result["report"] is not None:
-            _write_json(os.path.join(d, "report.json"), result["report"])
+        if result["report_text"] is not None:
+            _write_text(os.path.join(d, "report.json"), result["report_text"])
         with open(os.path.join(d, "stderr.txt"), "w", encoding="utf-8") as fh:
             fh.write(result["stderr"] + "\n")
     done = {"row": r, "sets": point.sets}
@@ -140,8 +140,12 @@ def _store(points_dir: str, point: design_mod.Point, r: Dict[str, Any],
 
 
 def _write_json(path: str, data: Any) -> None:
+    _write_text(path, json.dumps(data, indent=1))
+
+
+def _write_text(path: str, text: str) -> None:
     with open(path + ".tmp", "w", encoding="utf-8") as fh:
-        json.dump(data, fh, indent=1)
+        fh.write(text)
     os.replace(path + ".tmp", path)
 
 
