@@ -1,19 +1,19 @@
 """Self-checking Icarus testbench of one hls block instance (tb/<instance>_tb.v).
 
 The bench drives the block's AXI4-Lite control and its streams: two frames, the
-second with random valid gaps and output back-pressure; it checks AP_IDLE,
-AP_START self-clearing at ap_ready, AP_DONE clear-on-read, ISR toggle-on-write,
-the interrupt, tlast/tuser framing, the output beat counts, SLVERR at an
-unmapped offset and the first-output latency (LATENCY plus the datapath's
-look-ahead), and prints PASS or FAIL lines. tests/gen runs these benches on
-every block type.
+second with random valid gaps and output back-pressure, then frames back to
+back (AUTO_RESTART) while CTRL is polled. It checks AP_IDLE, AP_START
+self-clearing at ap_ready, AP_DONE clear-on-read (every AP_DONE reaches a read),
+ISR toggle-on-write, the interrupt, tlast/tuser framing, the output beat
+counts, SLVERR at an unmapped offset and the first-output latency (LATENCY plus
+the datapath's look-ahead), and prints PASS or FAIL lines. tests/gen runs these
+benches on every block type.
 """
 from __future__ import annotations
 
 from typing import Any, Dict
 
 from .catalog import Block
-from .generators.rtl import skeleton_model
 
 # A small frame keeps a bench at a few seconds under Icarus; framing, latency
 # and the control handshakes do not depend on the size.
@@ -69,8 +69,10 @@ def master_tasks(prefix, aw):
 """
 
 
-def block_testbench(model, params, width, height, latency, lag=0):
-    """ap_ctrl_hs + streams of one block: two frames, the second with back-pressure.
+def block_testbench(model, params, width, height, latency, lag=0, polled_frames=12):
+    """ap_ctrl_hs + streams of one block: two frames, the second with back-pressure,
+    then `polled_frames` back to back (AUTO_RESTART) while CTRL is read without a
+    pause: every AP_DONE must reach a read, even one set in the cycle a read is accepted.
     The first output follows the first input after `lag` more input positions (the
     datapath's look-ahead) and LATENCY cycles."""
     aw, ins, outs = model["aw"], model["ins"], model["outs"]
@@ -110,7 +112,8 @@ def block_testbench(model, params, width, height, latency, lag=0):
 {master_tasks('', aw)}
 {chr(10).join(decl)}
     wire irq;
-    integer cycle = 0, n_in = 0, n_goal = 0, first_in = -1, first_out = -1, t;
+    integer cycle = 0, n_in = 0, n_goal = 0, first_in = -1, first_out = -1, t, dones = 0;
+    reg  [31:0] ctrl_v = 0;
     reg noisy = 0;
     {model['module']} #({p_text}) dut (.ap_clk(clk), .ap_rst_n(rstn), .interrupt(irq),
         .s_axi_control_awaddr(awaddr), .s_axi_control_awvalid(awvalid), .s_axi_control_awready(awready),
@@ -132,6 +135,17 @@ def block_testbench(model, params, width, height, latency, lag=0):
 {drive}
 {backp}
     end
+    task rd_ctrl;                               // CTRL into ctrl_v; counts the AP_DONEs seen
+        begin
+            @(negedge clk); araddr = 0; arvalid = 1;
+            while (!arready) @(negedge clk);
+            @(negedge clk); arvalid = 0; rready = 1;
+            while (!rvalid) @(negedge clk);
+            ctrl_v = rdata;
+            if (rdata[1]) dones = dones + 1;
+            @(negedge clk); rready = 0;
+        end
+    endtask
     task wait_irq;
         begin
             t = 0;
@@ -168,6 +182,17 @@ def block_testbench(model, params, width, height, latency, lag=0):
         wait_irq;
         if ({out_counts}) begin errors = errors + 1; $display("FAIL output count, frame 2"); end
         rd(16'h400, 32'h0, 2'd2);               // unmapped offset: SLVERR, reads 0
+        rd(16'h0, 32'hE, 2'd0);                 // frame 2's AP_DONE, read away
+        n_goal = {(3 + polled_frames) * total};     // one frame more for the one in flight at the stop
+        wr(16'h0, 32'h81, 4'hF, 2'd0);          // AP_START | AUTO_RESTART
+        while (n_out0 < {(2 + polled_frames) * total}) rd_ctrl;
+        wr(16'h0, 32'h0, 4'hF, 2'd0);           // stop after the frame in flight
+        t = 0;
+        while (!ctrl_v[2] && t < 20000) begin rd_ctrl; t = t + 1; end
+        if (!ctrl_v[2] || dones !== n_out0 / {total} - 2) begin
+            errors = errors + 1;
+            $display("FAIL %0d AP_DONE read for %0d frames", dones, n_out0 / {total} - 2);
+        end
         if (errors == 0) $display("PASS");
         $finish;
     end
@@ -189,6 +214,7 @@ def datapath_lag(block: Block, comp: Dict[str, Any], width: int) -> int:
 def instance_testbench(block: Block, comp: Dict[str, Any], source: str, core: str) -> str:
     """The bench of one resolved instance, with its parameters and latency; `core`
     is the VLNV of the instance's FuseSoC core."""
+    from .generators.rtl import skeleton_model   # here: gen.generators imports this module
     model = skeleton_model(block)
     params = {p["param"]: comp[p["param"]] for p in model["params"]}
     body = block_testbench(model, params, TB_WIDTH, TB_HEIGHT, comp["latency"],

@@ -11,7 +11,7 @@ import pytest
 import rtl_tb
 from conftest import ROOT, run
 
-from gen import expr
+from gen import expr, testbench
 from gen.generators.rtl import regs_model, skeleton_model
 from gen.resources import estimate
 
@@ -194,7 +194,7 @@ def test_block_control_and_streams(generated, catalog, tmp_path):
         latency = comp["latency"]
         work = tmp_path / comp["type"]
         work.mkdir()
-        tb = rtl_tb.block_testbench(model, params, width=8, height=6, latency=latency,
+        tb = testbench.block_testbench(model, params, width=8, height=6, latency=latency,
                                     lag=datapath_lag(block, comp, 8))
         return comp["type"], rtl_tb.run_icarus(str(work), files, tb)
 
@@ -247,7 +247,7 @@ def test_pl_top_decodes_register_windows(generated, tmp_path):
     tb = f"""module tb;
     reg clk = 0, rstn = 0;
     always #5 clk = !clk;
-{rtl_tb.master_tasks('', 32)}
+{testbench.master_tasks('', 32)}
     pl_top dut (.ap_clk(clk), .ap_rst_n(rstn), {axi}, {', '.join(conns)});
     initial begin
         repeat (3) @(negedge clk);
