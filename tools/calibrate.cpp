@@ -1,5 +1,7 @@
 #include "tools/calibrate.h"
 
+#include "tools/cli_number.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +14,8 @@
 #include <opencv2/imgproc.hpp>
 
 namespace stereovp::calibrate {
+
+using tools::parse_number;
 
 namespace {
 
@@ -37,18 +41,6 @@ void copy(const cv::Mat& m, double* dst, int n) {
   m.convertTo(d, CV_64F);
   const double* src = d.ptr<double>();
   for (int i = 0; i < n; ++i) dst[i] = i < int(d.total()) ? src[i] : 0.0;
-}
-
-double parse_double(const std::string& opt, const std::string& v) {
-  std::size_t used = 0;
-  double d = 0;
-  try {
-    d = std::stod(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != v.size()) throw std::invalid_argument(opt + ": '" + v + "' is not a number");
-  return d;
 }
 
 cv::Size parse_board(const std::string& v, const std::string& opt = "--board") {
@@ -248,9 +240,9 @@ int run_calibrate_cli(const std::vector<std::string>& args) {
       } else if (a == "--board") {
         board.corners = parse_board(args[++i]);
       } else if (a == "--square") {
-        board.square = parse_double(a, args[++i]);
+        board.square = parse_number(a, args[++i]);
       } else if (a == "--alpha") {
-        alpha = parse_double(a, args[++i]);
+        alpha = parse_number(a, args[++i]);
       } else if (a == "--out") {
         out = args[++i];
       } else if (a == "--params") {

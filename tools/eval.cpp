@@ -2,6 +2,7 @@
 
 #include "tools/pcm.h"
 #include "tools/pfm.h"
+#include "tools/cli_number.h"
 #include "platform/image_format.h"
 
 #include <algorithm>
@@ -94,21 +95,9 @@ std::string format_result(const EvalResult& r) {
   return buf;
 }
 
-namespace {
+using tools::parse_number;
 
-double parse_number(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty()) {
-    throw std::invalid_argument(flag + ": '" + text + "' is not a number");
-  }
-  return v;
-}
+namespace {
 
 cv::Mat read_unchanged(const std::string& flag, const std::string& path) {
   if (is_pfm(path)) {

@@ -1,5 +1,8 @@
 #include "tools/pcm.h"
 
+#include "platform/image_format.h"
+#include "tools/cli_number.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -82,21 +85,17 @@ std::vector<aer::DisparityEvent> read_disparity_events(const std::string& path) 
 namespace {
 
 double parse_scale(const std::string& text) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !(v > 0))
-    throw std::invalid_argument("--gt-scale: '" + text + "' is not a positive number");
+  const double v = tools::parse_number("--gt-scale", text);
+  if (!(v > 0)) throw std::invalid_argument("--gt-scale: '" + text + "' is not a positive number");
   return v;
 }
 
 kernels::Image8 read_map(const std::string& path) {
-  const cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (m.empty()) throw std::invalid_argument("--gt: cannot read image '" + path + "'");
+  cv::Mat m;
+  if (decodable_image_file(path)) m = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  if (m.empty())
+    throw std::invalid_argument("--gt: cannot read image '" + path + "' (expected a " + kDecodableImageFormats +
+                                " file)");
   kernels::Image8 img(m.cols, m.rows);
   for (int y = 0; y < m.rows; ++y) std::copy(m.ptr<std::uint8_t>(y), m.ptr<std::uint8_t>(y) + m.cols, img.row(y));
   return img;
