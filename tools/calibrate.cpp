@@ -1,5 +1,7 @@
 #include "tools/calibrate.h"
 
+#include "platform/image_format.h"
+#include "tools/read_image.h"
 #include "tools/cli_number.h"
 
 #include <algorithm>
@@ -53,8 +55,10 @@ cv::Size parse_board(const std::string& v, const std::string& opt = "--board") {
 }
 
 cv::Mat read_grey(const std::string& path) {
-  const cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (m.empty()) throw std::invalid_argument(path + ": cannot read it as an image");
+  const cv::Mat m = tools::read_image(path, cv::IMREAD_GRAYSCALE);
+  if (m.empty())
+    throw std::invalid_argument(path + ": cannot read it as an image (expected a " +
+                                std::string(kDecodableImageFormats) + " file)");
   return m;
 }
 

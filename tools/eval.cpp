@@ -4,6 +4,7 @@
 #include "tools/pfm.h"
 #include "tools/cli_number.h"
 #include "platform/image_format.h"
+#include "tools/read_image.h"
 
 #include <algorithm>
 #include <cmath>
@@ -107,8 +108,7 @@ cv::Mat read_unchanged(const std::string& flag, const std::string& path) {
       throw std::invalid_argument(flag + ": " + e.what());
     }
   }
-  cv::Mat m;
-  if (decodable_image_file(path)) m = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
+  cv::Mat m = tools::read_image(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
   if (m.empty())
     throw std::invalid_argument(flag + ": cannot read image '" + path + "' (expected a PFM, " +
                                 kDecodableImageFormats + " file)");

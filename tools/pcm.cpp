@@ -1,6 +1,7 @@
 #include "tools/pcm.h"
 
 #include "platform/image_format.h"
+#include "tools/read_image.h"
 #include "tools/cli_number.h"
 
 #include <algorithm>
@@ -91,8 +92,7 @@ double parse_scale(const std::string& text) {
 }
 
 kernels::Image8 read_map(const std::string& path) {
-  cv::Mat m;
-  if (decodable_image_file(path)) m = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  const cv::Mat m = tools::read_image(path, cv::IMREAD_GRAYSCALE);
   if (m.empty())
     throw std::invalid_argument("--gt: cannot read image '" + path + "' (expected a " + kDecodableImageFormats +
                                 " file)");

@@ -11,12 +11,12 @@
 
 #include "models/kernels/image.h"
 #include "platform/image_format.h"
+#include "tools/read_image.h"
 
 namespace stereovp::tools {
 
 inline kernels::Image8 read_grey(const char* tool, const char* path) {
-    cv::Mat m;
-    if (decodable_image_file(path)) m = cv::imread(path, cv::IMREAD_GRAYSCALE);
+    const cv::Mat m = read_image(path, cv::IMREAD_GRAYSCALE);
     if (m.empty()) {
         std::fprintf(stderr, "%s: cannot read image '%s' (expected a %s file)\n", tool, path, kDecodableImageFormats);
         std::exit(2);

@@ -27,6 +27,7 @@
 #include "models/kernels/sgbm.h"
 #include "models/kernels/stereo_bm.h"
 #include "sw/lib/stereo_calibration.h"
+#include "tools/reference_io.h"
 
 namespace {
 
@@ -35,14 +36,6 @@ using namespace stereovp::kernels;
 [[noreturn]] void fail(const std::string& what) {
     std::fprintf(stderr, "stereovp-xf-reference: %s\n", what.c_str());
     std::exit(2);
-}
-
-Image8 read_grey(const std::string& path) {
-    const cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
-    if (m.empty()) fail("cannot read image '" + path + "'");
-    Image8 img(m.cols, m.rows);
-    for (int y = 0; y < m.rows; ++y) std::copy(m.ptr(y), m.ptr(y) + m.cols, img.row(y));
-    return img;
 }
 
 stereo_calib_t read_calibration(const std::string& path) {
@@ -89,7 +82,8 @@ int main(int argc, char** argv) {
     }
     if (algo != "bm" && algo != "sgbm") fail("--algo " + algo + ": expected bm or sgbm");
     if (format != "png" && format != "pgm") fail("--format " + format + ": expected png or pgm");
-    const Image8 left = read_grey(argv[1]), right = read_grey(argv[2]);
+    const Image8 left = stereovp::tools::read_grey("stereovp-xf-reference", argv[1]),
+                 right = stereovp::tools::read_grey("stereovp-xf-reference", argv[2]);
     const stereo_calib_t calib = read_calibration(argv[3]);
     const std::string out = argv[4];
     try {
