@@ -111,7 +111,9 @@ class _Converter:
                                        "(values are numbers, true/false, text or null)")])
         try:
             return self.constructor.construct_object(node)
-        except (ValueError, KeyError, TypeError, AttributeError, yaml.constructor.ConstructorError):
+        # IndexError: PyYAML's int and float constructors index the text, e.g. of `!!int ''`.
+        except (ValueError, KeyError, TypeError, AttributeError, IndexError,
+                yaml.constructor.ConstructorError):
             raise GenError([Diagnostic(loc, "", f"{describe(node.value)} is not a valid {_short_tag(node.tag)}")]) from None
 
     def _map(self, node: yaml.MappingNode, loc: Loc) -> Node:
