@@ -154,6 +154,21 @@ class Block:
     def stream(self, name: str) -> Optional[StreamPort]:
         return next((s for s in self.streams if s.name == name), None)
 
+    def default_order(self) -> List[str]:
+        """The parameters, each expression default after every parameter it reads:
+        the order a config resolves them in (C++ member initialisers need it too)."""
+        ordered: List[str] = []
+
+        def visit(name: str) -> None:
+            if name not in ordered:
+                for dep in default_reads(self.params, name):
+                    visit(dep)
+                ordered.append(name)
+
+        for name in self.params:
+            visit(name)
+        return ordered
+
     def register_windows(self) -> List[Window]:
         return [w for w in self.windows if w.registers]
 
@@ -187,6 +202,37 @@ class Catalog:
 
     def files(self) -> List[str]:
         return [b.file for b in self]
+
+
+def default_reads(params: Dict[str, Dict[str, Any]], name: str) -> List[str]:
+    """The parameters the expression default of `name` reads."""
+    text = params[name].get("default_expr")
+    return sorted(expr.names_in(text) & params.keys()) if text is not None else []
+
+
+def default_cycle(params: Dict[str, Dict[str, Any]]) -> List[str]:
+    """Expression defaults that read each other in a circle, e.g. [a, b, a]; [] if none."""
+    state: Dict[str, str] = {}
+    trail: List[str] = []
+
+    def visit(name: str) -> List[str]:
+        state[name] = "open"
+        trail.append(name)
+        for dep in default_reads(params, name):
+            if state.get(dep) == "open":
+                return trail[trail.index(dep):] + [dep]
+            found = visit(dep) if dep not in state else []
+            if found:
+                return found
+        trail.pop()
+        state[name] = "done"
+        return []
+
+    for name in params:
+        found = visit(name) if name not in state else []
+        if found:
+            return found
+    return []
 
 
 def load(directory: str = BLOCKS_DIR) -> Catalog:
@@ -311,6 +357,10 @@ class _Loader:
                     params[name], locs[name] = spec, spec_node.loc
         for name, spec in params.items():
             self._param_default(name, spec, params, locs[name])
+        cycle = default_cycle(params)
+        if cycle:
+            self.err(locs[cycle[0]], f"params.{cycle[0]}.default",
+                     f"the expression defaults read each other in a circle: {' -> '.join(cycle)}")
         return params, locs
 
     def _own_default(self, name: str, node: Node, params: Dict[str, Dict[str, Any]]) -> bool:

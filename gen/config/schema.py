@@ -159,7 +159,8 @@ class Resolver:
                 values[pname] = None
         if len(self.errors.items) != before:
             return None
-        for pname, pspec in block.params.items():   # expression defaults see literal values
+        for pname in block.default_order():   # an expression default sees what it reads
+            pspec = block.params[pname]
             if "default_expr" in pspec and node.get(pname) is None:
                 value = expr.evaluate(pspec["default_expr"], values)
                 values[pname] = value

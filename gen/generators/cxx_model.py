@@ -51,26 +51,6 @@ def _literal(spec: Dict[str, Any], value: Any) -> str:
     return str(value)
 
 
-def _dependency_order(block: Block) -> List[str]:
-    """Parameters ordered so an expression default follows every name it reads
-    (C++ default member initialisers may only read earlier members)."""
-    ordered: List[str] = []
-
-    def visit(name: str, trail: tuple) -> None:
-        if name in ordered or name in trail:
-            return
-        spec = block.params[name]
-        if "default_expr" in spec:
-            for dep in sorted(expr.names_in(spec["default_expr"])):
-                if dep in block.params:
-                    visit(dep, trail + (name,))
-        ordered.append(name)
-
-    for name in block.params:
-        visit(name, ())
-    return ordered
-
-
 def member(name: str, spec: Dict[str, Any]) -> Dict[str, Any]:
     ctype = cxx_type(spec)
     unit = {"frequency": "Hz", "time": "ps", "size": "bytes", "transfer_rate": "transfers/s"}.get(spec["type"])
@@ -97,7 +77,7 @@ def _p(name: str) -> str:
 
 
 def header_model(block: Block) -> Dict[str, Any]:
-    params = [member(n, block.params[n]) for n in _dependency_order(block)]
+    params = [member(n, block.params[n]) for n in block.default_order()]
     ports = [{"name": s.name, "dir": s.direction, "width": expr.to_cxx(s.width, _p)} for s in block.streams]
     buffers = [{"name": lb.name, "rows": expr.to_cxx(lb.rows, _p), "depth": expr.to_cxx(lb.depth, _p),
                 "bits": expr.to_cxx(lb.bits, _p), "count": expr.to_cxx(lb.count, _p)} for lb in block.line_buffers]

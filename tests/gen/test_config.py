@@ -198,3 +198,33 @@ def test_bad_numbers_by_override(arg, message):
     r = resolve(arg)
     assert r.returncode == 2
     assert r.stderr.splitlines() == [message]
+
+
+CHAINED = """type: chained
+kind: hls
+c_prefix: CHAINED
+description: expression defaults that read expression defaults declared after them
+params:
+  units: {type: int, default: "lanes * 2", min: 1, max: 256}
+  lanes: {type: int, default: "ndisp // 4", min: 1, max: 256}
+  ndisp: {type: int, default: 64, min: 1, max: 256}
+latency: "units + 3"
+"""
+
+
+@pytest.mark.parametrize("given,expected", [
+    ("", (64, 16, 32, 35)), (", ndisp: 128", (128, 32, 64, 67)), (", lanes: 5", (64, 5, 10, 13))])
+def test_expression_defaults_resolve_whatever_their_order(tmp_path, given, expected):
+    """A default reads the resolved value of another, in whichever order the entry lists them."""
+    from gen import catalog as cat
+    from gen.config import load_config
+    blocks = tmp_path / "blocks"
+    blocks.mkdir()
+    for f in glob.glob(os.path.join(ROOT, "gen", "blocks", "*.yaml")):
+        (blocks / os.path.basename(f)).write_text(open(f).read())
+    (blocks / "chained.yaml").write_text(CHAINED)
+    text = open(os.path.join(ROOT, "configs", "zu9eg.yaml")).read().replace(
+        "components:\n", f"components:\n  ch: {{type: chained, base: 0xA0F00000{given}}}\n", 1)
+    (tmp_path / "soc.yaml").write_text(text)
+    ch = comp(load_config(str(tmp_path / "soc.yaml"), catalog=cat.load(str(blocks))), "ch")
+    assert (ch["ndisp"], ch["lanes"], ch["units"], ch["latency"]) == expected
