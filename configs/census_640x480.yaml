@@ -46,11 +46,11 @@ components:
   census_right: {type: census_transform, base: 0xA0130000, clock: 100MHz, ii: 1, max_width: 640,
                  max_height: 480, window: 7, irq: 128}
   hamming: {type: hamming_correlation, base: 0xA0140000, clock: 100MHz, ii: 1, max_width: 640,
-            max_height: 480, max_disparity: 64, parallel_units: 65, census_bits: 48, irq: 129}
+            max_height: 480, max_disparity: 64, parallel_units: 65, census_bits: 48, irq: 136}
   lr_check: {type: lr_check, base: 0xA0150000, clock: 100MHz, ii: 1, max_width: 640,
-             max_height: 480, max_disparity: 64, irq: 130}
+             max_height: 480, max_disparity: 64, irq: 137}
   median: {type: median_filter, base: 0xA0160000, clock: 100MHz, ii: 1, max_width: 640,
-           max_height: 480, window: 3, irq: 131}
+           max_height: 480, window: 3, irq: 138}
 
 streams:
   - {from: dma_left.m_axis_mm2s, to: mean_left.s_axis, depth: 16}

@@ -171,11 +171,15 @@ def test_vivado_script_builds_the_config(out, config, catalog):
     for c in hls(config) + dmas:
         for line, irq in ((k, v) for k, v in c["irqs"].items() if not k.startswith("_")):
             pin = f"{c['name']}/interrupt" if c["kind"] == "hls" else f"{c['name']}/{line}_introut"
-            if 121 <= irq <= 128:
-                assert f"CALL connect_bd_net {pin} irq_concat0/In{irq - 121}" in lines
+            group = next((g for g, first in ((0, 121), (1, 136)) if first <= irq < first + 8), None)
+            if group is not None:
+                assert f"CALL connect_bd_net {pin} irq_concat{group}/In{irq - (121, 136)[group]}" in lines
             else:
                 assert f"WARNING: {pin} uses GIC ID {irq}" in calls
+    # census_640x480's eleven interrupts need both lines, and every one of them has a bit.
     assert "CALL connect_bd_net irq_concat0/dout ps/pl_ps_irq0" in lines
+    assert "CALL connect_bd_net irq_concat1/dout ps/pl_ps_irq1" in lines
+    assert "WARNING" not in calls
     assert "CONFIG.PSU__CRL_APB__PL0_REF_CTRL__FREQMHZ 100" in calls
     assert "CONFIG.PSU__CRL_APB__PL1_REF_CTRL__FREQMHZ 250" in calls
 
