@@ -5,7 +5,13 @@
 
 namespace stereovp {
 
-nlohmann::json make_report(Platform& platform, const RunResult& r) {
+RunFigures run_figures(Platform& platform) {
+    RunFigures f{platform.component_reports(), platform.stream_reports(), platform.bus_report(), {}};
+    f.pipeline = pipeline_report({platform.config(), f.components, f.streams, f.bus});
+    return f;
+}
+
+nlohmann::json make_report(Platform& platform, const RunResult& r, const RunFigures& figures) {
     nlohmann::json j;
     j["config"] = platform.config().at("platform").at("name");
     j["end"] = RunResult::end_name(r.end);
@@ -31,11 +37,11 @@ nlohmann::json make_report(Platform& platform, const RunResult& r) {
     };
     j["warnings"] = platform.warnings();
     if (r.end == RunResult::End::time_limit || r.end == RunResult::End::hang) j["blocked"] = platform.blocked();
-    j["components"] = platform.component_reports();
-    j["bus"] = platform.bus_report();
-    j["streams"] = platform.stream_reports();
-    j["pipeline"] = pipeline_report({platform.config(), j["components"], j["streams"], j["bus"]});
-    j["resources"] = resources_total(j["components"]);
+    j["components"] = figures.components;
+    j["bus"] = figures.bus;
+    j["streams"] = figures.streams;
+    j["pipeline"] = figures.pipeline;
+    j["resources"] = resources_total(figures.components);
     return j;
 }
 

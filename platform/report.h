@@ -8,8 +8,15 @@
 
 namespace stereovp {
 
+/// What the run measured, gathered once after the simulation: the summary on
+/// stderr and the report both read it.
+struct RunFigures {
+    nlohmann::json components, streams, bus, pipeline;
+};
+RunFigures run_figures(Platform& platform);
+
 /// The run's report (keys documented in the README, "report.json").
-nlohmann::json make_report(Platform& platform, const RunResult& result);
+nlohmann::json make_report(Platform& platform, const RunResult& result, const RunFigures& figures);
 
 /// `--report-level summary`: drops the time series (bandwidth per window,
 /// latency histograms, per-frame logs) and keeps every total and figure.

@@ -10,7 +10,8 @@
 
 namespace stereovp {
 
-std::vector<std::string> write_results(Platform& platform, RunResult result, const ResultFiles& files) {
+std::vector<std::string> write_results(Platform& platform, RunResult result, const RunFigures& figures,
+                                       const ResultFiles& files) {
     std::vector<std::string> failed;
     auto attempt = [&](const std::function<void()>& write) {
         try {
@@ -34,7 +35,7 @@ std::vector<std::string> write_results(Platform& platform, RunResult result, con
     result.wall.shutdown_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - result.simulation_end).count();
     if (!files.report.empty()) {
-        nlohmann::json report = make_report(platform, result);
+        nlohmann::json report = make_report(platform, result, figures);
         if (!failed.empty()) report["output_errors"] = failed;
         if (files.summary_report) strip_series(report);
         attempt([&] { write_json(report, files.report); });

@@ -5,6 +5,7 @@
 
 #include "platform/image_io.h"
 #include "platform/platform.h"
+#include "platform/report.h"
 #include "platform/run_result.h"
 
 namespace stereovp {
@@ -23,6 +24,7 @@ struct ResultFiles {
 /// ends here, after everything but the report itself. Returns one message per output
 /// that failed; the report (if it could be written) lists them under
 /// `output_errors`.
-std::vector<std::string> write_results(Platform& platform, RunResult result, const ResultFiles& files);
+std::vector<std::string> write_results(Platform& platform, RunResult result, const RunFigures& figures,
+                                       const ResultFiles& files);
 
 }  // namespace stereovp
