@@ -36,16 +36,21 @@ def test_runs_equal_separate_processes_in_order(stereovp, tmp_path):
              census_argv(tmp_path / "c.json", 1, "--timing-only")]
     answers = serve([request(a, tmp_path, n) for a, n in zip(argvs, "abc")])
     assert answers == [{"status": 0}] * 3
+    loader = []
     for name, frames, extra in (("a", 1, []), ("b", 2, ["--set", "components.ddr.efficiency=0.4"])):
         r = stereovp("run", CENSUS, *extra, "--timing-only", firmware="census_stereo", argv=["--frames", frames])
         assert r.rc == 0, r.err
+        loader.append(r.report["wall_time"]["startup"]["before_main_s"])
         batch = json.loads((tmp_path / f"{name}.json").read_text())
         assert without_wall_time(batch) == without_wall_time(r.report)
         assert (tmp_path / f"{name}.out").read_text() == r.out  # the UART's output, on the request's stdout
     assert without_wall_time(json.loads((tmp_path / "c.json").read_text())) == \
         without_wall_time(json.loads((tmp_path / "a.json").read_text()))
-    # Start-up is counted from the fork: the loader ran once, in the server.
-    assert json.loads((tmp_path / "c.json").read_text())["wall_time"]["startup"]["before_main_s"] < 0.005
+    # Start-up is counted from the fork: the loader (the dynamic linking of
+    # SystemC, OpenCV and the rest, tens of ms, in every separate process) ran
+    # once, in the server. A comparison, not a bound: the machine may be loaded.
+    forked = json.loads((tmp_path / "c.json").read_text())["wall_time"]["startup"]["before_main_s"]
+    assert forked < min(loader) / 2, (forked, loader)
 
 
 def test_bad_input_keeps_its_status_and_bad_requests_are_answered(tmp_path):
