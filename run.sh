@@ -12,7 +12,7 @@ PACKAGES=(
   libdw-dev libcapstone-dev gdb-multiarch
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   gcc-aarch64-linux-gnu picolibc-aarch64-linux-gnu
-  python3 python3-yaml python3-jinja2 python3-pytest python3-pip
+  python3 python3-yaml python3-jinja2 python3-pytest python3-pip python3-numpy
   python3-matplotlib python3-dask python3-distributed
   verilator iverilog yosys libxml2-utils tcl
   clang libclang-rt-14-dev
@@ -35,9 +35,12 @@ install_missing() {
 # externally managed interpreter); tests/gen puts it on the PYTHONPATH of the
 # subprocess that uses it. FuseSoC parses the generated .core files.
 PYDEPS=(fusesoc==2.4.7)
+# `stereovp import-events` reads aedat4 with aedat (numpy from Debian: --no-deps,
+# its own folder, so nothing shadows Debian's packages in the tool's PYTHONPATH).
+PYEVENTS=(aedat==2.3.0)
 install_pydeps() {
-  [ -d build/pydeps/fusesoc ] && return
-  python3 -m pip install --quiet --target build/pydeps "${PYDEPS[@]}"
+  [ -d build/pydeps/fusesoc ] || python3 -m pip install --quiet --target build/pydeps "${PYDEPS[@]}"
+  [ -d build/pyevents/aedat ] || python3 -m pip install --quiet --no-deps --target build/pyevents "${PYEVENTS[@]}"
 }
 
 build() {
@@ -60,6 +63,7 @@ case "${1:-}" in
   demo)
     install_missing
     build
+    install_pydeps
     # The census pipeline on Middlebury Aloe (from opencv-doc), 640x480.
     data=/usr/share/doc/opencv-doc/examples/data
     mkdir -p out

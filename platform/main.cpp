@@ -159,14 +159,13 @@ int run_command(const RunArgs& a) {
         if (!blocked.empty()) std::fprintf(stderr, "stereovp: blocked when the run stopped:\n");
         for (const auto& line : blocked) std::fprintf(stderr, "  %s\n", line.c_str());
     }
-    const nlohmann::json pipeline = pipeline_report(
-        {platform.config(), platform.component_reports(), platform.stream_reports(), platform.bus_report()});
-    const std::string summary = platform.bus_summary() + pipeline_summary(pipeline) +
-                                (pipeline.contains("measured") ? bus_headline(platform.bus_report()) : "");
+    const RunFigures figures = run_figures(platform);
+    const std::string summary = platform.bus_summary() + pipeline_summary(figures.pipeline) +
+                                (figures.pipeline.contains("measured") ? bus_headline(figures.bus) : "");
     if (!summary.empty()) std::fprintf(stderr, "%s", summary.c_str());  // stderr: stdout is the UART's
     if (a.timing_only) std::fprintf(stderr, "stereovp: note: --timing-only: the blocks computed no pixels, their outputs are zeros\n");
     const std::vector<std::string> failed =
-        write_results(platform, result, {a.report, a.trace, dumps, a.report_level == "summary"});
+        write_results(platform, result, figures, {a.report, a.trace, dumps, a.report_level == "summary"});
     if (failed.empty()) return result.exit_status;
     for (const auto& f : failed) std::fprintf(stderr, "stereovp: %s\n", f.c_str());
     std::fprintf(stderr, "stereovp: the run ended with %s (status %d), but %zu output(s) were not written\n",
@@ -222,14 +221,23 @@ int sc_main(int argc, char** argv) {
     CLI::App* calib = app.add_subcommand("calibrate", "stereo calibration from chessboard pairs")->allow_extras();
     calib->footer("  --list XML | --pair LEFT RIGHT ... [--board WxH] [--square S] [--alpha A] [--out FILE.yml] [--params FILE.bin]\n"
                   "  --identity WxH --params FILE.bin\n  --check-rows LEFT RIGHT [--board WxH]");
-    // Written in Python (gen/sweep): every argument, --help too, goes to it.
-    std::vector<CLI::App*> tools;
-    for (const auto& [name, about] : {std::pair{"sweep", "run a design-space sweep: SPEC -o DIR [-j N] [--dask S]"},
-                                      {"plot", "Pareto fronts and sensitivity of a sweep: DIR"}}) {
-        CLI::App* tool = app.add_subcommand(name, about);
+    // Written in Python (gen/sweep, gen/events): every argument, --help too, goes to it.
+    struct PythonTool {
+        const char* name;
+        const char* about;
+        const char* module;
+    };
+    static const PythonTool kPythonTools[] = {
+        {"sweep", "run a design-space sweep: SPEC -o DIR [-j N] [--dask S]", "gen.sweep"},
+        {"plot", "Pareto fronts and sensitivity of a sweep: DIR", "gen.sweep"},
+        {"import-events", "convert an aedat4 stereo recording to an event file: REC.aedat4 -o OUT.svpevt",
+         "gen.events"}};
+    std::vector<std::pair<CLI::App*, const char*>> tools;
+    for (const auto& t : kPythonTools) {
+        CLI::App* tool = app.add_subcommand(t.name, t.about);
         tool->prefix_command();
         tool->set_help_flag();
-        tools.push_back(tool);
+        tools.emplace_back(tool, t.module);
     }
     // Everything after the first `--` is the firmware's, untouched by CLI11.
     int own = argc;
@@ -249,12 +257,12 @@ int sc_main(int argc, char** argv) {
     try {
         if (eval->parsed()) return stereovp::opencv_module().eval(eval->remaining());
         if (calib->parsed()) return stereovp::opencv_module().calibrate(calib->remaining());
-        for (CLI::App* tool : tools) {
+        for (const auto& [tool, module] : tools) {
             if (!tool->parsed()) continue;
             std::vector<std::string> args = {tool->get_name()};
             const auto rest = tool->remaining();
             args.insert(args.end(), rest.begin(), rest.end());
-            stereovp::exec_python_tool("gen.sweep", args);
+            stereovp::exec_python_tool(module, args);
         }
         return run_command(run);
     } catch (const stereovp::InputError& e) {

@@ -11,7 +11,9 @@
 namespace stereovp {
 
 void exec_python_tool(const std::string& module, const std::vector<std::string>& args) {
-    const std::string path = python_package_dir();
+    // pyevents holds only aedat (pip --no-deps): nothing in it shadows Debian's packages.
+    const std::string events = install_path("pyevents");
+    const std::string path = python_package_dir() + (access(events.c_str(), R_OK) == 0 ? ":" + events : "");
     const char* old = std::getenv("PYTHONPATH");
     setenv("PYTHONPATH", (old && *old ? path + ":" + old : path).c_str(), 1);
     setenv("STEREOVP_BIN", executable_path().c_str(), 1);

@@ -5,6 +5,7 @@ import argparse
 import os
 import sys
 
+from ..cli import parse_args
 from ..errors import GenError
 
 
@@ -25,14 +26,10 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
-
-
 def main(argv=None) -> int:
-    parser = _parser()
-    try:
-        args = parser.parse_args(argv)
-    except SystemExit as exc:   # argparse's usage errors exit 2 already; --help exits 0
-        return int(exc.code or 0)
+    args, status = parse_args(_parser(), argv)
+    if args is None:
+        return status
     from .runner import SetupError
     try:
         if args.command == "sweep":
