@@ -24,8 +24,20 @@ streams:
   - {name: m_axis_disp_rl, dir: out, width: 8, carries: {max_disparity: max_disparity}, max_value: max_disparity}
 latency: "max_disparity + 1 + clog2(census_bits) + 2"
 resources:
-  # Code history of the right (and left) image: max_disparity+1 codes in registers, no BRAM.
-  lut: "parallel_units * (census_bits + 2 * census_bits // 3) + 2 * (max_disparity + 1) * 4"
-  ff: "2 * (max_disparity + 1) * census_bits + parallel_units * 16"
-  dsp: "0"
+  # Code history of the right image: max_disparity+1 codes in registers, no BRAM.
+  # Calibrated against Yosys synth_xilinx -family xcup (bench/rtl_resources.py,
+  # docs/PERFORMANCE.md "Resource estimates against Yosys"), where the RTL has one
+  # unit per candidate (parallel_units = max_disparity + 1): the split between the
+  # per-unit and per-candidate terms follows the structure, synthesis cannot
+  # separate them. LUT: the shell (450, from the lr_check's), per unit the XOR, the
+  # popcount adder tree and the left-to-right minimum's compare and select (3.2 per
+  # census bit, fitted), per candidate the right-to-left systolic compare and
+  # select (16, fitted). Two grid points fix both constants: not validated beyond.
+  lut: "450 + parallel_units * (16 * census_bits // 5) + (max_disparity + 1) * 16"
+  # FF: per candidate the right-code history (census_bits) and the systolic
+  # accumulator's 15-bit key, per unit the registered 15-bit key (structural), plus
+  # the shell and the delay lines (227, fitted).
+  ff: "227 + (max_disparity + 1) * (census_bits + 15) + parallel_units * 15"
+  # DSP48E2: WIDTH x HEIGHT (frame size).
+  dsp: "1"
 rtl_datapath: hamming_correlation

@@ -21,7 +21,15 @@ streams:
 latency: "max_disparity + 3"
 resources:
   # The right-to-left line is delayed max_disparity+1 pixels: a shift register, no BRAM.
-  lut: "40 + (max_disparity + 1) * disparity_bits // 4"
-  ff: "(max_disparity + 1) * disparity_bits + 48"
-  dsp: "0"
+  # Calibrated against Yosys synth_xilinx -family xcup (bench/rtl_resources.py,
+  # docs/PERFORMANCE.md "Resource estimates against Yosys"). LUT: the shell and the
+  # check (410, fitted), the D_RL(x - D_LR) select, an (max_disparity+1):1 mux per
+  # bit (3.27 LUT per disparity, fitted), and the output delay of max_disparity+1
+  # stages as one SRLC32E per output bit per 32 stages (structural).
+  lut: "410 + 327 * (max_disparity + 1) // 100 + disparity_bits * ceil((max_disparity + 1) / 32)"
+  # FF: the D_RL history (disparity_bits per disparity) and the output delay's valid
+  # bit per stage (structural), plus the shell (309, fitted).
+  ff: "309 + (disparity_bits + 1) * (max_disparity + 1)"
+  # DSP48E2: WIDTH x HEIGHT (frame size).
+  dsp: "1"
 rtl_datapath: lr_check

@@ -14,7 +14,17 @@ window_generator: {size: window, bits: pixel_bits}
 resources:
   line_buffers:
     - {name: lines, rows: "window - 1", depth: max_width, bits: pixel_bits}
-  lut: "30 + 9 * window * window * (window * window - 1) // 4"
-  ff: "40 + window * window * pixel_bits * 2"
-  dsp: "0"
+  # Calibrated against Yosys synth_xilinx -family xcup (bench/rtl_resources.py,
+  # docs/PERFORMANCE.md "Resource estimates against Yosys"). LUT: the shell and the
+  # window generator as the census transform's (760 + 600 per window step), plus
+  # the rank network: window^2 (window^2 - 1) / 2 pair comparators and window^2
+  # rank counters of window^2 - 1 bits, 8 LUT per pair (fitted).
+  lut: "760 + 600 * (window - 3) + 4 * window * window * (window * window - 1)"
+  # FF: the window and its clamped copy, the two delayed copies of the window for
+  # the select (4 x window^2 pixels), the pair bits and the one-hot rank
+  # (structural), plus the shell (368, fitted).
+  ff: "368 + 4 * window * window * pixel_bits + window * window * (window * window + 1) // 2"
+  # DSP48E2: WIDTH x HEIGHT (frame size) and WIDTH x R (window look-ahead,
+  # R = window / 2) unless R is a power of two (a shift).
+  dsp: "1 + (1 if (window // 2) & (window // 2 - 1) else 0)"
 rtl_datapath: median_filter

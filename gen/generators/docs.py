@@ -24,17 +24,26 @@ def access_text(reg: Register) -> str:
 def resource_report(config: Dict[str, Any], catalog: Any) -> Dict[str, Any]:
     rows: List[Dict[str, Any]] = []
     total = {"bram18k": 0, "lut": 0, "ff": 0, "dsp": 0}
+    calibrated = set()
     for comp in config["components"]:
         block = catalog.get(comp["type"])
         if not block.line_buffers and not block.formulas:
             continue
         est = estimate(block, comp)
         rows.append({"name": comp["name"], "type": comp["type"], **est})
+        if block.rtl_datapath:
+            calibrated.add(block.type)
         for key in total:
             total[key] += est.get(key, 0)
-    return {"platform": config["platform"]["name"], "instances": rows, "total": total,
-            "notes": "BRAM18K from line buffers (RAMB18 aspect ratios, RAMB36 = 2); "
-                     "LUT/FF/DSP from the catalog formulas (rough, pre-synthesis)."}
+    notes = ("BRAM18K from line buffers (RAMB18 aspect ratios, RAMB36 = 2); LUT/FF/DSP from the "
+             "catalog formulas: ")
+    if calibrated:
+        notes += (f"calibrated against Yosys synth_xilinx (xcup) for the blocks with an RTL datapath "
+                  f"({', '.join(sorted(calibrated))}: LUT and FF within 20 %, DSP exact over "
+                  f"bench/rtl_resources.py's grid), rough pre-synthesis figures for the others.")
+    else:
+        notes += "rough pre-synthesis figures."
+    return {"platform": config["platform"]["name"], "instances": rows, "total": total, "notes": notes}
 
 
 def param_rows(block, comp) -> List[Dict[str, str]]:

@@ -77,8 +77,8 @@ def test_figures_follow_the_timing_analysis(swept):
         assert float(x["latency_s"]) >= W * H * ii / f
         for col in [c for c in x if c.endswith(".busy")]:
             assert 0.0 <= float(x[col]) <= 1.0, col
-    # Hamming LUTs: parallel_units x (48 + 2 x 48 // 3) (catalog); nothing else changes with pu.
-    assert int(rows[("200MHz", "65")]["lut"]) - int(rows[("200MHz", "13")]["lut"]) == (65 - 13) * (48 + 32)
+    # Hamming LUTs: parallel_units x 16 x census_bits // 5 (catalog); nothing else changes with pu.
+    assert int(rows[("200MHz", "65")]["lut"]) - int(rows[("200MHz", "13")]["lut"]) == (65 - 13) * (16 * 48 // 5)
     assert rows[("200MHz", "65")]["bram18k"] == rows[("200MHz", "13")]["bram18k"]
     # pu 13 takes 5 cycles a pixel: slower than pu 65 at the same clock.
     assert float(rows[("200MHz", "13")]["fps_measured"]) < float(rows[("200MHz", "65")]["fps_measured"])
