@@ -46,7 +46,7 @@ from gen.resources import estimate  # noqa: E402
 # disparity_bits are fixed at 8 by the catalog); max_width sets the line
 # buffers and the address widths. latency and ii stay at their defaults.
 GRID: Dict[str, List[Dict[str, Any]]] = {
-    "mean_filter": [{"window": w, "max_width": 640} for w in (3, 5, 7)] + [{"window": 5, "max_width": 64}],
+    "mean_filter": [{"window": w, "max_width": 640} for w in (3, 5, 7)],
     "census_transform": [{"window": w, "max_width": 640} for w in (3, 5, 7)]
     + [{"window": 7, "max_width": 64}, {"window": 7, "max_width": 1920}],
     "hamming_correlation": [{"max_disparity": d, "census_bits": b, "max_width": 640}
