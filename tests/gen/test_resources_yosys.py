@@ -13,7 +13,7 @@ import rtl_resources  # noqa: E402
 
 @pytest.mark.skipif(shutil.which("yosys") is None, reason="yosys not installed")
 def test_resource_formulas_hold_against_yosys(tmp_path):
-    """Two points of every real datapath synthesised by Yosys (synth_xilinx, xcup) at
+    """One point of every real datapath synthesised by Yosys (synth_xilinx, xcup) at
     test time: the catalog's LUT and FF within 20 %, BRAM18K and DSP exact
     (bench/rtl_resources.py; the full grid is in docs/PERFORMANCE.md)."""
     rows = rtl_resources.measure(rtl_resources.QUICK, jobs=2, workdir=str(tmp_path))
