@@ -3,11 +3,12 @@ documented register answer or in a diagnostic naming component, address and PC,
 never in a crash or a hang. Expected bits come from PG021 and the block catalog.
 One ELF per config (misbehave: zu9eg, misbehave_census), the case its argument."""
 import re
+import subprocess
 import sys
 
 import pytest
 
-from conftest import ROOT
+from conftest import FIRMWARE, ROOT
 
 sys.path.insert(0, str(ROOT))
 from gen import catalog as catalog_mod  # noqa: E402
@@ -74,6 +75,40 @@ def test_a_write_to_every_uart_offset_stops_at_the_first_without_a_register(ster
                      rf"0x{0xff000000 + gap:x} \(uart0\.regs \+ 0x{gap:x}\) by the instruction at PC 0x[0-9a-f]+",
                      r.err), r.err
     assert r.report["end"] == "fault"
+
+
+def instruction_at(pc):
+    dump = subprocess.run(["aarch64-linux-gnu-objdump", "-d", f"--start-address=0x{pc:x}",
+                           f"--stop-address=0x{pc + 4:x}", str(FIRMWARE / "misbehave.elf")],
+                          capture_output=True, text=True, check=True).stdout
+    return re.search(rf"^\s*{pc:x}:\s+[0-9a-f]+\s+(.*)$", dump, re.M).group(1)
+
+
+@pytest.mark.parametrize("case, diagnostic, mnemonic", [
+    ("mmio_load_fault_then_print", r"bus error: decode error \(no register at this offset\) on a 4-byte read at "
+                                   r"0xff000ffc \(uart0\.regs \+ 0xffc\)", "ldr"),
+    ("mmio_store_fault_then_print", r"bus error: decode error \(no register at this offset\) on a 4-byte write at "
+                                    r"0xff000ffc \(uart0\.regs \+ 0xffc\)", "str"),
+    ("unmapped_store_then_print", r"unmapped access: 4-byte write at address 0x90000000", "str"),
+])
+def test_a_faulting_access_stops_the_run_before_the_next_instruction(stereovp, case, diagnostic, mnemonic):
+    # The access and a '!' to the UART FIFO are one translated block; the stop
+    # the access requests must take effect right after it, with its PC.
+    assert 0xFFC not in {reg.offset for w in catalog_mod.load().get("cadence_uart").register_windows()
+                         for reg in w.registers}
+    r = stereovp("run", DEFAULT, firmware="misbehave", argv=[case])
+    assert r.rc == 125, r.err
+    m = re.search(diagnostic + r" by the instruction at PC 0x([0-9a-f]+)", r.err)
+    assert m, r.err
+    assert instruction_at(int(m.group(1), 16)).startswith(mnemonic), r.err
+    assert "!" not in r.out and "did not stop" not in r.out, r.out
+
+
+def test_the_same_block_with_a_valid_store_prints(stereovp):
+    # The control for the test above: without a fault the '!' reaches the UART.
+    r = stereovp("run", DEFAULT, firmware="misbehave", argv=["ram_store_then_print"])
+    assert r.rc == 0, r.err
+    assert "!\nmisbehave: the access did not stop the run" in r.out, r.out
 
 
 def test_an_interrupt_never_cleared_is_taken_again_at_once(stereovp):

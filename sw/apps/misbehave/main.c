@@ -18,6 +18,11 @@
  *   pc_mmio              a branch into the UART's registers
  *   wfi_forever          WFI with no interrupt enabled anywhere: nothing can wake it
  *   hls_absurd_size      a block started at --width x --height (default 65535 x 65535)
+ *   mmio_load_fault_then_print, mmio_store_fault_then_print, unmapped_store_then_print
+ *                        a faulting access and, in the same translated block, a
+ *                        '!' to the UART FIFO: the run stops at the access, so
+ *                        the '!' never appears
+ *   ram_store_then_print the same with a valid store: the '!' appears (the control)
  */
 #include <inttypes.h>
 #include <stdint.h>
@@ -54,6 +59,31 @@ static void every_uart_offset(void)
     }
     printf("misbehave: every_uart_offset: every offset has a register\n");
 }
+
+/* The last word of the UART window: no register there (the test checks the catalog). */
+#define UART_GAP_OFFSET (SOC_UART0_SIZE - 4u)
+static uint32_t ram_word;
+
+/* Both accesses in one asm statement, so in one translated block: a stop the
+ * first one requests must take effect before the second. */
+static void access_then_print(uintptr_t address, int load)
+{
+    const uintptr_t fifo = SOC_UART0_BASE + UART_FIFO_OFFSET;
+    const uint32_t bang = '!';
+    fflush(stdout);
+    if (load) {
+        uint32_t ignored;
+        __asm__ volatile("ldr %w0, [%1]\n\tstr %w2, [%3]" : "=&r"(ignored) : "r"(address), "r"(bang), "r"(fifo) : "memory");
+    } else {
+        __asm__ volatile("str wzr, [%0]\n\tstr %w1, [%2]" : : "r"(address), "r"(bang), "r"(fifo) : "memory");
+    }
+    printf("\nmisbehave: the access did not stop the run\n");
+}
+
+static void mmio_load_fault_then_print(void) { access_then_print(SOC_UART0_BASE + UART_GAP_OFFSET, 1); }
+static void mmio_store_fault_then_print(void) { access_then_print(SOC_UART0_BASE + UART_GAP_OFFSET, 0); }
+static void unmapped_store_then_print(void) { access_then_print(UNMAPPED_ADDRESS, 0); }
+static void ram_store_then_print(void) { access_then_print((uintptr_t)&ram_word, 0); }
 
 static void pc_unmapped(void) { jump(UNMAPPED_ADDRESS); }
 
@@ -205,6 +235,10 @@ static const misbehave_case_t cases[] = {
     CASE_WITH_OPTIONS(hls_absurd_size, hls_options),
 #endif
     CASE(every_uart_offset),
+    CASE(mmio_load_fault_then_print),
+    CASE(mmio_store_fault_then_print),
+    CASE(unmapped_store_then_print),
+    CASE(ram_store_then_print),
     CASE(pc_unmapped),
     CASE(pc_mmio),
     CASE(wfi_forever),
