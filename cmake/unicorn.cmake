@@ -9,8 +9,10 @@
 #   local copy of the tarball.
 # STEREOVP_UNICORN=system: Debian's libunicorn-dev (2.0.1) through pkg-config,
 #   its static archive when installed.
-#   Functionally the same, but every guest store takes QEMU's slow path there
-#   (docs/PERFORMANCE.md, ISS), so store-heavy firmware runs ~10-50x slower.
+#   Functionally the same, but without the patch: every guest store takes
+#   QEMU's slow path, every access is followed by a helper call and buffers a
+#   power of two apart share TLB entries (docs/PERFORMANCE.md, ISS), so
+#   store-heavy firmware runs ~10-50x slower.
 set(STEREOVP_UNICORN "bundled" CACHE STRING "Unicorn to build against: bundled (pinned 2.1.4 + patch) or system (pkg-config)")
 set_property(CACHE STEREOVP_UNICORN PROPERTY STRINGS bundled system)
 set(STEREOVP_UNICORN_URL
