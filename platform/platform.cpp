@@ -156,8 +156,9 @@ void Platform::build_interconnect() {
 void Platform::build_streams() {
     for (const auto& s : config_.at("streams")) {
         const std::string from = s.at("from"), to = s.at("to");
-        streams_.emplace_back(from + "->" + to, s.at("width").get<unsigned>(), s.at("depth").get<unsigned>(),
-                              s.at("clock").get<uint64_t>());
+        // depth 0 is a wire in the RTL; the wire still hands over one beat at a time.
+        const unsigned depth = std::max(1u, s.at("depth").get<unsigned>());
+        streams_.emplace_back(from + "->" + to, s.at("width").get<unsigned>(), depth, s.at("clock").get<uint64_t>());
         streams_.back().set_trace(trace_.get());
         context_->stream_ends[from] = &streams_.back();
         context_->stream_ends[to] = &streams_.back();

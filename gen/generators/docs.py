@@ -10,6 +10,7 @@ from ..config.buffers import buffers_of
 from ..resources import estimate
 from ..units import format_quantity
 from .base import Generator, OutputDir
+from .pl_top import stream_plan, top_model
 
 
 def bits_text(f) -> str:
@@ -68,6 +69,7 @@ class Docs(Generator):
             instances.append({"comp": comp, "block": block, "params": param_rows(block, comp),
                               "windows": block.register_windows()})
         ctx = dict(config=config, regions=regions, instances=instances, report=report,
+                   streams_rtl=stream_plan(config), domains=top_model(config, self.catalog)["domains"],
                    buffers=buffers_of(config), bits_text=bits_text, access_text=access_text)
         out.write("docs/memory_map.md", self.render("memory_map.md.j2", **ctx))
         out.write("docs/resources.md", self.render("resources.md.j2", **ctx))

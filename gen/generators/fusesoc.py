@@ -15,6 +15,7 @@ import yaml
 
 from ..testbench import instance_testbench
 from .base import Generator, OutputDir
+from .pl_top import top_model
 from .rtl import block_modules, verilog_params, _rel
 
 VERSION = "1.0"
@@ -65,12 +66,13 @@ def block_core(config: Dict[str, Any], block, comp: Dict[str, Any]) -> str:
     return _dump(core)
 
 
-def top_core(config: Dict[str, Any], rtl_files: List[str]) -> str:
+def top_core(config: Dict[str, Any], rtl_files: List[str], clocks: List[str]) -> str:
     targets = {"default": {"filesets": ["rtl"], "toplevel": "pl_top"}}
     targets.update(_lint_synth_targets("pl_top", [], xdc=True))
     core = {"name": core_name(config, "pl_top"),
             "description": f"pl_top of {config['platform']['name']}: every hls instance, their streams "
-                           f"and one AXI4-Lite slave decoded by instance windows",
+                           f"(FIFOs, asynchronous between clocks), one AXI4-Lite slave per clock domain; "
+                           f"clock pins {', '.join(clocks) or 'none'} (constraints/clocks.xdc)",
             "filesets": {"rtl": {"files": [f"../rtl/{f}" for f in rtl_files], "file_type": "verilogSource"},
                          "constraints": {"files": ["../constraints/clocks.xdc"], "file_type": "xdc"}},
             "targets": targets}
@@ -88,4 +90,5 @@ class FuseSoc(Generator):
             out.write(f"fusesoc/{comp['name']}.core", block_core(config, block, comp))
             out.write(f"tb/{comp['name']}_tb.v", instance_testbench(
                 block, comp, _rel(block.file), core_name(config, comp["name"])))
-        out.write("fusesoc/pl_top.core", top_core(config, rtl_files))
+        clocks = [d["clk"] for d in top_model(config, self.catalog)["domains"]]
+        out.write("fusesoc/pl_top.core", top_core(config, rtl_files, clocks))

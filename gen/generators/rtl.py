@@ -124,6 +124,9 @@ class Rtl(Generator):
                     "block.v.j2", source=_rel(block.file), **skeleton_model(block)))
                 files.append(f"{block.type}.v")
         top = self.top_model(config)
+        for name in dict.fromkeys(f["module"] for f in top["fifos"]):
+            out.write(f"rtl/{name}.v", self.render(f"{name}.v.j2"))
+            files.append(f"{name}.v")
         out.write("rtl/pl_top.v", self.render("pl_top.v.j2", **top))
         files.append("pl_top.v")
         for inst in top["instances"]:

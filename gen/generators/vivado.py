@@ -24,6 +24,7 @@ from ..catalog import Block
 from .base import Generator, OutputDir
 from .fusesoc import PART, VERSION, hls_instances
 from .ipxact import ACCESS
+from .pl_top import domain_name, domain_pins, top_model
 from .rtl import block_modules, verilog_params
 
 # PS master ports and their apertures (UG1085 "PL AXI Interfaces"): name, PS8 CONFIG key, base, size.
@@ -112,10 +113,11 @@ def _streams(config: Dict[str, Any], comps: Dict[str, Dict[str, Any]], dom: Dict
             ends.append({"pin": f"{inst}/{port.upper() if comp['kind'] == 'dma' else port}",
                          "domain": dom.get(comp.get("clock"), 0)})
         depth = s.get("depth") or 0
+        crossing = ends[0]["domain"] != ends[1]["domain"]
         fifo = None
-        if depth:
-            fifo = {"name": f"fifo_st{i}", "depth": max(16, 1 << expr.clog2(depth)), "bytes": (s["width"] + 7) // 8,
-                    "async": int(ends[0]["domain"] != ends[1]["domain"])}
+        if depth or crossing:                      # a clock crossing needs one even at depth 0
+            fifo = {"name": f"fifo_st{i}", "depth": max(16, 1 << expr.clog2(max(depth, 1))),
+                    "bytes": (s["width"] + 7) // 8, "async": int(crossing)}
         streams.append({"from": s["from"], "to": s["to"], "src": ends[0], "dst": ends[1], "fifo": fifo,
                         "depth": depth})
     return streams
@@ -177,7 +179,7 @@ def bd_model(config: Dict[str, Any], catalog: Any) -> Dict[str, Any]:
     if len(domains) > MAX_PL_CLOCKS:
         errors.append(f"{len(domains)} clock domains; the PS has {MAX_PL_CLOCKS} PL clocks (pl_clk0..3)")
     return {"config": config, "platform": config["platform"]["name"], "part": PART, "version": VERSION,
-            "domains": [{"index": i, "hz": f, "mhz": _mhz(f)} for i, f in enumerate(domains)],
+            "domains": [{"index": i, "hz": f, "mhz": _mhz(f), "name": domain_name(f)} for i, f in enumerate(domains)],
             "types": types, "hls": [{"name": c["name"], "type": c["type"], "domain": dom[c["clock"]],
                               "params": [{"name": p["name"], "value": c[p["param"]]}
                                          for p in verilog_params(catalog.get(c["type"]))]} for c in hls],
@@ -188,13 +190,17 @@ def bd_model(config: Dict[str, Any], catalog: Any) -> Dict[str, Any]:
             "irq_groups": sorted({i["group"] for i in irqs}), "tcl_text": _tcl_text}
 
 
-def xdc_model(config: Dict[str, Any]) -> Dict[str, Any]:
-    """pl_top has one clock port, ap_clk, for every hls block: constrained at their
-    fastest clock (all blocks share it)."""
-    clocks = sorted({c["clock"] for c in hls_instances(config)}, reverse=True)
-    return {"platform": config["platform"]["name"], "clocks": clocks,
-            "domains": [{"index": i, "hz": f, "mhz": _mhz(f), "period": f"{1e9 / f:.3f}"}
-                        for i, f in enumerate(clock_domains(config))]}
+def xdc_model(config: Dict[str, Any], catalog: Any) -> Dict[str, Any]:
+    """pl_top's clock pins, one per domain, and the Gray-pointer crossings of its
+    asynchronous FIFOs (write pointer into m_clk, read pointer into s_clk)."""
+    top = top_model(config, catalog)
+    crossings = []
+    for f in top["fifos"]:
+        if f["module"] == "stereovp_axis_async_fifo":
+            crossings += [{"name": f["name"], "src": "wgray", "dst": "wgray_m1", "period": f["m_dom"]["period"]},
+                          {"name": f["name"], "src": "rgray", "dst": "rgray_s1", "period": f["s_dom"]["period"]}]
+    return {"platform": config["platform"]["name"], "domains": top["domains"], "crossings": crossings,
+            "bd_domains": [{**domain_pins(f), "index": i} for i, f in enumerate(clock_domains(config))]}
 
 
 class Vivado(Generator):
@@ -202,4 +208,4 @@ class Vivado(Generator):
         assert config is not None
         if hls_instances(config):
             out.write("vivado/build_bd.tcl", self.render("vivado_build_bd.tcl.j2", **bd_model(config, self.catalog)))
-        out.write("constraints/clocks.xdc", self.render("clocks.xdc.j2", **xdc_model(config)))
+        out.write("constraints/clocks.xdc", self.render("clocks.xdc.j2", **xdc_model(config, self.catalog)))

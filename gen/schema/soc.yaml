@@ -55,7 +55,7 @@ keys:
       keys:
         from: {type: string, required: true, description: "INSTANCE.PORT of an out (m_axis*) port"}
         to: {type: string, required: true, description: "INSTANCE.PORT of an in (s_axis*) port"}
-        depth: {type: int, default: 16, min: 1, max: 1048576, description: FIFO depth in beats}
+        depth: {type: int, default: 16, min: 0, max: 1048576, description: "FIFO depth in beats; 0: a wire within a clock domain (docs/generator.md)"}
   buffers:
     type: map
     default: {}

@@ -184,7 +184,11 @@ def test_vivado_script_builds_the_config(out, config, catalog):
 def test_xdc_constrains_the_block_clock(out, config):
     lines = tcl_calls(out / "constraints" / "clocks.xdc")
     period = 1e9 / hls(config)[0]["clock"]
-    assert f"CALL create_clock -name ap_clk -period {period:.3f} ap_clk" in lines
+    assert f"CALL create_clock -name clk_100mhz -period {period:.3f} clk_100mhz" in lines
+    # One domain: nothing to declare asynchronous.
+    assert [line for line in lines if line.startswith("CALL create_clock")] == \
+        [f"CALL create_clock -name clk_100mhz -period {period:.3f} clk_100mhz"]
+    assert not any(line.startswith(("CALL set_clock_groups", "CALL set_bus_skew")) for line in lines)
 
 
 @pytest.mark.skipif(shutil.which("iverilog") is None, reason="iverilog not installed")

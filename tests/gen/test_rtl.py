@@ -16,7 +16,7 @@ from gen.generators.rtl import regs_model, skeleton_model
 from gen.resources import estimate
 
 CONFIGS = sorted(glob.glob(os.path.join(ROOT, "configs", "*.yaml"))) + [
-    os.path.join(ROOT, "tests", "configs", "pipeline_small.yaml")]
+    os.path.join(ROOT, "tests", "configs", f"{name}.yaml") for name in ("pipeline_small", "two_clocks")]
 CONFIG_NAMES = [os.path.splitext(os.path.basename(c))[0] for c in CONFIGS] + ["all_blocks"]
 
 # Narrower than the catalog defaults where the default would only make the
@@ -220,37 +220,55 @@ def test_window_generator_matches_python_model(generated, tmp_path, k, width, he
 
 
 @need
-def test_pl_top_decodes_register_windows(generated, tmp_path):
-    outdir = generated["pipeline_small"]
+@pytest.mark.parametrize("config,bus", [("pipeline_small", "100mhz"), ("two_clocks", "100mhz"),
+                                        ("two_clocks", "150mhz")])
+def test_pl_top_decodes_register_windows(generated, catalog, tmp_path, config, bus):
+    """One domain's AXI4-Lite slave, on its clock while the other domain's runs at
+    73.3 MHz: its blocks' windows answer (AP_IDLE, WIDTH read-back, SLVERR inside a
+    window), every other address, the other domain's windows included, is DECERR."""
+    from gen.config import load_config
+    src = CONFIGS[CONFIG_NAMES.index(config)]
+    cfg = load_config(src, catalog=catalog)
+    hz = {"100mhz": 100_000_000, "150mhz": 150_000_000}[bus]
+    mine = [c for c in cfg["components"] if c["kind"] == "hls" and c["clock"] == hz]
+    others = [c for c in cfg["components"] if c["kind"] == "hls" and c["clock"] != hz]
+    outdir = generated[config]
     top = (outdir / "rtl" / "pl_top.v").read_text()
     ports = re.findall(r"^\s*(input|output)\s+wire\s+(?:\[[^\]]+\]\s+)?(\w+)", top, re.M)
+    axi = f"s_axi_{bus}_"
     conns = []
-    decl = []
     for direction, name in ports:
-        if name.startswith("s_axi_") or name in ("ap_clk", "ap_rst_n"):
-            continue
-        if direction == "input":
-            conns.append(f".{name}({'1' if name.endswith('_tready') else '0'})")
+        if name.startswith(axi):
+            conns.append(f".{name}({name[len(axi):]})")
+        elif name.startswith("clk_"):
+            conns.append(f".{name}({'clk' if name == f'clk_{bus}' else 'other_clk'})")
+        elif name.startswith("rst_"):
+            conns.append(f".{name}(rstn)")
+        elif direction == "input":
+            conns.append(f".{name}({'1' if name.endswith(('_tready', '_bready', '_rready')) else '0'})")
         else:
             conns.append(f".{name}()")
-    axi = ", ".join(f".s_axi_{n}({n})" for n in (
-        "awaddr", "awvalid", "awready", "wdata", "wstrb", "wvalid", "wready", "bresp", "bvalid",
-        "bready", "araddr", "arvalid", "arready", "rdata", "rresp", "rvalid", "rready"))
     ops = []
-    for base in (0xA0100000, 0xA0140000, 0xA0160000):
+    for c in mine[:3]:
+        base = c["base"]
         ops += [f"rd(32'h{base:08X}, 32'h4, 2'd0);",
                 f"wr(32'h{base + 0x10:08X}, 32'h12345, 4'hF, 2'd0);",
                 f"rd(32'h{base + 0x10:08X}, 32'h2345, 2'd0);",
                 f"rd(32'h{base + 0x400:08X}, 32'h0, 2'd2);"]
-    ops += ["rd(32'hB0000000, 32'h0, 2'd3);", "wr(32'hB0000000, 32'h1, 4'hF, 2'd3);",
-            "rd(32'hA0150020, 32'h1, 2'd0);"]        # lr_check DELTA reset value
-    tb = f"""module tb;
-    reg clk = 0, rstn = 0;
-    always #5 clk = !clk;
+        if c["type"] == "lr_check":
+            ops.append(f"rd(32'h{base + 0x20:08X}, 32'h1, 2'd0);")     # DELTA's reset value
+    for c in others[:2] + [{"base": 0xB0000000}]:
+        ops += [f"rd(32'h{c['base']:08X}, 32'h0, 2'd3);", f"wr(32'h{c['base']:08X}, 32'h1, 4'hF, 2'd3);"]
+    assert mine and (others or config == "pipeline_small")
+    tb = f"""`timescale 1ps/1ps
+module tb;
+    reg clk = 0, other_clk = 0, rstn = 0;
+    always #{5000 if bus == "100mhz" else 3333} clk = !clk;
+    always #6821 other_clk = !other_clk;
 {testbench.master_tasks('', 32)}
-    pl_top dut (.ap_clk(clk), .ap_rst_n(rstn), {axi}, {', '.join(conns)});
+    pl_top dut ({', '.join(conns)});
     initial begin
-        repeat (3) @(negedge clk);
+        repeat (4) @(negedge other_clk);
         rstn = 1;
         {chr(10).join(ops)}
         if (errors == 0) $display("PASS");
