@@ -6,8 +6,8 @@ of the config: the Zynq UltraScale+ PS (zynq_ultra_ps_e) with one PL clock and
 one proc_sys_reset per clock domain, the AXI DMAs in direct register mode with
 the config's widths, SmartConnects from the PS master ports to every register
 window and from the DMAs to their HP ports, the accelerator chain with an
-axis_data_fifo of the stream's depth on every stream that has one (clock
-converting where the ends' clocks differ), the interrupts on pl_ps_irq0/1 at
+axis_data_fifo of the stream's depth on every stream that has one or whose
+ends' clocks differ (clock converting there), the interrupts on pl_ps_irq0/1 at
 the bit of their GIC ID, and the address map of the config.
 
 What a Zynq UltraScale+ cannot do is stated, not papered over: an interrupt ID

@@ -127,6 +127,15 @@ def test_dma_loopback_polling_and_interrupt(stereovp):
         assert r.report["components"]["dma0"]["mm2s"]["bytes"] == 4 * 262144, "the defaults: 4 x 256 KiB"
 
 
+def test_a_depth_0_stream_runs_as_a_one_beat_channel(stereovp):
+    # depth 0 is a wire in the generated RTL; the VP still hands over a beat at a time.
+    r = stereovp("run", DEFAULT, "--set", "streams.0.depth=0", firmware="dma_loopback_poll",
+                 argv=["--bytes", "0x1000", "--repeat=1"])
+    assert r.rc == 0, r.out + r.err
+    assert "dma_loopback: PASS" in r.out
+    assert r.report["components"]["dma0"]["s2mm"]["bytes"] == 0x1000
+
+
 def test_dma_loopback_takes_size_and_count_from_its_arguments(stereovp):
     r = stereovp("run", DEFAULT, firmware="dma_loopback_irq", argv=["--bytes", "0x10000", "--repeat=3"])
     assert r.rc == 0, r.out + r.err
