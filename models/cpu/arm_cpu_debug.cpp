@@ -144,7 +144,7 @@ void ArmCpu::on_watch(bool write, uint64_t address, int size) {
         why.watch = w.kind == Watch::write ? "watch" : w.kind == Watch::read ? "rwatch" : "awatch";
         why.watch_address = w.address;
         debug_stop_ = why;
-        uc_emu_stop(uc_);  // at the end of this block: the access has happened
+        uc_emu_stop(uc_);  // before the access: the instruction runs again on resume (mmio_read)
     }
 }
 

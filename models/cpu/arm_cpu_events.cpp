@@ -43,14 +43,19 @@ bool ArmCpu::bus_access(const AddressWindow& w, uint64_t offset, unsigned size, 
     return false;
 }
 
+// A watchpoint's memory hook runs before the access and stops the core; the
+// instruction is then abandoned after its access and runs again on resume (GDB
+// steps over it). Its first access must not reach the device: a read that
+// clears (GICC_IAR, a clear-on-read status) or a write that toggles would
+// otherwise act twice.
 uint64_t ArmCpu::mmio_read(const AddressWindow& w, uint64_t offset, unsigned size) {
     uint64_t v = 0;
-    bus_access(w, offset, size, v, false);
+    if (!debug_stop_) bus_access(w, offset, size, v, false);
     return v;
 }
 
 void ArmCpu::mmio_write(const AddressWindow& w, uint64_t offset, unsigned size, uint64_t value) {
-    if (!bus_access(w, offset, size, value, true)) return;
+    if (debug_stop_ || !bus_access(w, offset, size, value, true)) return;
     // The device may have scheduled work: return to normal quantum steps.
     if (slice_limit_ > icount_ + quantum_instructions_) slice_limit_ = icount_ + quantum_instructions_;
     update_block_limit();

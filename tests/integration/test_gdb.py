@@ -135,3 +135,20 @@ def test_el3_system_registers_after_a_translation_fault(tmp_path):
         assert re.search(rf"^{name}\s+0x", log, re.M), (name, log)
     assert "el3_boot: PASS" in out, out
     assert rc == 0, err
+
+
+def test_a_watched_acknowledge_read_reaches_the_gic_once(tmp_path):
+    # A read watchpoint stops the core before the load, which runs again when
+    # GDB steps over it. GICC_IAR (0xF902000C in zu9eg.yaml: cpu_interface +
+    # 0x0C) acknowledges the interrupt it returns: were the stopped first
+    # attempt to reach the GIC too, the handler would read the spurious ID
+    # 1023, never end the DMA's interrupt, and the transfer's completion would
+    # never be seen (the run would end at --max-time, not exit 0).
+    vp = Vp(tmp_path, "dma_loopback_irq", "--gdb-wait", "--max-time", "2s")
+    g = vp.gdb("rwatch *(unsigned int *)0xF902000C", "continue", "print/x $pc", "ignore 1 1000000", "continue")
+    rc, out, err = vp.wait()
+    log = g.stdout + g.stderr
+    assert "Hardware read watchpoint 1: *(unsigned int *)0xF902000C" in log, log
+    assert "exited normally" in log, log
+    assert rc == 0, err
+    assert "dma_loopback: PASS" in out or "MB/s" in out, out
