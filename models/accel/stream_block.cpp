@@ -33,6 +33,7 @@ StreamBlock::StreamBlock(sc_core::sc_module_name name, const HlsBlockSpec& spec)
         port_names_.push_back(s.name);
     }
     target_socket.register_b_transport(this, &StreamBlock::b_transport);
+    target_socket.register_transport_dbg(this, &StreamBlock::transport_dbg);
     // A bus access happens at its annotated time, a hardware change at the kernel's.
     regs_.set_instant_source([this] { return (sc_time_stamp() + access_delay_).value(); });
     regs_.on_write(hc::CTRL::offset, [this](uint32_t, uint32_t old, uint32_t) { on_ctrl_write(old); });
@@ -70,6 +71,8 @@ void StreamBlock::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay) {
     serve_register_access(regs_, trans);
     access_delay_ = sc_core::SC_ZERO_TIME;
 }
+
+unsigned StreamBlock::transport_dbg(tlm::tlm_generic_payload& trans) { return serve_register_debug(regs_, trans); }
 
 void StreamBlock::on_ctrl_write(uint32_t old) {
     const bool start = regs_.get(hc::CTRL::offset) & hc::CTRL::AP_START::mask;

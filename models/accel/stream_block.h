@@ -180,6 +180,7 @@ private:
     };
 
     void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
+    unsigned transport_dbg(tlm::tlm_generic_payload& trans);
     void thread();
     void run_frame();
     void finish_frame();

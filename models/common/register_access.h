@@ -23,4 +23,14 @@ inline void serve_register_access(RegisterBank& bank, tlm::tlm_generic_payload& 
     }
 }
 
+/// @brief Serves a debug transport (TLM-2.0 transport_dbg) from a register
+/// bank: reads see RegisterBank::peek, with no side effects; debug writes are
+/// refused (0 bytes), since a register write is a side effect by nature.
+/// Returns the bytes served.
+inline unsigned serve_register_debug(RegisterBank& bank, tlm::tlm_generic_payload& trans) {
+    if (!trans.is_read() || trans.get_byte_enable_ptr()) return 0;
+    const unsigned n = trans.get_data_length();
+    return bank.peek(trans.get_address(), trans.get_data_ptr(), n) == RegisterBank::Status::ok ? n : 0;
+}
+
 }  // namespace stereovp

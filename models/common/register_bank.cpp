@@ -95,7 +95,11 @@ void RegisterBank::on_write(uint32_t spec_offset, WriteHook hook) {
 }
 
 void RegisterBank::on_read(uint32_t spec_offset, ReadHook hook) {
-    read_hooks_.emplace_back(slot(spec_offset, 0).spec, std::move(hook));
+    read_hooks_.push_back({slot(spec_offset, 0).spec, std::move(hook), false});
+}
+
+void RegisterBank::on_read_view(uint32_t spec_offset, ReadHook hook) {
+    read_hooks_.push_back({slot(spec_offset, 0).spec, std::move(hook), true});
 }
 
 namespace {
@@ -112,9 +116,11 @@ bool double_word(uint64_t offset, unsigned length) { return length == 8 && offse
 }  // namespace
 
 RegisterBank::Status RegisterBank::read(uint64_t offset, uint8_t* data, unsigned length) {
-    if (!double_word(offset, length)) return read_word(offset, data, length);
-    const Status low = read_word(offset, data, 4);
-    return low == Status::ok ? read_word(offset + 4, data + 4, 4) : low;
+    return read_words(offset, data, length, false);
+}
+
+RegisterBank::Status RegisterBank::peek(uint64_t offset, uint8_t* data, unsigned length) {
+    return read_words(offset, data, length, true);
 }
 
 RegisterBank::Status RegisterBank::write(uint64_t offset, const uint8_t* data, unsigned length) {
@@ -123,7 +129,13 @@ RegisterBank::Status RegisterBank::write(uint64_t offset, const uint8_t* data, u
     return low == Status::ok ? write_word(offset + 4, data + 4, 4) : low;
 }
 
-RegisterBank::Status RegisterBank::read_word(uint64_t offset, uint8_t* data, unsigned length) {
+RegisterBank::Status RegisterBank::read_words(uint64_t offset, uint8_t* data, unsigned length, bool peek) {
+    if (!double_word(offset, length)) return read_word(offset, data, length, peek);
+    const Status low = read_word(offset, data, 4, peek);
+    return low == Status::ok ? read_word(offset + 4, data + 4, 4, peek) : low;
+}
+
+RegisterBank::Status RegisterBank::read_word(uint64_t offset, uint8_t* data, unsigned length, bool peek) {
     uint32_t mask;
     unsigned shift;
     if (!lanes(offset, length, mask, shift)) return Status::bad_size;
@@ -133,13 +145,15 @@ RegisterBank::Status RegisterBank::read_word(uint64_t offset, uint8_t* data, uns
         std::fill(data, data + length, uint8_t{0});
         return Status::ok;
     }
-    for (auto& [spec, hook] : read_hooks_)
-        if (spec == s->spec) hook(s->index);
-    begin_instant(*s);
+    for (auto& h : read_hooks_)
+        if (h.spec == s->spec && (h.view || !peek)) h.hook(s->index);
+    if (!peek) begin_instant(*s);
     const uint32_t visible = s->value & ~s->spec->wo;
-    // The rc bits returned are consumed; the instant's later changes start from here.
-    s->value &= ~s->spec->rc;
-    begin_instant(*s, true);
+    if (!peek) {
+        // The rc bits returned are consumed; the instant's later changes start from here.
+        s->value &= ~s->spec->rc;
+        begin_instant(*s, true);
+    }
     const uint32_t lane_value = (visible & mask) >> shift;
     for (unsigned i = 0; i < length; ++i) data[i] = static_cast<uint8_t>(lane_value >> (8 * i));
     return Status::ok;

@@ -63,10 +63,19 @@ public:
     void set_instant_source(std::function<uint64_t()> now) { now_ = std::move(now); }
 
     void on_write(uint32_t spec_offset, WriteHook hook);
+    /// A read hook with a side effect (a FIFO pop, an acknowledge): bus reads only.
     void on_read(uint32_t spec_offset, ReadHook hook);
+    /// A read hook that only computes the value a read returns (a status
+    /// view): a debugger's peek runs it too.
+    void on_read_view(uint32_t spec_offset, ReadHook hook);
 
     Status read(uint64_t offset, uint8_t* data, unsigned length);
     Status write(uint64_t offset, const uint8_t* data, unsigned length);
+    /// A debugger's read: what a bus read would return at this moment, without
+    /// its side effects (only view hooks run, no rc bit clears). A register
+    /// whose read has a side effect (a FIFO pop, GICC_IAR) shows the value its
+    /// last bus read returned.
+    Status peek(uint64_t offset, uint8_t* data, unsigned length);
 
     const std::string& name() const { return name_; }
 
@@ -93,7 +102,9 @@ private:
     void begin_instant(Slot& s, bool restart = false);
     /// Adds a change of this instant and recomputes the value with the precedence.
     void change(Slot& s, const Change& c, bool by_hardware);
-    Status read_word(uint64_t offset, uint8_t* data, unsigned length);
+    /// A bus read, or a debugger's peek (view hooks only, no rc clears).
+    Status read_words(uint64_t offset, uint8_t* data, unsigned length, bool peek);
+    Status read_word(uint64_t offset, uint8_t* data, unsigned length, bool peek);
     Status write_word(uint64_t offset, const uint8_t* data, unsigned length);
     Slot* find(uint64_t offset);
     const Slot* find(uint64_t offset) const;
@@ -104,7 +115,12 @@ private:
     ReservedOffsets reserved_;
     std::vector<Slot> slots_;  // sorted by address
     std::vector<std::pair<const RegisterSpec*, WriteHook>> write_hooks_;
-    std::vector<std::pair<const RegisterSpec*, ReadHook>> read_hooks_;
+    struct ReadHookEntry {
+        const RegisterSpec* spec;
+        ReadHook hook;
+        bool view;
+    };
+    std::vector<ReadHookEntry> read_hooks_;
     std::function<uint64_t()> now_;
 };
 

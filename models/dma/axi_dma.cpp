@@ -23,6 +23,7 @@ AxiDma::AxiDma(sc_core::sc_module_name name, const model::axi_dma::Params& param
       s2mm_{"s2mm", true, dma::S2MM_DMACR::offset, dma::S2MM_DMASR::offset, dma::S2MM_DA::offset,
             dma::S2MM_DA_MSB::offset, dma::S2MM_LENGTH::offset, &s2mm_bus, &s2mm_irq} {
     target_socket.register_b_transport(this, &AxiDma::b_transport);
+    target_socket.register_transport_dbg(this, &AxiDma::transport_dbg);
     attach_channel_hooks(mm2s_);
     attach_channel_hooks(s2mm_);
     for (Channel* ch : {&mm2s_, &s2mm_}) {
@@ -50,6 +51,8 @@ void AxiDma::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& dela
     access_delay_ = delay;
     serve_register_access(regs_, trans);
 }
+
+unsigned AxiDma::transport_dbg(tlm::tlm_generic_payload& trans) { return serve_register_debug(regs_, trans); }
 
 bool AxiDma::running(const Channel& ch) const { return (regs_.get(ch.cr) & cr_bits::RS::mask) != 0; }
 

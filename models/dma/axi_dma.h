@@ -94,6 +94,7 @@ private:
     static uint32_t error_bit(Response r);
 
     void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
+    unsigned transport_dbg(tlm::tlm_generic_payload& trans);
     void attach_channel_hooks(Channel& ch);
     void on_control_write(Channel& ch, uint32_t old);
     void on_length_write(Channel& ch);

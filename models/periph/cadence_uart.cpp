@@ -45,8 +45,8 @@ CadenceUart::CadenceUart(sc_core::sc_module_name name, Console& console)
         update_irq();
     });
     regs_.on_write(uart::ISR::offset, [this](uint32_t, uint32_t, uint32_t) { update_irq(); });
-    regs_.on_read(uart::SR::offset, [this](uint32_t) { regs_.set(uart::SR::offset, status()); });
-    regs_.on_read(uart::ISR::offset, [this](uint32_t) {
+    regs_.on_read_view(uart::SR::offset, [this](uint32_t) { regs_.set(uart::SR::offset, status()); });
+    regs_.on_read_view(uart::ISR::offset, [this](uint32_t) {
         // The transmit FIFO is always empty, so its raw status is always pending.
         regs_.set_bits(uart::ISR::offset, uart::ISR::TXEMPTY::mask);
     });
@@ -97,12 +97,6 @@ void CadenceUart::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&
     serve_register_access(regs_, trans);
 }
 
-unsigned CadenceUart::transport_dbg(tlm::tlm_generic_payload& trans) {
-    // Debug reads must not have side effects, so they see stored values only.
-    if (!trans.is_read() || trans.get_data_length() != 4) return 0;
-    const uint32_t v = regs_.get(static_cast<uint32_t>(trans.get_address()));
-    std::memcpy(trans.get_data_ptr(), &v, 4);
-    return 4;
-}
+unsigned CadenceUart::transport_dbg(tlm::tlm_generic_payload& trans) { return serve_register_debug(regs_, trans); }
 
 }  // namespace stereovp

@@ -46,6 +46,8 @@ Gic400::Gic400(sc_core::sc_module_name name)
     static_assert(gicd::num_interrupts == num_interrupts, "catalog and model disagree on the ID count");
     distributor_socket.register_b_transport(this, &Gic400::distributor_transport);
     cpu_interface_socket.register_b_transport(this, &Gic400::cpu_interface_transport);
+    distributor_socket.register_transport_dbg(this, &Gic400::distributor_debug);
+    cpu_interface_socket.register_transport_dbg(this, &Gic400::cpu_interface_debug);
     reset_fixed_fields();
     attach_distributor_hooks();
     attach_state_hooks();
@@ -94,10 +96,10 @@ void Gic400::attach_distributor_hooks() {
         dist_.set(gicd::ICFGR::offset, v, i);
         update();
     });
-    dist_.on_read(gicd::PPISR::offset, [this](uint32_t) {
+    dist_.on_read_view(gicd::PPISR::offset, [this](uint32_t) {
         dist_.set(gicd::PPISR::offset, (input_[0] >> first_implemented_ppi) << 9);
     });
-    dist_.on_read(gicd::SPISR::offset, [this](uint32_t i) { dist_.set(gicd::SPISR::offset, input_[i + 1], i); });
+    dist_.on_read_view(gicd::SPISR::offset, [this](uint32_t i) { dist_.set(gicd::SPISR::offset, input_[i + 1], i); });
 }
 
 // Enable, pending and active: set/clear pairs over the model's state words.
@@ -131,7 +133,7 @@ void Gic400::attach_state_hooks() {
     });
     // Pending as read includes asserted level-sensitive inputs.
     for (uint32_t offset : {gicd::ISPENDR::offset, gicd::ICPENDR::offset}) {
-        dist_.on_read(offset, [this, offset](uint32_t i) {
+        dist_.on_read_view(offset, [this, offset](uint32_t i) {
             uint32_t v = 0;
             for (unsigned b = 0; b < 32; ++b) v |= uint32_t{pending(i * 32 + b)} << b;
             dist_.set(offset, v, i);
@@ -197,11 +199,11 @@ void Gic400::attach_cpu_interface_hooks() {
     cpu_.on_write(gicc::DIR::offset, [this](uint32_t, uint32_t, uint32_t w) {
         if (cpu_.get(gicc::CTLR::offset) & gicc::CTLR::EOIMODES::mask) deactivate(w & gicc::DIR::INTID::mask);
     });
-    cpu_.on_read(gicc::RPR::offset, [this](uint32_t) { cpu_.set(gicc::RPR::offset, running_priority()); });
-    cpu_.on_read(gicc::HPPIR::offset, [this](uint32_t) { cpu_.set(gicc::HPPIR::offset, highest_pending_view(false)); });
-    cpu_.on_read(gicc::AHPPIR::offset, [this](uint32_t) { cpu_.set(gicc::AHPPIR::offset, highest_pending_view(true)); });
-    cpu_.on_read(gicc::APR0::offset, [this](uint32_t) { cpu_.set(gicc::APR0::offset, active_priorities(0)); });
-    cpu_.on_read(gicc::NSAPR0::offset, [this](uint32_t) { cpu_.set(gicc::NSAPR0::offset, active_priorities(1)); });
+    cpu_.on_read_view(gicc::RPR::offset, [this](uint32_t) { cpu_.set(gicc::RPR::offset, running_priority()); });
+    cpu_.on_read_view(gicc::HPPIR::offset, [this](uint32_t) { cpu_.set(gicc::HPPIR::offset, highest_pending_view(false)); });
+    cpu_.on_read_view(gicc::AHPPIR::offset, [this](uint32_t) { cpu_.set(gicc::AHPPIR::offset, highest_pending_view(true)); });
+    cpu_.on_read_view(gicc::APR0::offset, [this](uint32_t) { cpu_.set(gicc::APR0::offset, active_priorities(0)); });
+    cpu_.on_read_view(gicc::NSAPR0::offset, [this](uint32_t) { cpu_.set(gicc::NSAPR0::offset, active_priorities(1)); });
 }
 
 void Gic400::distributor_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&) {
@@ -211,6 +213,10 @@ void Gic400::distributor_transport(tlm::tlm_generic_payload& trans, sc_core::sc_
 void Gic400::cpu_interface_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&) {
     serve_register_access(cpu_, trans);
 }
+
+unsigned Gic400::distributor_debug(tlm::tlm_generic_payload& trans) { return serve_register_debug(dist_, trans); }
+
+unsigned Gic400::cpu_interface_debug(tlm::tlm_generic_payload& trans) { return serve_register_debug(cpu_, trans); }
 
 void Gic400::set_input(unsigned id, bool level) {
     if (id < first_ppi || !implemented(id) || bit(input_, id) == level) return;

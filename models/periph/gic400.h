@@ -61,6 +61,8 @@ private:
 
     void distributor_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
     void cpu_interface_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
+    unsigned distributor_debug(tlm::tlm_generic_payload& trans);
+    unsigned cpu_interface_debug(tlm::tlm_generic_payload& trans);
     void attach_distributor_hooks();
     void attach_state_hooks();
     void attach_sgi_hooks();

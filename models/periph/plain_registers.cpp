@@ -8,4 +8,6 @@ void PlainRegisters::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_ti
     serve_register_access(regs_, trans);
 }
 
+unsigned PlainRegisters::transport_dbg(tlm::tlm_generic_payload& trans) { return serve_register_debug(regs_, trans); }
+
 }  // namespace stereovp

@@ -20,10 +20,12 @@ public:
     PlainRegisters(sc_core::sc_module_name name, const RegisterSpec (&specs)[N], ReservedOffsets reserved)
         : sc_module(name), target_socket("target_socket"), regs_(this->name(), specs, reserved) {
         target_socket.register_b_transport(this, &PlainRegisters::b_transport);
+        target_socket.register_transport_dbg(this, &PlainRegisters::transport_dbg);
     }
 
 private:
     void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
+    unsigned transport_dbg(tlm::tlm_generic_payload& trans);
 
     RegisterBank regs_;
 };

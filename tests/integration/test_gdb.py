@@ -145,10 +145,18 @@ def test_a_watched_acknowledge_read_reaches_the_gic_once(tmp_path):
     # 1023, never end the DMA's interrupt, and the transfer's completion would
     # never be seen (the run would end at --max-time, not exit 0).
     vp = Vp(tmp_path, "dma_loopback_irq", "--gdb-wait", "--max-time", "2s")
-    g = vp.gdb("rwatch *(unsigned int *)0xF902000C", "continue", "print/x $pc", "ignore 1 1000000", "continue")
+    g = vp.gdb("rwatch *(unsigned int *)0xF902000C", "continue", "monitor regs dma0", "ignore 1 1000000", "continue")
     rc, out, err = vp.wait()
     log = g.stdout + g.stderr
     assert "Hardware read watchpoint 1: *(unsigned int *)0xF902000C" in log, log
+    # GDB reads the register back after stepping over the load: a debug read
+    # shows what the acknowledge returned, one of dma0's interrupts (121, 122).
+    assert re.search(r"Value = 12[12]\b", log), log
+    # Every register of the DMA answers a debug read; MM2S_DMACR's bit 1 reads 1
+    # and IRQTHRESHOLD resets to 1 (PG021), whatever the firmware set.
+    assert "(no debug read)" not in log, log
+    dmacr = int(re.search(r"dma0\.MM2S_DMACR\s+0xa0000000 = 0x([0-9a-f]{8})", log).group(1), 16)
+    assert dmacr & 0x2 and dmacr >> 16 & 0xFF == 1, log
     assert "exited normally" in log, log
     assert rc == 0, err
     assert "dma_loopback: PASS" in out or "MB/s" in out, out

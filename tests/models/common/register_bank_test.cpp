@@ -130,6 +130,33 @@ TEST(RegisterBank, HooksSeeOldAndWritten) {
     EXPECT_EQ(seen_written, 0x77u);
 }
 
+uint32_t peek32(RegisterBank& b, uint64_t off) {
+    uint8_t d[4];
+    EXPECT_EQ(b.peek(off, d, 4), RegisterBank::Status::ok);
+    return d[0] | d[1] << 8 | d[2] << 16 | uint32_t(d[3]) << 24;
+}
+
+TEST(RegisterBank, APeekReturnsWhatAReadWouldWithoutItsSideEffects) {
+    RegisterBank b("t", kSpecs);
+    int pops = 0, views = 0;
+    b.on_read(0x00, [&](uint32_t) { ++pops; });
+    b.on_read_view(0x04, [&](uint32_t) { ++views; });
+    EXPECT_EQ(peek32(b, 0x204), 0x2u);
+    EXPECT_EQ(peek32(b, 0x204), 0x2u) << "an rc bit survives a peek";
+    EXPECT_EQ(read32(b, 0x204), 0x2u) << "and the bus read still sees it";
+    EXPECT_EQ(peek32(b, 0x00), 0x12u);
+    EXPECT_EQ(pops, 0) << "a read hook with a side effect does not run";
+    EXPECT_EQ(peek32(b, 0x04), 0xCAFEF00Du);
+    EXPECT_EQ(views, 1) << "a view hook computes the value and runs";
+    write32(b, 0x200, 0x1234);
+    EXPECT_EQ(peek32(b, 0x200), 0u) << "write-only bits read as zero, as on the bus";
+    uint8_t byte = 0;
+    EXPECT_EQ(b.peek(0x05, &byte, 1), RegisterBank::Status::ok);
+    EXPECT_EQ(byte, 0xF0u) << "byte lanes as a bus read";
+    EXPECT_EQ(b.peek(0x40, &byte, 1), RegisterBank::Status::unmapped);
+    EXPECT_EQ(b.peek(0x01, &byte, 4), RegisterBank::Status::bad_size);
+}
+
 // Same-instant precedence. Each case is one instant of the bank's time source;
 // `next()` moves it on. Hardware-first bits end as the generated RTL ends a
 // clock cycle (gen/templates/axil_regs.v.j2), hardware(bus(v)), whichever
