@@ -53,15 +53,14 @@ inline void vertical_arms(const std::uint8_t* const* rows, int n, int max_arm, i
   }
 }
 
-/// Adds row i's terms (i in 0..2 max_arm, centre max_arm) of columns [0, n) to
-/// the columns whose vertical segment holds row i.
-template <typename Term>
-inline void add_vertical(const Term* terms, int i, int max_arm, const std::uint8_t* up, const std::uint8_t* down,
-                         int n, std::uint32_t* sums) {
-  const int off = i - max_arm;
-  for (int x = 0; x < n; ++x) {
-    const bool inside = off < 0 ? -off <= up[x] : off <= down[x];
-    sums[x] += inside ? std::uint32_t(terms[x]) : 0u;
+/// Row masks of the vertical segments: masks[i * n + x] = 0xFF when row i
+/// (0..2 max_arm, centre max_arm) lies in column x's vertical segment, else 0.
+/// They do not depend on the disparity, so a block computes them once per row.
+inline void vertical_masks(const std::uint8_t* up, const std::uint8_t* down, int n, int max_arm, std::uint8_t* masks) {
+  for (int i = 0; i <= 2 * max_arm; ++i) {
+    const int off = i - max_arm;
+    std::uint8_t* m = masks + std::size_t(i) * n;
+    for (int x = 0; x < n; ++x) m[x] = (off < 0 ? -off <= up[x] : off <= down[x]) ? 0xFF : 0;
   }
 }
 

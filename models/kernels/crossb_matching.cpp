@@ -16,9 +16,9 @@ void check_range(const char* what, int v, int lo, int hi) {
                                 " must be in " + std::to_string(lo) + ".." + std::to_string(hi));
 }
 
-inline std::uint8_t popcount6(unsigned v) {
-  v = (v & 0x15u) + ((v >> 1) & 0x15u);
-  return static_cast<std::uint8_t>((v & 3u) + ((v >> 2) & 3u) + ((v >> 4) & 3u));
+inline std::uint8_t popcount6(std::uint8_t v) {
+  v = static_cast<std::uint8_t>((v & 0x15) + ((v >> 1) & 0x15));
+  return static_cast<std::uint8_t>((v & 3) + ((v >> 2) & 3) + ((v >> 4) & 3));
 }
 
 }  // namespace
@@ -44,7 +44,7 @@ CrossbMatchingRowKernel::CrossbMatchingRowKernel(const CrossbMatchingParams& p, 
     : p_((p.validate(), detail::check_width("cross-based matching", width), p)), width_(width),
       pad_(p.max_arm + p.max_disparity), stride_(width + 2 * pad_), span_(width + 2 * p.max_arm),
       rows_(std::size_t(p.size)), arm_left_(std::size_t(width)), arm_right_(std::size_t(width)),
-      arm_up_(std::size_t(span_)), arm_down_(std::size_t(span_)), terms_(std::size_t(span_)),
+      arm_up_(std::size_t(span_)), arm_down_(std::size_t(span_)), masks_(std::size_t(p.size) * span_),
       sums_(std::size_t(span_)), integral_(std::size_t(span_) + 1), best_cost_(std::size_t(width)),
       best_lr_(std::size_t(width)), best_rl_(std::size_t(width)) {
   for (Plane* plane : {&left_, &right_}) {
@@ -75,22 +75,26 @@ void CrossbMatchingRowKernel::match(const Plane& ref, const Plane& other, int si
                          arm_right_.data());
   for (int i = 0; i < p_.size; ++i) rows_[i] = ref.y.data() + std::size_t(i) * stride_ + first;
   cross::vertical_arms(rows_.data(), span_, L, p_.tau, arm_up_.data(), arm_down_.data());
+  cross::vertical_masks(arm_up_.data(), arm_down_.data(), span_, L, masks_.data());
   std::fill(best_cost_.begin(), best_cost_.end(), 0xFFFFFFFFu);
   std::fill(best, best + width_, std::uint8_t(0));
-  const unsigned weight = unsigned(p_.tophat_weight);
+  const auto weight = static_cast<std::uint8_t>(p_.tophat_weight);
+  std::uint16_t* __restrict sums = sums_.data();
   for (int d = 0; d <= p_.max_disparity; ++d) {
-    std::fill(sums_.begin(), sums_.end(), 0u);
+    std::fill(sums_.begin(), sums_.end(), std::uint16_t(0));
     const int shift = sign * d;
     for (int i = 0; i < p_.size; ++i) {
       const std::size_t row = std::size_t(i) * stride_ + first;
-      const std::uint8_t* rc = ref.census.data() + row;
-      const std::uint8_t* rt = ref.tophat.data() + row;
-      const std::uint8_t* oc = other.census.data() + row + shift;
-      const std::uint8_t* ot = other.tophat.data() + row + shift;
-      for (int j = 0; j < span_; ++j)
-        terms_[j] = static_cast<std::uint8_t>(popcount6(unsigned(rc[j] ^ oc[j])) +
-                                              weight * popcount6(unsigned(rt[j] ^ ot[j])));
-      cross::add_vertical(terms_.data(), i, L, arm_up_.data(), arm_down_.data(), span_, sums_.data());
+      const std::uint8_t* __restrict rc = ref.census.data() + row;
+      const std::uint8_t* __restrict rt = ref.tophat.data() + row;
+      const std::uint8_t* __restrict oc = other.census.data() + row + shift;
+      const std::uint8_t* __restrict ot = other.tophat.data() + row + shift;
+      const std::uint8_t* __restrict mask = masks_.data() + std::size_t(i) * span_;
+      // 8-bit lanes: a term is at most 6 + 3 x 6 = 24, a column sum at most 24 x 63.
+      for (int j = 0; j < span_; ++j) {
+        const auto term = static_cast<std::uint8_t>(popcount6(rc[j] ^ oc[j]) + weight * popcount6(rt[j] ^ ot[j]));
+        sums[j] = static_cast<std::uint16_t>(sums[j] + (term & mask[j]));
+      }
     }
     integral_[0] = 0;
     for (int j = 0; j < span_; ++j) integral_[j + 1] = integral_[j] + sums_[j];

@@ -68,8 +68,9 @@ class CrossbMatchingRowKernel {
   int width_, pad_, stride_, span_;  // span_: columns -L .. W + L - 1
   Plane left_, right_;
   std::vector<const std::uint8_t*> rows_;
-  std::vector<std::uint8_t> arm_left_, arm_right_, arm_up_, arm_down_, terms_;
-  std::vector<std::uint32_t> sums_, integral_, best_cost_;
+  std::vector<std::uint8_t> arm_left_, arm_right_, arm_up_, arm_down_, masks_;
+  std::vector<std::uint16_t> sums_;
+  std::vector<std::uint32_t> integral_, best_cost_;
   std::vector<std::uint8_t> best_lr_, best_rl_;
 };
 

@@ -53,7 +53,7 @@ CrossbVoteRowKernel::CrossbVoteRowKernel(const CrossbRefineParams& p, int width)
     : p_((p.validate(), detail::check_width("cross-based refinement", width), p)), width_(width),
       span_(width + 2 * p.max_arm), y_(std::size_t(p.size) * span_), disp_(std::size_t(p.size) * span_),
       rows_(std::size_t(p.size)), arm_left_(std::size_t(width)), arm_right_(std::size_t(width)),
-      arm_up_(std::size_t(span_)), arm_down_(std::size_t(span_)), terms_(std::size_t(span_)),
+      arm_up_(std::size_t(span_)), arm_down_(std::size_t(span_)), masks_(std::size_t(p.size) * span_),
       sums_(std::size_t(span_)), integral_(std::size_t(span_) + 1), best_votes_(std::size_t(width)),
       voted_(std::size_t(width)), nearest_left_(std::size_t(width)) {}
 
@@ -69,14 +69,17 @@ void CrossbVoteRowKernel::operator()(const std::uint32_t* const* rows, std::uint
   }
   cross::horizontal_arms(rows_[L] + L, 0, width_, L, p_.tau, arm_left_.data(), arm_right_.data());
   cross::vertical_arms(rows_.data(), span_, L, p_.tau, arm_up_.data(), arm_down_.data());
+  cross::vertical_masks(arm_up_.data(), arm_down_.data(), span_, L, masks_.data());
   std::fill(best_votes_.begin(), best_votes_.end(), 0u);
   std::fill(voted_.begin(), voted_.end(), std::int16_t(-1));
+  std::uint16_t* __restrict sums = sums_.data();
   for (int d = 0; d <= p_.max_disparity; ++d) {
-    std::fill(sums_.begin(), sums_.end(), 0u);
+    std::fill(sums_.begin(), sums_.end(), std::uint16_t(0));
+    const auto target = static_cast<std::uint8_t>(d);
     for (int i = 0; i < p_.size; ++i) {
-      const std::uint8_t* disp = disp_.data() + std::size_t(i) * span_;
-      for (int j = 0; j < span_; ++j) terms_[j] = disp[j] == d;
-      cross::add_vertical(terms_.data(), i, L, arm_up_.data(), arm_down_.data(), span_, sums_.data());
+      const std::uint8_t* __restrict disp = disp_.data() + std::size_t(i) * span_;
+      const std::uint8_t* __restrict mask = masks_.data() + std::size_t(i) * span_;
+      for (int j = 0; j < span_; ++j) sums[j] = static_cast<std::uint16_t>(sums[j] + ((disp[j] == target) & mask[j] & 1));
     }
     integral_[0] = 0;
     for (int j = 0; j < span_; ++j) integral_[j + 1] = integral_[j] + sums_[j];

@@ -53,8 +53,9 @@ class CrossbVoteRowKernel {
   int width_, span_;  // span_: columns -L .. W + L - 1
   std::vector<std::uint8_t> y_, disp_;  // 2 L + 1 rows of span_, edges replicated; disp_ 0xFF: unreliable
   std::vector<const std::uint8_t*> rows_;
-  std::vector<std::uint8_t> arm_left_, arm_right_, arm_up_, arm_down_, terms_;
-  std::vector<std::uint32_t> sums_, integral_, best_votes_;
+  std::vector<std::uint8_t> arm_left_, arm_right_, arm_up_, arm_down_, masks_;
+  std::vector<std::uint16_t> sums_;
+  std::vector<std::uint32_t> integral_, best_votes_;
   std::vector<std::int16_t> voted_, nearest_left_;
 };
 
