@@ -14,7 +14,8 @@ namespace {
 using sc_core::sc_time;
 
 void streams_records_at_radius(int r, int clog2_line) {
-    auto block = make_hls_block(test::block_config("pre", "crossb_preprocess", {{"tophat_radius", r}}));
+    const nlohmann::json config = test::block_config("pre", "crossb_preprocess", {{"tophat_radius", r}});
+    auto block = make_hls_block(config);
     AxiStreamChannel in("in", 8, 16, test::kStreamClock), out("out", 32, 16, test::kStreamClock);
     block->connect("s_axis", &in);
     block->connect("m_axis", &out);
@@ -35,8 +36,7 @@ void streams_records_at_radius(int r, int clog2_line) {
         EXPECT_EQ(test::collect_as<uint32_t>(out, 33, 10), kernels::crossb_preprocess(b2, p));
     };
     bench.run();
-    model::crossb_preprocess::Params mp;
-    mp.tophat_radius = r;
+    const auto mp = model::crossb_preprocess::from_config(config);
     EXPECT_EQ(model::crossb_preprocess::latency(mp), 5 + 2 * clog2_line);
     const double cycles = first_frame.to_seconds() / 10e-9;
     EXPECT_NEAR(cycles, 40 * 25 + (4 * r + 4) * 40 + 2 * r + 2 + model::crossb_preprocess::latency(mp), 2.0);
