@@ -172,6 +172,13 @@ class Block:
     def register_windows(self) -> List[Window]:
         return [w for w in self.windows if w.registers]
 
+    def verilog_params(self, values: Dict[str, Any]) -> List[Tuple[str, Any]]:
+        """The Verilog parameters of an instance with these resolved values: its
+        integer parameters but the bus ones (pl_top, rtl/params/*.vc, and the VP's
+        choice of a Verilated model all use this list)."""
+        return [(n.upper(), values[n]) for n, spec in self.params.items()
+                if spec["type"] == "int" and n not in ("base", "irq")]
+
     def namespace(self, window: Window) -> str:
         """C++ namespace suffix: the type, plus the window name if there are several."""
         regs = self.register_windows()

@@ -140,7 +140,19 @@ class Resolver:
         params = self.params(block, node, path)
         if params is None:
             return None
+        if params.get("implementation") == "rtl" and not self.rtl_ok(block, node, path):
+            return None
         return self.describe(name, block, params, node)
+
+    def rtl_ok(self, block: Block, node: Node, path: str) -> bool:
+        """`implementation: rtl` runs the generated RTL: only a real datapath is worth running."""
+        if block.rtl_datapath:
+            return True
+        real = sorted(b.type for b in self.catalog if b.kind == "hls" and b.rtl_datapath)
+        self.errors.add(node.get("implementation").loc, join_path(path, "implementation"),
+                        f"type {block.type} has no RTL datapath (only the placeholder core), so it cannot "
+                        f"run as rtl; types with one: {', '.join(real)}")
+        return False
 
     def params(self, block: Block, node: Node, path: str) -> Optional[Dict[str, Any]]:
         values: Dict[str, Any] = {}
@@ -198,8 +210,12 @@ class Resolver:
                                     f"port {s.name} carries values up to {top}, more than its {width} bits hold")
             ports[s.name] = port
         ports["_loc"] = loc
-        return {"name": name, "type": block.type, "kind": block.kind, **params,
-                "regions": regions, "irqs": irqs, "stream_ports": ports, "_loc": loc}
+        out = {"name": name, "type": block.type, "kind": block.kind, **params,
+               "regions": regions, "irqs": irqs, "stream_ports": ports, "_loc": loc}
+        if params.get("implementation") == "rtl":
+            # What picks the Verilated model: it was built with exactly these.
+            out["rtl_params"] = dict(block.verilog_params(params))
+        return out
 
 
 def format_message(template: str, values: Dict[str, Any]) -> str:

@@ -146,8 +146,7 @@ def top_model(config: Dict[str, Any], catalog: Any) -> Dict[str, Any]:
         block = catalog.get(comp["type"])
         window = block.register_windows()[0]
         dom = by_hz[comp["clock"]]
-        params = [{"name": n.upper(), "value": comp[n]} for n, spec in block.params.items()
-                  if spec["type"] == "int" and n not in ("base", "irq")]
+        params = [{"name": n, "value": v} for n, v in block.verilog_params(comp)]
         streams = []
         for sp in block.streams:
             key = (comp["name"], sp.name)

@@ -9,6 +9,7 @@ params:
   ii: {type: int, default: 1, min: 1, max: 4096, description: "initiation interval: cycles per pixel"}
   max_width: {type: int, default: 1920, min: 16, max: 8192, description: widest image (line buffer depth)}
   max_height: {type: int, default: 1080, min: 16, max: 8192, description: tallest image}
+  implementation: {type: enum, values: [tlm, rtl], default: tlm, description: "what the VP runs: the TLM model (kernel + timing model) or the Verilated generated RTL (types with an RTL datapath, built into the binary: STEREOVP_RTL_CONFIGS)"}
 interrupts:
   - {name: irq, param: irq}
 window:
