@@ -2,6 +2,9 @@
 # (STEREOVP_REGISTER_MODEL), so they are linked whole: nothing else refers to
 # those objects and a plain static link would drop them.
 set(_model_libraries stereovp_mem stereovp_periph stereovp_dma stereovp_accel)
+if(TARGET stereovp_rtl)
+  list(APPEND _model_libraries stereovp_rtl)  # the Verilated models of STEREOVP_RTL_CONFIGS
+endif()
 # The platform library has no OpenCV: image codecs, resizing, `eval` and
 # `calibrate` live in the module stereovp_opencv, dlopen'ed on first use
 # (opencv_module.h).

@@ -120,13 +120,24 @@ void Platform::build_components(const ModelRegistry& registry) {
     for (const auto& cfg : config_.at("components")) {
         const std::string name = cfg.at("name");
         const std::string type = cfg.at("type");
-        const ModelRegistry::Factory* factory = registry.find(type);
+        const std::string where = cfg.value("_loc", std::string("config")) + ": error: components." + name;
+        // `implementation: rtl` picks the Verilated models' factory (models/rtl), which
+        // this build has only if Verilator was found when it was configured.
+        const bool rtl = cfg.value("implementation", std::string("tlm")) == "rtl";
+        const ModelRegistry::Factory* factory = registry.find(rtl ? std::string(kRtlModelType) : type);
+        if (!factory && rtl)
+            throw InputError(where + ".implementation: rtl, but this build has no RTL models (Verilator was not "
+                             "found when it was configured; install the verilator package and reconfigure)");
         // The validator knows every catalog type; a type without a model yet
         // is still a real limit of this build, so say so instead of skipping it.
         if (!factory)
-            throw InputError(cfg.value("_loc", std::string("config")) + ": error: components." + name +
-                             ".type: block type '" + type + "' has no simulation model in this build");
-        auto component = (*factory)(cfg, *context_);
+            throw InputError(where + ".type: block type '" + type + "' has no simulation model in this build");
+        std::unique_ptr<Component> component;
+        try {
+            component = (*factory)(cfg, *context_);
+        } catch (const ConfigEntryError& e) {
+            throw InputError(where + "." + e.key() + ": " + e.what());
+        }
         for (const auto& region : cfg.at("regions")) {
             const std::string region_name = region.at("name");
             tlm::tlm_target_socket<32>* socket = component->target(region_name);

@@ -12,12 +12,24 @@ std::map<std::string, HlsBlockFactory>& blocks() {
     return factories;
 }
 
+std::map<std::string, HlsSpecFactory>& specs() {
+    static std::map<std::string, HlsSpecFactory> factories;
+    return factories;
+}
+
 }  // namespace
 
 std::unique_ptr<StreamBlock> make_hls_block(const nlohmann::json& component) {
     const std::string type = component.at("type");
     auto it = blocks().find(type);
     if (it == blocks().end()) throw std::invalid_argument("no hls block model for type '" + type + "'");
+    return it->second(component);
+}
+
+HlsBlockSpec hls_block_spec_of(const nlohmann::json& component) {
+    const std::string type = component.at("type");
+    auto it = specs().find(type);
+    if (it == specs().end()) throw std::invalid_argument("no hls block model for type '" + type + "'");
     return it->second(component);
 }
 
@@ -34,15 +46,19 @@ HlsComponent::HlsComponent(std::unique_ptr<StreamBlock> block, const nlohmann::j
     block_->set_trace(ctx.interconnect->trace());
     block_->set_warning_sink(ctx.warn);
     block_->set_timing_only(ctx.timing_only);
-    const auto irq = cfg.find("irq");
-    if (irq != cfg.end() && irq->is_number_unsigned()) {
-        InterruptLine& line = ctx.interrupt(irq->get<unsigned>());
-        block_->irq.connect([&line](bool level) { line.set(level); });
-    }
+    connect_block_irq(block_->irq, cfg, ctx);
 }
 
-HlsBlockRegistration::HlsBlockRegistration(const char* type, HlsBlockFactory factory) {
+void connect_block_irq(InterruptLine& irq, const nlohmann::json& cfg, BuildContext& ctx) {
+    const auto id = cfg.find("irq");
+    if (id == cfg.end() || !id->is_number_unsigned()) return;
+    InterruptLine& line = ctx.interrupt(id->get<unsigned>());
+    irq.connect([&line](bool level) { line.set(level); });
+}
+
+HlsBlockRegistration::HlsBlockRegistration(const char* type, HlsBlockFactory factory, HlsSpecFactory spec) {
     blocks()[type] = factory;
+    specs()[type] = std::move(spec);
     ModelRegistry::global().add(type, [factory](const nlohmann::json& cfg, BuildContext& ctx) -> std::unique_ptr<Component> {
         return std::make_unique<HlsComponent>(factory(cfg), cfg, ctx);
     });

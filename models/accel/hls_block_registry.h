@@ -21,8 +21,15 @@ namespace stereovp {
 std::unique_ptr<StreamBlock> make_hls_block(const nlohmann::json& component);
 /// The hls types with a block model.
 std::vector<std::string> hls_block_types();
+/// The spec (registers, timing parameters, ports, resources) of a config entry
+/// of a registered hls type, without building its block (the RTL models use it).
+HlsBlockSpec hls_block_spec_of(const nlohmann::json& component);
+
+/// Wires a block's interrupt output to the GIC input its entry's `irq` names (if any).
+void connect_block_irq(InterruptLine& irq, const nlohmann::json& cfg, BuildContext& ctx);
 
 using HlsBlockFactory = std::function<std::unique_ptr<StreamBlock>(const nlohmann::json& component)>;
+using HlsSpecFactory = std::function<HlsBlockSpec(const nlohmann::json& component)>;
 
 /// @brief A streaming block as a config component: its register window is the
 /// catalog region "regs", its ports bind to the config's streams by name and
@@ -41,7 +48,7 @@ private:
 /// @brief Registers a block class (constructible from (instance name, Block::Model::Params))
 /// for catalog type `type` in both registries.
 struct HlsBlockRegistration {
-    HlsBlockRegistration(const char* type, HlsBlockFactory factory);
+    HlsBlockRegistration(const char* type, HlsBlockFactory factory, HlsSpecFactory spec);
 };
 
 template <typename Block>
@@ -51,8 +58,14 @@ HlsBlockFactory hls_block_factory() {
     };
 }
 
+template <typename Block>
+HlsSpecFactory hls_spec_factory() {
+    return [](const nlohmann::json& c) { return hls_block_spec<typename Block::Model>(Block::Model::from_config(c)); };
+}
+
 }  // namespace stereovp
 
 /// Registers StreamBlock subclass BLOCK as the model of catalog type TYPE.
 #define STEREOVP_REGISTER_HLS_BLOCK(TYPE, BLOCK) \
-    static const ::stereovp::HlsBlockRegistration stereovp_hls_registration_##TYPE(#TYPE, ::stereovp::hls_block_factory<BLOCK>())
+    static const ::stereovp::HlsBlockRegistration stereovp_hls_registration_##TYPE(#TYPE, ::stereovp::hls_block_factory<BLOCK>(), \
+                                                                                      ::stereovp::hls_spec_factory<BLOCK>())

@@ -179,14 +179,18 @@ void StreamBlock::finish_frame() {
         trace_->span(track_, "block", "frame", first_in_, sc_time_stamp() - first_in_,
                      {{"frame", frame}, {"width", uint64_t(width_)}, {"height", uint64_t(height_)}, {"bytes_out", bytes}});
     }
-    if (stats_.frames == 0) stats_.first_start = frame_start_;
-    ++stats_.frames;
-    stats_.last_first_in = first_in_;
-    stats_.last_done = sc_time_stamp();
-    stats_.log.push_back({frame_start_, first_in_, sc_time_stamp()});
-    stats_.frame_time = sc_time_stamp() - frame_start_;
-    stats_.busy += stats_.frame_time;
+    stats_.add_frame(frame_start_, first_in_, sc_time_stamp());
     running_ = false;
+}
+
+void BlockFrameStats::add_frame(sc_time start, sc_time first_in, sc_time done) {
+    if (frames == 0) first_start = start;
+    ++frames;
+    last_first_in = first_in;
+    last_done = done;
+    log.push_back({start, first_in, done});
+    frame_time = done - start;
+    busy += frame_time;
 }
 
 // Fills `line` with one image line of the port, reassembled from packets of any
@@ -390,50 +394,52 @@ std::vector<std::string> StreamBlock::activity() const {
     return out;
 }
 
-nlohmann::json StreamBlock::frame_log() const {
-    nlohmann::json log = nlohmann::json::array();
-    for (const auto& f : stats_.log) log.push_back({f.start.value(), f.first_in.value(), f.done.value()});
-    return log;
-}
-
 nlohmann::json StreamBlock::report() const {
-    const unsigned w = width_ ? unsigned(width_) : params_.max_width;
-    const unsigned h = height_ ? unsigned(height_) : params_.max_height;
-    const uint64_t lag = uint64_t(params_.lag_rows) * w + params_.lag_pixels;
-    nlohmann::json buffers = nlohmann::json::array();
-    for (const catalog::LineBuffer& b : resources_.line_buffers) buffers.push_back(b.report());
-    const double cycle_s = period_.to_seconds();
-    nlohmann::json r = {{"clock_hz", params_.clock_hz},
-            {"ii", params_.ii},
-            {"window", params_.window},
-            {"lag_rows", params_.lag_rows},
-            {"lag_pixels", params_.lag_pixels},
-            {"depth_cycles", params_.depth},
-            {"width", w},
-            {"height", h},
-            {"frames", stats_.frames},
-            {"running", running_},
-            {"rejected_starts", stats_.rejected_starts},
-            {"writes_while_running", stats_.writes_while_running},
-            {"tlast_early", stats_.tlast_early},
-            {"tlast_missing", stats_.tlast_missing},
-            {"busy_ps", stats_.busy.value()},
-            {"stall_in_ps", stats_.stall_in.value()},
-            {"stall_out_ps", stats_.stall_out.value()},
-            {"last_frame_ps", stats_.frame_time.value()},
-            {"first_start_ps", stats_.first_start.value()},
-            {"last_first_input_ps", stats_.last_first_in.value()},
-            {"last_done_ps", stats_.last_done.value()},
-            {"first_pixel_latency_ps", stats_.first_latency.value()},
-            {"first_pixel_latency_cycles", lag * params_.ii + params_.depth},
-            {"frame_cycles", uint64_t(w) * h * params_.ii},
-            {"frame_time_s", double(uint64_t(w) * h * params_.ii) * cycle_s},
-            {"line_buffers", buffers},
-            {"bram18k", resources_.bram18k},
-            {"frame_log_ps", frame_log()},
-            {"resources", resources_.report()}};
+    nlohmann::json r = stream_block_report(params_, resources_, stats_, unsigned(width_), unsigned(height_), running_, period_);
     report_extra(r);
     return r;
+}
+
+nlohmann::json stream_block_report(const StreamBlockParams& params, const catalog::Resources& resources,
+                                   const BlockFrameStats& stats, unsigned width, unsigned height, bool running,
+                                   sc_time period) {
+    const unsigned w = width ? width : params.max_width;
+    const unsigned h = height ? height : params.max_height;
+    const uint64_t lag = uint64_t(params.lag_rows) * w + params.lag_pixels;
+    nlohmann::json buffers = nlohmann::json::array();
+    for (const catalog::LineBuffer& b : resources.line_buffers) buffers.push_back(b.report());
+    nlohmann::json log = nlohmann::json::array();
+    for (const auto& f : stats.log) log.push_back({f.start.value(), f.first_in.value(), f.done.value()});
+    const double cycle_s = period.to_seconds();
+    return {{"clock_hz", params.clock_hz},
+            {"ii", params.ii},
+            {"window", params.window},
+            {"lag_rows", params.lag_rows},
+            {"lag_pixels", params.lag_pixels},
+            {"depth_cycles", params.depth},
+            {"width", w},
+            {"height", h},
+            {"frames", stats.frames},
+            {"running", running},
+            {"rejected_starts", stats.rejected_starts},
+            {"writes_while_running", stats.writes_while_running},
+            {"tlast_early", stats.tlast_early},
+            {"tlast_missing", stats.tlast_missing},
+            {"busy_ps", stats.busy.value()},
+            {"stall_in_ps", stats.stall_in.value()},
+            {"stall_out_ps", stats.stall_out.value()},
+            {"last_frame_ps", stats.frame_time.value()},
+            {"first_start_ps", stats.first_start.value()},
+            {"last_first_input_ps", stats.last_first_in.value()},
+            {"last_done_ps", stats.last_done.value()},
+            {"first_pixel_latency_ps", stats.first_latency.value()},
+            {"first_pixel_latency_cycles", lag * params.ii + params.depth},
+            {"frame_cycles", uint64_t(w) * h * params.ii},
+            {"frame_time_s", double(uint64_t(w) * h * params.ii) * cycle_s},
+            {"line_buffers", buffers},
+            {"bram18k", resources.bram18k},
+            {"frame_log_ps", log},
+            {"resources", resources.report()}};
 }
 
 }  // namespace stereovp

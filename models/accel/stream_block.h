@@ -63,6 +63,27 @@ HlsBlockSpec hls_block_spec(const typename M::Params& p) {
     return s;
 }
 
+/// @brief What a streaming block measured, frame by frame (its report's figures).
+struct BlockFrameStats {
+    uint64_t frames = 0, rejected_starts = 0, writes_while_running = 0;
+    uint64_t tlast_early = 0, tlast_missing = 0, lines_out = 0;
+    sc_core::sc_time busy, stall_in, stall_out, first_latency, frame_time;
+    sc_core::sc_time first_start, last_first_in, last_done;  // absolute: end-to-end figures
+    struct Frame {
+        sc_core::sc_time start, first_in, done;
+    };
+    std::vector<Frame> log;  // every completed frame (the pipeline report's measured rate)
+    /// Appends a completed frame: ap_start, first input beat, ap_done.
+    void add_frame(sc_core::sc_time start, sc_core::sc_time first_in, sc_core::sc_time done);
+};
+
+/// A block's report.json entry: its parameters, the size of its last frame
+/// (0: the max size) and what it measured. The TLM and the RTL models share it,
+/// so the pipeline report reads both alike.
+nlohmann::json stream_block_report(const StreamBlockParams& params, const catalog::Resources& resources,
+                                   const BlockFrameStats& stats, unsigned width, unsigned height, bool running,
+                                   sc_core::sc_time period);
+
 /// @brief A Vitis HLS streaming block with an ap_ctrl_hs s_axi_control port.
 ///
 /// Control: writing CTRL.ap_start starts a frame; WIDTH, HEIGHT and the
@@ -163,16 +184,7 @@ private:
         std::size_t carry_base = 0;  // index of carry[0] in that packet
         std::deque<std::vector<uint8_t>> queued;  // output: produced, not yet sent
     };
-    struct Stats {
-        uint64_t frames = 0, rejected_starts = 0, writes_while_running = 0;
-        uint64_t tlast_early = 0, tlast_missing = 0, lines_out = 0;
-        sc_core::sc_time busy, stall_in, stall_out, first_latency, frame_time;
-        sc_core::sc_time first_start, last_first_in, last_done;  // absolute: end-to-end figures
-        struct Frame {
-            sc_core::sc_time start, first_in, done;
-        };
-        std::vector<Frame> log;  // every completed frame (the pipeline report's measured rate)
-    };
+    using Stats = BlockFrameStats;
     // What a thread of the block is blocked on, for activity().
     struct Blocked {
         const Port* port = nullptr;  // null: not blocked on a stream
@@ -196,7 +208,6 @@ private:
     void on_ctrl_write(uint32_t old);
     void set_event(uint32_t isr_bit);
     void update_irq();
-    nlohmann::json frame_log() const;
 
     StreamBlockParams params_;
     catalog::Resources resources_;

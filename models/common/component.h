@@ -3,6 +3,7 @@
 #include <map>
 #include <vector>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -47,6 +48,19 @@ struct BuildContext {
     std::function<void(const std::string&)> warn = [](const std::string&) {};
     /// Timing only: blocks keep time, handshakes and traffic but compute no pixels.
     bool timing_only = false;
+};
+
+/// @brief A factory cannot build what a valid config entry asks for in this
+/// build (e.g. `implementation: rtl` with no Verilated model of those
+/// parameters): the builder reports it at the entry's location, exit status 2.
+class ConfigEntryError : public std::invalid_argument {
+public:
+    /// `key` is the entry's key the message is about ("implementation").
+    ConfigEntryError(std::string key, const std::string& message) : std::invalid_argument(message), key_(std::move(key)) {}
+    const std::string& key() const { return key_; }
+
+private:
+    std::string key_;
 };
 
 /// @brief Anything a config's `components` entry instantiates.

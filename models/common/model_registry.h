@@ -9,6 +9,9 @@
 
 namespace stereovp {
 
+/// The registry key of the factory that builds `implementation: rtl` entries of any type.
+inline constexpr const char* kRtlModelType = "rtl";
+
 /// @brief Factories by model type name: the config's `type:` picks one.
 ///
 /// Every model file registers its catalog type(s) itself with

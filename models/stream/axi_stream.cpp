@@ -96,12 +96,22 @@ bool AxiStreamChannel::take(StreamPacket& packet, BeatTimes& times, bool whole, 
         }
     }
     reader_stall_ += sc_time_stamp() - start;
+    pop_front(packet, times);
+    return true;
+}
+
+void AxiStreamChannel::pop_front(StreamPacket& packet, BeatTimes& times) {
     packet = std::move(queue_.front().packet);
     times = queue_.front().times;
     queue_.pop_front();
     held_ -= packet.data.size();
     read_.notify(sc_core::SC_ZERO_TIME);
     trace_fill();
+}
+
+bool AxiStreamChannel::poll(StreamPacket& packet, BeatTimes& times, sc_time by) {
+    if (queue_.empty() || queue_.front().times.of_byte(0) > by) return false;
+    pop_front(packet, times);
     return true;
 }
 

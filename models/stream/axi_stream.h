@@ -68,6 +68,10 @@ public:
     bool read_beats(StreamPacket& packet, BeatTimes& times, const sc_core::sc_event* wake = nullptr,
                     const Cancelled& cancelled = {});
 
+    /// Without blocking (a cycle-driven reader such as a Verilated block): the
+    /// next packet if its first beat has crossed by `by`, with its beat times.
+    bool poll(StreamPacket& packet, BeatTimes& times, sc_core::sc_time by);
+
     const std::string& name() const { return name_; }
     unsigned width_bytes() const { return width_bytes_; }
     uint64_t clock_hz() const { return clock_hz_; }
@@ -91,6 +95,7 @@ private:
     };
     bool take(StreamPacket& packet, BeatTimes& times, bool whole, const sc_core::sc_event* wake,
               const Cancelled& cancelled);
+    void pop_front(StreamPacket& packet, BeatTimes& times);
     bool fits(const StreamPacket& p) const { return queue_.empty() || held_ + p.data.size() <= capacity_; }
     bool admit(StreamPacket& packet, const sc_core::sc_event* wake, const Cancelled& cancelled);
     void enqueue(StreamPacket&& packet, sc_core::sc_time first_beat);

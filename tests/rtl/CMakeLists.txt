@@ -17,11 +17,11 @@ stereovp_generate_soc(rtl_variants CONFIG ${PROJECT_SOURCE_DIR}/tests/configs/rt
 # stereovp_rtl_test(CONFIG INSTANCE TYPE): test rtl_<INSTANCE>_<CONFIG>.
 function(stereovp_rtl_test config instance type)
   set(_name rtl_${instance}_${config})
-  stereovp_verilate_instance(${_name}_model ${config} ${instance})
+  stereovp_verilate_instance(${config} ${instance})
   stereovp_add_gtest(${_name} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${type}_rtl_test.cpp
-    DEPS ${_name}_model stereovp_kernels opencv_core opencv_imgproc opencv_imgcodecs
+    DEPS ${STEREOVP_VERILATED_TARGET} stereovp_kernels opencv_core opencv_imgproc opencv_imgcodecs
     LABELS rtl unit)
-  target_compile_definitions(${_name} PRIVATE STEREOVP_RTL_PARAMS="${${_name}_model_PARAMS}")
+  target_compile_definitions(${_name} PRIVATE STEREOVP_RTL_PARAMS="${STEREOVP_VERILATED_PARAMS}")
 endfunction()
 
 stereovp_rtl_test(census_640x480 mean_left mean_filter)

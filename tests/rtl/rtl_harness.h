@@ -16,7 +16,7 @@
 
 #include <gtest/gtest.h>
 
-#include "Vblk.h"
+#include "rtl_model.h"  // the instance's Verilated class as Vblk
 #include "verilated.h"
 
 namespace stereovp::rtl_test {

@@ -1,0 +1,26 @@
+# cmake -P script: the adapter of one Verilated instance (models/rtl/rtl_instance.cpp.in)
+# from its generated rtl/params/<instance>.vc, run at build time once gen has written it.
+#   -DTEMPLATE= -DOUT= -DVC= -DPREFIX= -DTYPE= -DCONFIG= -DINSTANCE= -DSTREAMS=name:in|out,...
+file(STRINGS ${VC} _lines REGEX "^-G")
+set(PARAMS "")
+foreach(_line IN LISTS _lines)
+  string(REGEX REPLACE "^-G([A-Za-z0-9_]+)=(.*)$" "{\"\\1\", \\2LL}," _entry "${_line}")
+  string(APPEND PARAMS "        ${_entry}\n")
+endforeach()
+set(STREAM_PINS "")
+string(REPLACE "," ";" _streams "${STREAMS}")
+foreach(_s IN LISTS _streams)
+  string(REPLACE ":" ";" _parts "${_s}")
+  list(GET _parts 0 _n)
+  list(GET _parts 1 _dir)
+  if(_dir STREQUAL "in")
+    set(_input true)
+  else()
+    set(_input false)
+  endif()
+  string(APPEND STREAM_PINS "        streams.push_back({\"${_n}\", ${_input}, STEREOVP_PIN(m_, ${_n}_tdata), "
+    "STEREOVP_PIN(m_, ${_n}_tvalid), STEREOVP_PIN(m_, ${_n}_tready), STEREOVP_PIN(m_, ${_n}_tlast), "
+    "STEREOVP_PIN(m_, ${_n}_tuser)});\n")
+endforeach()
+configure_file(${TEMPLATE} ${OUT}.tmp @ONLY)
+file(COPY_FILE ${OUT}.tmp ${OUT} ONLY_IF_DIFFERENT)
