@@ -38,8 +38,13 @@ PYDEPS=(fusesoc==2.4.7)
 # `stereovp import-events` reads aedat4 with aedat (numpy from Debian: --no-deps,
 # its own folder, so nothing shadows Debian's packages in the tool's PYTHONPATH).
 PYEVENTS=(aedat==2.3.0)
+# The generated cocotb benches (tb/run.py; tests/gen/test_cocotb.py): cocotb 2.1,
+# the newest release, runs with Debian's Icarus 11 and Python 3.11; --no-deps and
+# their own folder, so pytest stays Debian's (cocotb needs pytest >= 6, Debian has 7).
+PYCOCOTB=(cocotb==2.1.0 cocotbext-axi==0.1.28 cocotb-bus==0.3.0 find-libpython==0.5.1)
 install_pydeps() {
   [ -d build/pydeps/fusesoc ] || python3 -m pip install --quiet --target build/pydeps "${PYDEPS[@]}"
+  [ -d build/pycocotb/cocotbext ] || python3 -m pip install --quiet --no-deps --target build/pycocotb "${PYCOCOTB[@]}"
   [ -d build/pyevents/aedat ] || python3 -m pip install --quiet --no-deps --target build/pyevents "${PYEVENTS[@]}"
 }
 

@@ -9,7 +9,7 @@ import subprocess
 import pytest
 
 import fifo_tb
-import rtl_tb
+import icarus_tb
 from conftest import ROOT, run
 
 from gen.generators.base import make_env
@@ -33,7 +33,7 @@ def fifo_rtl(tmp_path_factory):
 
 
 def bench(fifo_rtl, tmp_path, module, *args, **kw):
-    out = rtl_tb.run_icarus(str(tmp_path), [str(fifo_rtl / f"{module}.v")],
+    out = icarus_tb.run_icarus(str(tmp_path), [str(fifo_rtl / f"{module}.v")],
                             fifo_tb.fifo_testbench(module, *args, beats=N, **kw))
     assert out.strip().endswith("PASS"), out
     return out

@@ -11,7 +11,7 @@ import sys
 
 import pytest
 
-from conftest import ROOT, run
+from conftest import ROOT, pypi_env, run
 
 CONFIG = "configs/census_640x480.yaml"
 SCHEMA = os.path.join(ROOT, "third_party", "ipxact-1685-2014", "index.xsd")
@@ -37,14 +37,7 @@ def hls(config):
 
 
 def fusesoc_env():
-    """An environment whose python imports fusesoc: build/pydeps (run.sh), or this one."""
-    env = dict(os.environ)
-    deps = os.environ.get("STEREOVP_PYDEPS", os.path.join(ROOT, "build", "pydeps"))
-    if os.path.isdir(os.path.join(deps, "fusesoc")):
-        env["PYTHONPATH"] = deps
-        return env
-    probe = subprocess.run([sys.executable, "-c", "import fusesoc"], capture_output=True)
-    return env if probe.returncode == 0 else None
+    return pypi_env("STEREOVP_PYDEPS", "pydeps", "fusesoc")
 
 
 def test_fusesoc_parses_every_core(out, config):
