@@ -1,5 +1,5 @@
 """Icarus helpers of the RTL tests that are not generated benches: compiling and
-running a Verilog top (the pl_top decoder, the FIFO benches), and the sliding
+running a Verilog top (the pl_top decoder), and the sliding
 window generator's bench with its Python model."""
 import os
 import subprocess

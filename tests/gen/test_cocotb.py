@@ -2,7 +2,8 @@
 `python3 tb/run.py NAME...` with Icarus, cocotb and cocotbext-axi (PyPI, run.sh
 installs them into build/pycocotb). Every register file of every config, every hls
 type (all_blocks) and the census pipeline's instances at their parameters; and a
-register file broken on purpose, which the bench must reject."""
+register file broken on purpose, which the bench must reject; the stream FIFOs of
+tests/configs/two_clocks.yaml, the asynchronous ones between two unrelated clocks."""
 import json
 import os
 import re
@@ -36,15 +37,19 @@ def run_benches(outdir, names, env):
 
 
 def run_all(jobs, env):
-    """(outdir, [names]) jobs, two at a time; every bench must print PASS."""
+    """(outdir, [names], extra arguments) jobs, two at a time; every bench must
+    print PASS. Returns the outputs."""
     def one(job):
-        outdir, names = job
-        return names, *run_benches(outdir, names, env)
+        outdir, names, extra = (*job, [])[:3]
+        return names, *run_benches(outdir, names + extra, env)
 
+    outs = []
     with ThreadPoolExecutor(max_workers=2) as pool:
         for names, rc, out in pool.map(one, jobs):
             verdicts = re.findall(r"^(PASS|FAIL) (\S+)$", out, re.M)
             assert rc == 0 and verdicts == [("PASS", n) for n in names], out[-6000:]
+            outs.append(out)
+    return outs
 
 
 def halves(outdir, names):
@@ -57,7 +62,7 @@ def test_every_register_file(generated, env):
     of a hardware set/clear and a bus read or write."""
     seen, jobs = set(), []
     for outdir in generated.values():
-        names = [n for n, b in benches(outdir).items() if b["toplevel"] == n and n not in seen]
+        names = [n for n, b in benches(outdir).items() if b["kind"] == "regs" and n not in seen]
         seen.update(names)
         jobs += halves(outdir, names)
     assert "axi_dma_regs" in seen and "census_transform_regs" in seen
@@ -68,7 +73,7 @@ def test_every_block_type(generated, catalog, env):
     """One instance of every hls type: ap_ctrl_hs, interrupts, framing, latency,
     random gaps and back-pressure, AP_DONE of back-to-back frames."""
     outdir = generated["all_blocks"]
-    names = [n for n, b in benches(outdir).items() if b["toplevel"] != n]
+    names = [n for n, b in benches(outdir).items() if b["kind"] == "block"]
     assert sorted(benches(outdir)[n]["toplevel"] for n in names) == sorted(b.type for b in catalog if b.kind == "hls")
     run_all(halves(outdir, names), env)
 
@@ -79,7 +84,7 @@ def test_census_pipeline_instances(generated, env):
     outdir = generated["pipeline_small"]
     distinct = {}
     for n, b in sorted(benches(outdir).items()):
-        if b["toplevel"] != n:
+        if b["kind"] == "block":
             distinct.setdefault((b["toplevel"], json.dumps(b["parameters"], sort_keys=True)), n)
     names = sorted(distinct.values())
     assert sorted(t for t, _ in distinct) == \
@@ -123,3 +128,48 @@ def test_monitor_rejects_data_that_changes_under_back_pressure(generated, env, t
     rc, out = run_benches(outdir, ["mean_l"], env)
     assert rc == 1 and re.search(r"^FAIL mean_l$", out, re.M), out[-4000:]
     assert "m_axis: payload changed while VALID && !READY" in out, out[-4000:]
+
+
+# Half periods in ps: 100 MHz and 73.3 MHz (13.642 ns), two clocks with no common
+# edge pattern (the config's own 100 and 150 MHz meet every 20 ns).
+FAST, SLOW = 5000, 6821
+N = 1000
+
+
+def fifo_args(depth, p_valid, p_ready, seed, s_half=FAST, m_half=FAST, **extra):
+    sets = dict(depth=depth, p_valid=p_valid, p_ready=p_ready, seed=seed, s_half_ps=s_half, m_half_ps=m_half,
+                beats=N, **extra)
+    return [a for k, v in sets.items() for a in ("--set", f"{k}={json.dumps(v)}")]
+
+
+def test_sync_fifo_under_back_pressure(generated, env):
+    """Random tvalid/tready: every beat once and in order, never more than DEPTH inside,
+    exactly DEPTH taken while the consumer stalls, one beat per clock when both are ready
+    (fifo_st0: a stereovp_axis_fifo of pl_top, rebuilt at each DEPTH)."""
+    outdir = generated["two_clocks"]
+    assert benches(outdir)["fifo_st0"]["toplevel"] == "stereovp_axis_fifo"
+    run_all([(outdir, ["fifo_st0"], fifo_args(*case))
+             for case in ((16, 50, 50, 1), (2, 90, 30, 2), (5, 30, 90, 3), (16, 95, 95, 4))], env)
+
+
+def test_async_fifo_between_unrelated_clocks(generated, env):
+    """100 MHz and 73.3 MHz both ways: order and count kept under random stalls, DEPTH + 1
+    beats (DEPTH words and the output register) taken while the consumer stalls, the slower
+    side moves a beat every cycle when both are ready, and every step of either Gray
+    pointer changes exactly one bit (N steps each)."""
+    outdir = generated["two_clocks"]
+    assert benches(outdir)["fifo_st2"]["toplevel"] == "stereovp_axis_async_fifo"
+    cases = [(d, v, r, seed, s, m) for s, m in ((FAST, SLOW), (SLOW, FAST))
+             for d, v, r, seed in ((8, 50, 50, 5), (16, 80, 35, 6), (8, 35, 80, 7))]
+    for out in run_all([(outdir, ["fifo_st2"], fifo_args(*case)) for case in cases], env):
+        assert f"gray_steps {2 * N} " in out, out[-4000:]
+
+
+def test_async_fifo_below_the_minimum_depth_does_not_keep_up(generated, env):
+    """Why pl_top's asynchronous FIFOs have at least 8 words: at 4 the pointer round trip
+    through the synchronisers stalls a full-rate producer (still without losing a beat)."""
+    from gen.generators.pl_top import ASYNC_MIN_DEPTH
+    out, = run_all([(generated["two_clocks"], ["fifo_st2"], fifo_args(4, 70, 40, 8, SLOW, FAST, full_rate=False))],
+                   env)
+    assert int(re.search(r"push_bubbles (\d+)", out)[1]) > 0
+    assert ASYNC_MIN_DEPTH == 8

@@ -1,6 +1,6 @@
-"""The stream FIFOs of pl_top under Icarus (fifo_tb.py) and pl_top of a config with
-two clock domains: its FIFOs, clock pins, per-domain AXI4-Lite slaves and
-constraints, linted by Verilator, elaborated by Icarus and Yosys."""
+"""pl_top of a config with two clock domains: its FIFOs, clock pins, per-domain
+AXI4-Lite slaves and constraints, linted by Verilator, elaborated by Yosys. The
+FIFOs' generated cocotb benches run in test_cocotb.py."""
 import os
 import re
 import shutil
@@ -8,66 +8,10 @@ import subprocess
 
 import pytest
 
-import fifo_tb
-import icarus_tb
 from conftest import ROOT, run
-
-from gen.generators.base import make_env
 
 CONFIG = "tests/configs/two_clocks.yaml"
 STUB = os.path.join(ROOT, "tests", "gen", "tcl_stub.tcl")
-# Half periods in ps: 100 MHz and 73.3 MHz (13.642 ns), two clocks with no common edge pattern.
-FAST, SLOW = 5000, 6821
-N = 4000
-
-need_icarus = pytest.mark.skipif(shutil.which("iverilog") is None, reason="iverilog not installed")
-
-
-@pytest.fixture(scope="module")
-def fifo_rtl(tmp_path_factory):
-    d = tmp_path_factory.mktemp("fifo_rtl")
-    env = make_env()
-    for m in ("stereovp_axis_fifo", "stereovp_axis_async_fifo"):
-        (d / f"{m}.v").write_text(env.get_template(f"{m}.v.j2").render())
-    return d
-
-
-def bench(fifo_rtl, tmp_path, module, *args, **kw):
-    out = icarus_tb.run_icarus(str(tmp_path), [str(fifo_rtl / f"{module}.v")],
-                            fifo_tb.fifo_testbench(module, *args, beats=N, **kw))
-    assert out.strip().endswith("PASS"), out
-    return out
-
-
-@need_icarus
-@pytest.mark.parametrize("depth,p_valid,p_ready,seed", [(16, 50, 50, 1), (2, 90, 30, 2), (5, 30, 90, 3), (16, 95, 95, 4)])
-def test_sync_fifo_under_back_pressure(fifo_rtl, tmp_path, depth, p_valid, p_ready, seed):
-    """Random tvalid/tready: every beat once and in order, never more than DEPTH inside,
-    exactly DEPTH taken while the consumer stalls, one beat per clock when both are ready."""
-    bench(fifo_rtl, tmp_path, "stereovp_axis_fifo", depth, 8, FAST, FAST, p_valid, p_ready, seed=seed)
-
-
-@need_icarus
-@pytest.mark.parametrize("s_half,m_half", [(FAST, SLOW), (SLOW, FAST)], ids=["fast_to_slow", "slow_to_fast"])
-@pytest.mark.parametrize("depth,p_valid,p_ready,seed", [(8, 50, 50, 5), (16, 80, 35, 6), (8, 35, 80, 7)])
-def test_async_fifo_between_unrelated_clocks(fifo_rtl, tmp_path, s_half, m_half, depth, p_valid, p_ready, seed):
-    """100 MHz and 73.3 MHz both ways: order and count kept under random stalls, DEPTH + 1
-    beats (DEPTH words and the output register) taken while the consumer stalls, the slower
-    side moves a beat every cycle when both are ready, and every step of either Gray
-    pointer changes exactly one bit (N steps each)."""
-    out = bench(fifo_rtl, tmp_path, "stereovp_axis_async_fifo", depth, 24, s_half, m_half, p_valid, p_ready,
-                seed=seed)
-    assert f"gray_steps {2 * N} " in out, out
-
-
-@need_icarus
-def test_async_fifo_below_the_minimum_depth_does_not_keep_up(fifo_rtl, tmp_path):
-    """Why pl_top's asynchronous FIFOs have at least 8 words: at 4 the pointer round trip
-    through the synchronisers stalls a full-rate producer (still without losing a beat)."""
-    from gen.generators.pl_top import ASYNC_MIN_DEPTH
-    out = bench(fifo_rtl, tmp_path, "stereovp_axis_async_fifo", 4, 8, SLOW, FAST, 70, 40, seed=8, full_rate=False)
-    assert int(re.search(r"push_bubbles (\d+)", out)[1]) > 0
-    assert ASYNC_MIN_DEPTH == 8
 
 
 @pytest.fixture(scope="module")
