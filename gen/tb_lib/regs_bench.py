@@ -86,30 +86,30 @@ async def every_register(dut, model, seed=1):
     assert monitor.cycle > 0
 
 
-async def drive_hardware(dut, model, arm):
-    """At every falling edge (the pulses are settled mid-cycle) each register's
-    hw_set/hw_clr carries its armed bits while its _rd or _wr pulse is up: the
+async def drive_hardware(dut, arm):
+    """At every falling edge (the pulses are settled mid-cycle) the armed register's
+    hw_set/hw_clr carry its armed bits while its _rd or _wr pulse is up: the
     hardware event lands in the cycle the bus access is accepted."""
     fall = FallingEdge(dut.s_axi_aclk)
     while True:
         await fall
-        for r in model["registers"]:
-            n = r["name"]
+        if arm:
+            n = arm["reg"]
             pulse = int(getattr(dut, f"{n}_rd").value) | int(getattr(dut, f"{n}_wr").value)
-            getattr(dut, f"{n}_hw_set").value = arm[n][0] if pulse else 0
-            getattr(dut, f"{n}_hw_clr").value = arm[n][1] if pulse else 0
+            getattr(dut, f"{n}_hw_set").value = arm["set"] if pulse else 0
+            getattr(dut, f"{n}_hw_clr").value = arm["clr"] if pulse else 0
 
 
 async def same_cycle_precedence(dut, model, seed=2):
     """A hardware set/clear in the cycle a read or write is accepted, on every element:
     hw-first fields keep the hardware change, sw-first fields the bus's."""
     master, monitor = await start(dut, model, seed)
-    arm = {r["name"]: [0, 0] for r in model["registers"]}
-    cocotb.start_soon(drive_hardware(dut, model, arm))
+    arm = {}
+    cocotb.start_soon(drive_hardware(dut, arm))
     errors = []
     for e, op, data, hw_set, hw_clr, got, after in same_cycle_ops(model):
         shift = 32 * e["index"]
-        arm[e["reg"]] = [hw_set << shift, hw_clr << shift]
+        arm.update(reg=e["reg"], set=hw_set << shift, clr=hw_clr << shift)
         if op == "rd":
             value, _ = await read(master, e["offset"])
             if value != got:
@@ -117,7 +117,9 @@ async def same_cycle_precedence(dut, model, seed=2):
                               f"0x{value:08X}, expected 0x{got:08X}")
         else:
             await write(master, e["offset"], data, 0xF)
-        arm[e["reg"]] = [0, 0]
+        arm.clear()
+        getattr(dut, f"{e['reg']}_hw_set").value = 0
+        getattr(dut, f"{e['reg']}_hw_clr").value = 0
         await RisingEdge(dut.s_axi_aclk)
         value, _ = await read(master, e["offset"])
         if value != after:
