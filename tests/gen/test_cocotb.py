@@ -5,7 +5,6 @@ type (all_blocks) and the census pipeline's instances at their parameters; and a
 register file broken on purpose, which the bench must reject; the stream FIFOs of
 tests/configs/two_clocks.yaml, the asynchronous ones between two unrelated clocks."""
 import json
-import os
 import re
 import shutil
 import subprocess

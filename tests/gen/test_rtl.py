@@ -54,6 +54,23 @@ def test_iverilog_compiles(generated, config, tmp_path):
     assert "warning" not in r.stderr.lower(), r.stderr
 
 
+def test_same_cycle_cases_of_the_hls_control_registers(catalog):
+    """The races found on the bus (issue 16 item 5), as the model states them."""
+    model = regs_model(catalog.get("mean_filter"), catalog.get("mean_filter").register_windows()[0])
+    el = {e["reg"]: e for e in model["elements"]}
+    ctrl = Element(el["CTRL"])
+    ctrl.v = 0x0                                   # running
+    assert ctrl.same_cycle("rd", hw_set=0x2, hw_clr=0) == 0x0   # AP_DONE set as CTRL is read
+    assert ctrl.read() & 0x2                      # ... is not lost: the next read sees it
+    ctrl.v = 0x0
+    ctrl.same_cycle("wr", hw_set=0, hw_clr=0x1, data=0x1)      # AP_START written as hardware clears it
+    assert ctrl.read() & 0x1
+    isr = Element(el["ISR"])
+    isr.v = 0x1
+    isr.same_cycle("wr", hw_set=0x1, hw_clr=0, data=0x1)       # toggled off as hardware sets it
+    assert isr.read() == 0x1
+
+
 def hls_instances(generated, catalog):
     """One resolved instance of every hls type (from the all_blocks config)."""
     from gen.config import load_config
