@@ -9,6 +9,7 @@ DEPTH + 1 for the asynchronous FIFO, whose output register holds a beat beyond
 its DEPTH words); then a random drain. The asynchronous bench also checks that
 each Gray pointer changes one bit per step. Protocol monitors watch both ports.
 """
+import logging
 import random
 
 import cocotb
@@ -126,8 +127,9 @@ async def fifo(dut, m):
     await ClockCycles(b.s_clk, 20)
     if push.beats != n or pop.beats != n or int(dut.m_axis_tvalid.value):
         b.errors.append(f"after the drain: sent {push.beats}, got {pop.beats}, tvalid {dut.m_axis_tvalid.value}")
-    dut._log.info("beats %d gray_steps %d push_bubbles %d pop_bubbles %d", pop.beats, b.gray_steps,
-                  b.bubbles["push"], b.bubbles["pop"])
+    # Not the DUT's logger: quiet() keeps that one at WARNING.
+    logging.getLogger("cocotb.stereovp_tb").info("beats %d gray_steps %d push_bubbles %d pop_bubbles %d", pop.beats,
+                                                 b.gray_steps, b.bubbles["push"], b.bubbles["pop"])
     if m["asynchronous"] and m["full_rate"] and b.gray_steps != 2 * n:
         b.errors.append(f"{b.gray_steps} Gray pointer steps, expected {2 * n}")
     if not m["full_rate"]:
