@@ -41,3 +41,9 @@ add_executable(stereovp-adsw-reference adsw_reference.cpp)
 target_include_directories(stereovp-adsw-reference PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(stereovp-adsw-reference PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(stereovp-adsw-reference PRIVATE stereovp_kernels opencv_core opencv_imgcodecs)
+
+# Golden output of the cross-based design (seed 003) on one pair (tests/integration/test_crossb.py, bench/adsw_aloe.py).
+add_executable(stereovp-crossb-reference crossb_reference.cpp)
+target_include_directories(stereovp-crossb-reference PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(stereovp-crossb-reference PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(stereovp-crossb-reference PRIVATE stereovp_kernels opencv_core opencv_imgcodecs)

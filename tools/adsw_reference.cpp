@@ -70,12 +70,7 @@ int main(int argc, char** argv) {
         }
     }
     namespace k = stereovp::kernels;
-    const k::Image8 left = stereovp::tools::read_grey(kTool, argv[1]);
-    const k::Image8 right = stereovp::tools::read_grey(kTool, argv[2]);
-    if (left.width != right.width || left.height != right.height) {
-        std::fprintf(stderr, "%s: the images differ in size\n", kTool);
-        return 2;
-    }
+    const auto [left, right] = stereovp::tools::read_pair(kTool, argv[1], argv[2]);
     try {
         const k::AdswDisparities maps = k::adsw_match(k::adsw_preprocess(left, s.pre), k::adsw_preprocess(right, s.pre), s.match);
         k::Image8 out(left.width, left.height);

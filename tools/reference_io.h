@@ -26,6 +26,20 @@ inline kernels::Image8 read_grey(const char* tool, const char* path) {
     return img;
 }
 
+struct GreyPair {
+    kernels::Image8 left, right;
+};
+
+/// Both views of a pair; views of different sizes are a message and exit status 2.
+inline GreyPair read_pair(const char* tool, const char* left, const char* right) {
+    GreyPair pair{read_grey(tool, left), read_grey(tool, right)};
+    if (pair.left.width != pair.right.width || pair.left.height != pair.right.height) {
+        std::fprintf(stderr, "%s: the images differ in size\n", tool);
+        std::exit(2);
+    }
+    return pair;
+}
+
 inline void write_grey(const char* tool, const char* path, const kernels::Image8& img) {
     cv::Mat out(img.height, img.width, CV_8UC1, const_cast<std::uint8_t*>(img.pixels.data()));
     if (!cv::imwrite(path, out)) {

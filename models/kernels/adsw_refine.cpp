@@ -40,6 +40,22 @@ void adsw_consistency_row(const std::uint16_t* left, const std::uint16_t* right,
   }
 }
 
+void inpaint_background_row(const std::int16_t* voted, int width, std::int16_t* nearest_left, std::uint8_t* out) {
+  // Nearest valid to the left (a forward pass), then to the right.
+  int left = -1;
+  for (int x = 0; x < width; ++x) {
+    if (voted[x] >= 0) left = voted[x];
+    nearest_left[x] = static_cast<std::int16_t>(left);
+  }
+  int right = -1;
+  for (int x = width - 1; x >= 0; --x) {
+    if (voted[x] >= 0) right = voted[x];
+    const int l = nearest_left[x];
+    const int v = l < 0 ? right : (right < 0 ? l : std::min(l, right));
+    out[x] = static_cast<std::uint8_t>(v < 0 ? 0 : v);
+  }
+}
+
 AdswVoteRowKernel::AdswVoteRowKernel(const AdswRefineParams& p, int width)
     : p_((p.validate(), detail::check_width("ADSW refinement", width), p)), width_(width),
       count_sum_(std::size_t(width) + 1), voted_(std::size_t(width)), nearest_left_(std::size_t(width)) {
@@ -73,19 +89,7 @@ void AdswVoteRowKernel::operator()(const std::uint16_t* const* rows, std::uint8_
     }
     voted_[x] = static_cast<std::int16_t>(d);
   }
-  // Inpainting: nearest valid to the left (a forward pass), then to the right.
-  int left = -1;
-  for (int x = 0; x < width_; ++x) {
-    if (voted_[x] >= 0) left = voted_[x];
-    nearest_left_[x] = static_cast<std::int16_t>(left);
-  }
-  int right = -1;
-  for (int x = width_ - 1; x >= 0; --x) {
-    if (voted_[x] >= 0) right = voted_[x];
-    const int l = nearest_left_[x];
-    const int v = l < 0 ? right : (right < 0 ? l : std::min(l, right));
-    out[x] = static_cast<std::uint8_t>(v < 0 ? 0 : v);
-  }
+  inpaint_background_row(voted_.data(), width_, nearest_left_.data(), out);
 }
 
 Image8 adsw_refine(const DisparityWordImage& left, const DisparityWordImage& right, const AdswRefineParams& p) {

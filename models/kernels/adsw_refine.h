@@ -43,6 +43,10 @@ struct AdswRefineParams {
 void adsw_consistency_row(const std::uint16_t* left, const std::uint16_t* right, int width, const AdswRefineParams& p,
                           std::uint16_t* out);
 
+/// Step 3 for one row: voted[x] < 0 marks an invalid pixel; `nearest_left`
+/// is scratch of width entries. Shared with the cross-based refinement.
+void inpaint_background_row(const std::int16_t* voted, int width, std::int16_t* nearest_left, std::uint8_t* out);
+
 /// Steps 2 and 3 as a row kernel (see window.h) over the labelled words;
 /// rows outside the image are zero words (invalid).
 class AdswVoteRowKernel {

@@ -27,6 +27,8 @@ stereovp_firmware(census_stereo CONFIG census_640x480 SOURCES stereo_pipeline/ma
                   DEFINES PIPELINE_HEADER=apps/census_stereo/pipeline.h)
 stereovp_firmware(adsw_stereo CONFIG adsw_640x480 SOURCES stereo_pipeline/main.c ../lib/dma_channel.c
                   DEFINES PIPELINE_HEADER=apps/adsw_stereo/pipeline.h)
+stereovp_firmware(crossb_stereo CONFIG crossb_640x480 SOURCES stereo_pipeline/main.c ../lib/dma_channel.c
+                  DEFINES PIPELINE_HEADER=apps/crossb_stereo/pipeline.h)
 
 # The thesis system, pipelined (sw/apps/xf_stereo/system.h maps the configs' instances to their roles):
 # the same code on the StereoBM and the SemiGlobalBM SoC.

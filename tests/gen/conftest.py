@@ -32,7 +32,10 @@ SMALL_PARAMS = {"hamming_correlation": {"max_disparity": 15, "census_bits": 24},
                 "stereo_bm": {"window": 5, "ndisp": 16}, "sgbm": {"ndisp": 16, "parallel_units": 16},
                 "remap": {"win_rows": 8}, "rectify_map": {"latency": 8},
                 "adsw_matching": {"window": 5, "max_disparity": 15, "parallel_disparities": 16, "parallel_rows": 5},
-                "adsw_refine": {"vote_window": 7, "max_disparity": 15}}
+                "adsw_refine": {"vote_window": 7, "max_disparity": 15},
+                "crossb_preprocess": {"tophat_radius": 1},
+                "crossb_matching": {"max_arm": 3, "max_disparity": 15, "parallel_disparities": 16},
+                "crossb_refine": {"max_arm": 3, "max_disparity": 15, "parallel_disparities": 16}}
 
 
 def all_blocks_config(catalog):

@@ -12,32 +12,11 @@
 
 #include "soc.h"
 
-#if !defined(SOC_DMA_LEFT_BASE) || !defined(SOC_DMA_RIGHT_BASE) || !defined(SOC_PRE_LEFT_BASE) || \
-    !defined(SOC_PRE_RIGHT_BASE) || !defined(SOC_MATCH_BASE) || !defined(SOC_REFINE_BASE)
+#if !defined(SOC_PRE_LEFT_BASE) || !defined(SOC_PRE_RIGHT_BASE) || !defined(SOC_MATCH_BASE) || \
+    !defined(SOC_REFINE_BASE)
 #error "sw/apps/adsw_stereo/pipeline.h: the config's instance names differ from the roles mapped here"
 #endif
-#if !defined(SOC_BUFFER_LEFT_BASE) || !defined(SOC_BUFFER_RIGHT_BASE) || !defined(SOC_BUFFER_DISPARITY_BASE)
-#error "sw/apps/adsw_stereo/pipeline.h: the config needs buffers left, right and disparity"
-#endif
-
-/* DDR frames (config `buffers:`): 8-bit grey in, 8-bit disparity out (every pixel valid). */
-#define PIPE_LEFT_BASE SOC_BUFFER_LEFT_BASE
-#define PIPE_LEFT_SIZE SOC_BUFFER_LEFT_SIZE
-#define PIPE_RIGHT_BASE SOC_BUFFER_RIGHT_BASE
-#define PIPE_RIGHT_SIZE SOC_BUFFER_RIGHT_SIZE
-#define PIPE_OUT_BASE SOC_BUFFER_DISPARITY_BASE
-#define PIPE_OUT_SIZE SOC_BUFFER_DISPARITY_SIZE
-
-/* DMA engines: base, buffer-length register width, interrupt of the channel used. */
-#define PIPE_DMA_LEFT_BASE SOC_DMA_LEFT_BASE
-#define PIPE_DMA_LEFT_LENGTH_WIDTH SOC_DMA_LEFT_LENGTH_WIDTH
-#define PIPE_DMA_LEFT_IRQ SOC_DMA_LEFT_IRQ_MM2S
-#define PIPE_DMA_RIGHT_BASE SOC_DMA_RIGHT_BASE
-#define PIPE_DMA_RIGHT_LENGTH_WIDTH SOC_DMA_RIGHT_LENGTH_WIDTH
-#define PIPE_DMA_RIGHT_IRQ SOC_DMA_RIGHT_IRQ_MM2S
-#define PIPE_DMA_OUT_BASE SOC_DMA_LEFT_BASE
-#define PIPE_DMA_OUT_LENGTH_WIDTH SOC_DMA_LEFT_LENGTH_WIDTH
-#define PIPE_DMA_OUT_IRQ SOC_DMA_LEFT_IRQ_S2MM
+#include "apps/stereo_pipeline/dma_roles.h"
 
 /* HLS blocks, in stream order (upstream first). X(name, instance, catalog prefix) */
 #define PIPE_BLOCKS(X)                          \
