@@ -35,65 +35,23 @@ foreach(_file IN LISTS _catalog_files)
 endforeach()
 set(STEREOVP_CATALOG_TYPES ${_catalog_types} CACHE INTERNAL "block catalog types (gen/blocks/*.yaml)")
 
-# Templates are data (one per output, datapath cores named by the catalog):
-# discovered like the catalog.
-file(GLOB_RECURSE _templates CONFIGURE_DEPENDS ${_gen_src}/templates/*.j2)
-list(SORT _templates)
-# Every input of the generator, listed so a change re-runs it.
-set(STEREOVP_GEN_DEPENDS
-  ${_catalog_files}
-  ${_gen_src}/__init__.py
-  ${_gen_src}/__main__.py
-  ${_gen_src}/catalog.py
-  ${_gen_src}/catalog_hash.py
-  ${_gen_src}/errors.py
-  ${_gen_src}/expr.py
-  ${_gen_src}/units.py
-  ${_gen_src}/values.py
-  ${_gen_src}/yamlnode.py
-  ${_gen_src}/resources.py
-  ${_gen_src}/config/__init__.py
-  ${_gen_src}/config/__main__.py
-  ${_gen_src}/config/buffers.py
-  ${_gen_src}/config/checks.py
-  ${_gen_src}/config/digest.py
-  ${_gen_src}/config/overrides.py
-  ${_gen_src}/config/schema.py
-  ${_gen_src}/generators/__init__.py
-  ${_gen_src}/generators/base.py
-  ${_gen_src}/generators/catalog_hash.py
-  ${_gen_src}/generators/cxx_regs.py
-  ${_gen_src}/generators/cxx_model.py
-  ${_gen_src}/generators/soc_header.py
-  ${_gen_src}/generators/rtl.py
-  ${_gen_src}/generators/docs.py
-  ${_gen_src}/generators/pl_top.py
-  ${_gen_src}/generators/fusesoc.py
-  ${_gen_src}/generators/ipxact.py
-  ${_gen_src}/generators/vivado.py
-  ${_gen_src}/testbench.py
-  ${_gen_src}/schema/soc.yaml
-  ${_gen_src}/schema/hls.yaml
-  ${_templates}
-  CACHE INTERNAL "inputs of the stereovp generator")
-
-# `stereovp sweep` / `stereovp plot` (gen/sweep): packaged with the validator,
-# not inputs of the generator.
-set(STEREOVP_SWEEP_SOURCES
-  ${_gen_src}/sweep/__init__.py
-  ${_gen_src}/sweep/__main__.py
-  ${_gen_src}/sweep/design.py
-  ${_gen_src}/sweep/keys.py
-  ${_gen_src}/sweep/parquet.py
-  ${_gen_src}/sweep/plot.py
-  ${_gen_src}/sweep/point.py
-  ${_gen_src}/sweep/progress.py
-  ${_gen_src}/sweep/rows.py
-  ${_gen_src}/sweep/runner.py
-  ${_gen_src}/sweep/spec.py
-  ${_gen_src}/sweep/table.py
-  ${_gen_src}/sweep/values.py
-  CACHE INTERNAL "the sweep and plot tools")
+# Every file of the package (the generator's code, schemas, templates, the
+# test-bench library, the event readers, the sweep tools), discovered, so a new
+# or removed file needs no edit here. The list itself is a dependency: a file
+# that disappears leaves every remaining input older than the outputs, and
+# only the list's change re-runs the generator and re-copies the package.
+file(GLOB_RECURSE _gen_files CONFIGURE_DEPENDS ${_gen_src}/*)
+list(FILTER _gen_files EXCLUDE REGEX "/__pycache__/|\\.pyc$|/CMakeLists\\.txt$")
+list(SORT _gen_files)
+set(_gen_manifest ${CMAKE_BINARY_DIR}/gen/package_files.txt)
+string(REPLACE ";" "\n" _gen_manifest_text "${_gen_files}")
+file(CONFIGURE OUTPUT ${_gen_manifest} CONTENT "${_gen_manifest_text}\n" @ONLY)
+set(STEREOVP_GEN_PACKAGE_FILES ${_gen_files} ${_gen_manifest} CACHE INTERNAL "every file of the gen package and their list")
+# The generator's inputs: the package without `stereovp sweep` / `plot` (gen/sweep).
+set(_generator_files ${_gen_files})
+list(FILTER _generator_files INCLUDE REGEX "\\.(py|yaml|j2)$")
+list(FILTER _generator_files EXCLUDE REGEX "/sweep/")
+set(STEREOVP_GEN_DEPENDS ${_generator_files} ${_gen_manifest} CACHE INTERNAL "inputs of the stereovp generator")
 
 # The C++ headers of every catalog type: stereovp/regs/<window>.h (registers)
 # and stereovp/model/<type>.h (parameters, ports, latency, resources), and

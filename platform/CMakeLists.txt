@@ -33,7 +33,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/gen -DDST=${_python_dir}/gen
           -P ${PROJECT_SOURCE_DIR}/cmake/copy_python_package.cmake
   COMMAND ${CMAKE_COMMAND} -E touch ${_python_dir}/gen/.copied
-  DEPENDS ${STEREOVP_GEN_DEPENDS} ${STEREOVP_SWEEP_SOURCES} ${PROJECT_SOURCE_DIR}/cmake/copy_python_package.cmake
+  DEPENDS ${STEREOVP_GEN_PACKAGE_FILES} ${PROJECT_SOURCE_DIR}/cmake/copy_python_package.cmake
   COMMENT "Packaging the config validator into share/stereovp/python"
   VERBATIM)
 add_custom_target(stereovp_python_package DEPENDS ${_python_dir}/gen/.copied)
