@@ -88,7 +88,7 @@ Rates pixel_rates(const nlohmann::json& config, const std::vector<PipelineStage>
 
 // The pipeline's fill: the sink's last pixel leaves this long after the bottleneck
 // has taken its last. Each block holds `lag` pixels of look-ahead (lag_rows lines and
-// lag_pixels, e.g. a k x k window's (k-1) x W + (k-1)/2) and
+// lag_pixels, e.g. a k x k window's R x W + R, R = (k-1)/2) and
 // `depth` cycles: its look-ahead fills at the pace of the slowest stage before it
 // and drains at the pace of the slowest after it, whichever is faster, so only
 // the blocks beside a slow stage pay for it. Longest source-to-sink chain (a DAG).

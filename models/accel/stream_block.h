@@ -30,7 +30,9 @@ struct StreamBlockParams {
     unsigned max_width = 0;         ///< largest WIDTH the line buffers hold
     unsigned max_height = 0;
     /// Input an output pixel waits for beyond its own position: lag_rows lines
-    /// and lag_pixels pixels (a k x k window: k-1 and (k-1)/2).
+    /// and lag_pixels pixels (a centred k x k window: R = (k-1)/2 of each, the
+    /// rows and columns below and right of the pixel, as the generated RTL's
+    /// window generator and the kernels' line streams do).
     unsigned lag_rows = 0;
     unsigned lag_pixels = 0;
 };
@@ -53,7 +55,9 @@ HlsBlockSpec hls_block_spec(const typename M::Params& p) {
     s.params.clock_hz = p.clock;
     s.params.ii = unsigned(p.ii);
     s.params.window = unsigned(M::window_size(p));
-    s.params.lag_rows = s.params.window - 1;
+    // Output pixel (x, y) of a centred window needs input (x + R, y + R), no more:
+    // while row y + R streams in, the k-1 buffered rows hold rows y - R .. y + R - 1.
+    s.params.lag_rows = (s.params.window - 1) / 2;
     s.params.lag_pixels = (s.params.window - 1) / 2;
     s.params.depth = unsigned(M::latency(p));
     s.params.max_width = unsigned(p.max_width);
@@ -102,7 +106,7 @@ nlohmann::json stream_block_report(const StreamBlockParams& params, const catalo
 /// step s every input port takes its line s - offset (offset 0 unless the
 /// block delays a port, as remap delays its maps), no earlier than W x II
 /// cycles after step s-1 (data arriving later: input stall). With lag =
-/// lag_rows x W + lag_pixels (a k x k window: k-1 rows and (k-1)/2 pixels),
+/// lag_rows x W + lag_pixels (a k x k window: R = (k-1)/2 rows and pixels),
 /// output pixel p leaves at in(min(p + lag, last)) + depth cycles, paced at
 /// II, so the first output comes lag + depth after the first input and a
 /// frame takes W x H x II cycles plus that fill. An output line is written

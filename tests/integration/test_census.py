@@ -89,9 +89,9 @@ def test_report_has_block_statistics_and_the_timing_physics(stereovp, tmp_path, 
     for b in (mean, census, median, blocks["hamming"], blocks["lr_check"]):
         assert b["frames"] == 2 and b["busy_ps"] > 0 and b["width"] == W and b["height"] == H
         assert b["frame_cycles"] == W * H and b["tlast_early"] == 0 and b["tlast_missing"] == 0
-    # (k-1) rows + (k-1)/2 pixels + depth (catalog latency: mean k+3, census k+2).
-    assert mean["first_pixel_latency_cycles"] == 2 * W + 1 + 6
-    assert census["first_pixel_latency_cycles"] == 6 * W + 3 + 9
+    # R = (k-1)/2 rows + R pixels + depth (catalog latency: mean k+3, census k+2).
+    assert mean["first_pixel_latency_cycles"] == 1 * W + 1 + 6
+    assert census["first_pixel_latency_cycles"] == 3 * W + 3 + 9
     assert mean["first_pixel_latency_ps"] == mean["first_pixel_latency_cycles"] * 10000
     # 6 rows x 8 bits = 48 bits x 640 words: three 1024x18 RAMB18 (gen/resources.json says the same).
     assert census["line_buffers"][0]["rows"] == 6 and census["bram18k"] == 3

@@ -1,7 +1,7 @@
 // The adsw_preprocess block: bit-exact with the frame kernel (16-bit records,
 // packets not aligned to lines), MAD_LOW/MAD_HIGH latched at ap_start, and the
-// frame time of a 7x7 window block: W x H cycles plus the fill of 6 rows,
-// 3 pixels and the catalog's pipeline depth (DESIGN.md).
+// frame time of a 7x7 window block: W x H cycles plus the fill of R = 3 rows,
+// 3 pixels (the centred window's look-ahead) and the catalog's pipeline depth.
 #include <gtest/gtest.h>
 
 #include "models/kernels/adsw_preprocess.h"
@@ -51,7 +51,7 @@ TEST(AdswPreprocessBlock, StreamsRecordsWithTheLatchedThresholds) {
     bench.run();
     const model::adsw_preprocess::Params p;
     const double cycles = first_frame.to_seconds() / 10e-9;
-    EXPECT_NEAR(cycles, 40 * 21 + 6 * 40 + 3 + model::adsw_preprocess::latency(p), 2.0);
+    EXPECT_NEAR(cycles, 40 * 21 + 3 * 40 + 3 + model::adsw_preprocess::latency(p), 2.0);
     const auto r = block->report();
     EXPECT_EQ(r.at("frames"), 2);
     EXPECT_EQ(r.at("writes_while_running"), 1);

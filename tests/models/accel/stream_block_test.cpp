@@ -54,9 +54,9 @@ TEST(StreamBlock, MeanFilterIsBitExactAndFollowsTheTimingPhysics) {
         EXPECT_EQ(collect(out, 40, 20, &framing), k::mean_filter(img, k::MeanParams{3}));
         EXPECT_TRUE(framing) << "one line per packet, TUSER first, TLAST last";
         sc_core::wait(sc_time(1, sc_core::SC_NS));
-        // W*H cycles + fill ((k-1) rows + (k-1)/2 pixels + depth) at 10 ns; the feeder runs unthrottled.
+        // W*H cycles + fill (R = (k-1)/2 rows + R pixels + depth) at 10 ns; the feeder runs unthrottled.
         const double cycles = (sc_core::sc_time_stamp() - t0).to_seconds() / 10e-9;
-        EXPECT_NEAR(cycles, 40 * 20 + 2 * 40 + 1 + mean3_depth(), 2.0);
+        EXPECT_NEAR(cycles, 40 * 20 + 1 * 40 + 1 + mean3_depth(), 2.0);
         EXPECT_TRUE(irq) << "ap_done interrupt";
         const uint32_t ctrl = b.rd(0, mr::CTRL::offset);
         EXPECT_TRUE(ctrl & mr::CTRL::AP_DONE::mask);
@@ -67,7 +67,7 @@ TEST(StreamBlock, MeanFilterIsBitExactAndFollowsTheTimingPhysics) {
     bench.run();
     const auto r = mean->report();
     EXPECT_EQ(r.at("frames"), 1);
-    EXPECT_EQ(r.at("first_pixel_latency_cycles"), 2 * 40 + 1 + mean3_depth()) << "of the last frame's width";
+    EXPECT_EQ(r.at("first_pixel_latency_cycles"), 1 * 40 + 1 + mean3_depth()) << "of the last frame's width";
 }
 
 struct MeanRig {
@@ -140,8 +140,8 @@ TEST(StreamBlock, LatencyKeyOverridesTheCatalogFormula) {
     };
     bench.run();
     EXPECT_EQ(mean->report().at("depth_cycles"), 40);
-    EXPECT_EQ(mean->report().at("first_pixel_latency_cycles"), 2 * 40 + 1 + 40);
-    EXPECT_NEAR(elapsed.to_seconds() / 10e-9, 40 * 20 + 2 * 40 + 1 + 40, 2.0);
+    EXPECT_EQ(mean->report().at("first_pixel_latency_cycles"), 1 * 40 + 1 + 40);
+    EXPECT_NEAR(elapsed.to_seconds() / 10e-9, 40 * 20 + 1 * 40 + 1 + 40, 2.0);
 }
 
 TEST(StreamBlock, CensusChainEqualsFramePipelineBitForBit) {

@@ -1,7 +1,7 @@
 // The xsobel_prefilter block: bit-exact with the frame kernel (an odd height,
 // packets not aligned to lines), PRE_FILTER_CAP latched at ap_start, and the
-// frame time of a 3x3 window block: W x H cycles plus the fill, (k-1) rows +
-// (k-1)/2 pixels + the catalog's pipeline depth (DESIGN.md).
+// frame time of a 3x3 window block: W x H cycles plus the fill, R = (k-1)/2 rows
+// + R pixels (the centred window's look-ahead) + the catalog's pipeline depth.
 #include <gtest/gtest.h>
 
 #include "models/kernels/xsobel_prefilter.h"
@@ -50,7 +50,7 @@ TEST(XSobelPrefilterBlock, StreamsTheKernelsOutputWithTheLatchedCap) {
     bench.run();
     const model::xsobel_prefilter::Params p;
     const double cycles = first_frame.to_seconds() / 10e-9;
-    EXPECT_NEAR(cycles, 40 * 21 + 2 * 40 + 1 + model::xsobel_prefilter::latency(p), 2.0);
+    EXPECT_NEAR(cycles, 40 * 21 + 1 * 40 + 1 + model::xsobel_prefilter::latency(p), 2.0);
     const auto r = block->report();
     EXPECT_EQ(r.at("frames"), 3);
     EXPECT_EQ(r.at("writes_while_running"), 1);
