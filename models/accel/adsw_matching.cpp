@@ -23,7 +23,8 @@ public:
     AdswMatchingBlock(const std::string& name, const Model::Params& p)
         : PairMatchBlock(name, p, kernel(p)), synthesised_(p.max_disparity) {
         regs().set(mr::MAX_DISPARITY::offset, unsigned(synthesised_));
-        set_lag(unsigned(p.window - 1), unsigned(p.window / 2 + p.max_disparity));
+        // A centred window: output row y needs input row y + window/2 (window.h).
+        set_lag(unsigned(p.window / 2), unsigned(p.window / 2 + p.max_disparity));
         for (uint32_t r : {mr::WEIGHT_LIMIT::offset, mr::SPATIAL_SHIFT::offset, mr::MAX_DISPARITY::offset})
             watch_parameter(r);
     }

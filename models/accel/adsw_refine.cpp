@@ -19,7 +19,9 @@ class AdswRefineBlock
     : public MapPairBlock<model::adsw_refine::Model, kernels::AdswRefineStream, kernels::AdswRefineParams> {
 public:
     AdswRefineBlock(const std::string& name, const Model::Params& p) : MapPairBlock(name, p, kernel(p)) {
-        set_lag(unsigned(p.vote_window), 0);
+        // Row y is voted once input row y + vote_window/2 is in; its inpainting needs the
+        // whole voted row before the first pixel leaves: one row more.
+        set_lag(unsigned(p.vote_window / 2 + 1), 0);
         for (uint32_t r : {rr::DELTA::offset, rr::SEG_TOLERANCE::offset, rr::MIN_VOTES::offset}) watch_parameter(r);
     }
 

@@ -23,7 +23,8 @@ public:
     CrossbMatchingBlock(const std::string& name, const Model::Params& p)
         : PairMatchBlock(name, p, kernel(p)), synthesised_(p.max_disparity) {
         regs().set(cm::MAX_DISPARITY::offset, unsigned(synthesised_));
-        set_lag(unsigned(2 * p.max_arm), unsigned(p.max_arm + p.max_disparity));
+        // Regions span rows y - L .. y + L: output row y needs input row y + L (window.h).
+        set_lag(unsigned(p.max_arm), unsigned(p.max_arm + p.max_disparity));
         for (uint32_t r : {cm::TAU::offset, cm::TOPHAT_WEIGHT::offset, cm::MAX_DISPARITY::offset}) watch_parameter(r);
     }
 

@@ -19,7 +19,9 @@ class CrossbRefineBlock
     : public MapPairBlock<model::crossb_refine::Model, kernels::CrossbRefineStream, kernels::CrossbRefineParams> {
 public:
     CrossbRefineBlock(const std::string& name, const Model::Params& p) : MapPairBlock(name, p, kernel(p)) {
-        set_lag(unsigned(2 * p.max_arm + 1), 0);
+        // Row y is voted once input row y + L is in; its inpainting needs the whole
+        // voted row before the first pixel leaves: one row more.
+        set_lag(unsigned(p.max_arm + 1), 0);
         for (uint32_t r : {cr::TAU::offset, cr::DELTA::offset}) watch_parameter(r);
     }
 

@@ -1,7 +1,8 @@
 // The adsw_matching block: both maps bit-exact with the frame kernel, the
 // run-time registers latched at ap_start, ii from Pdis x Prow, and the frame
 // time: (W x H + lag) x ii cycles plus the pipeline depth, the lag being the
-// window's rows and half its width plus max_disparity pixels (the
+// centred window's half height in rows (window / 2) and half its width plus
+// max_disparity pixels (the
 // right-reference map looks that far ahead in the left image).
 #include <gtest/gtest.h>
 
@@ -94,7 +95,7 @@ TEST(AdswMatchingBlock, StreamsBothMapsWithTheLatchedParameters) {
     p.parallel_rows = 5;
     p.ii = 2;
     const double cycles = first_frame.to_seconds() / 10e-9;
-    const int lag = 4 * 30 + 2 + 7;
+    const int lag = 2 * 30 + 2 + 7;
     EXPECT_NEAR(cycles, (30 * 12 + lag) * 2 + model::adsw_matching::default_latency(p), 4.0);
     const auto rep = block->report();
     EXPECT_EQ(rep.at("frames"), 2);

@@ -1,6 +1,7 @@
 // The adsw_refine block: bit-exact with the frame kernel, DELTA, SEG_TOLERANCE
 // and MIN_VOTES latched at ap_start, and the frame time: W x H cycles plus a
-// lag of vote_window rows (the window's rows and the inpainting's row) plus
+// lag of vote_window / 2 + 1 rows (the centred voting window's look-ahead, and
+// the voted row the inpainting needs whole before its first pixel leaves) plus
 // the pipeline depth.
 #include <gtest/gtest.h>
 
@@ -66,7 +67,7 @@ TEST(AdswRefineBlock, StreamsTheRefinedMapWithTheLatchedParameters) {
     model::adsw_refine::Params p;
     p.vote_window = 7;
     const double cycles = first_frame.to_seconds() / 10e-9;
-    EXPECT_NEAR(cycles, 40 * 20 + 7 * 40 + model::adsw_refine::default_latency(p), 2.0);
+    EXPECT_NEAR(cycles, 40 * 20 + (7 / 2 + 1) * 40 + model::adsw_refine::default_latency(p), 2.0);
     const auto rep = block->report();
     EXPECT_EQ(rep.at("frames"), 2);
 }

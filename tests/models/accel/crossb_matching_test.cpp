@@ -1,7 +1,7 @@
 // The crossb_matching block: both maps bit-exact with the frame kernel, the
 // run-time registers latched at ap_start, and at ii 3 (8 candidates on 3 units) the frame time:
 // (W x H + lag) x ii cycles plus the pipeline depth, the lag being the
-// window's 2 L rows and L + max_disparity pixels (the right-reference map
+// regions' L rows below the centre and L + max_disparity pixels (the right-reference map
 // looks that far ahead in the left image).
 #include <gtest/gtest.h>
 
@@ -84,7 +84,7 @@ TEST(CrossbMatchingBlock, StreamsBothMapsWithTheLatchedParameters) {
     bench.run();
     const auto p = model::crossb_matching::from_config(test::block_config("match", "crossb_matching", extra));
     const double cycles = first_frame.to_seconds() / 10e-9;
-    const int lag = 6 * 30 + 3 + 7;
+    const int lag = 3 * 30 + 3 + 7;
     EXPECT_NEAR(cycles, (30 * 12 + lag) * 3 + model::crossb_matching::default_latency(p), 4.0);
     const auto rep = block->report();
     EXPECT_EQ(rep.at("frames"), 2);

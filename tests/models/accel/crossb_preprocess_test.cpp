@@ -1,7 +1,8 @@
 // The crossb_preprocess block: bit-exact with the frame kernel (32-bit
 // records, packets not aligned to lines) at two tophat radii, and the frame
 // time of a window block of 4 r + 5 rows: W x H cycles plus the fill of
-// 4 r + 4 rows, 2 r + 2 pixels and the catalog's pipeline depth (DESIGN.md).
+// R = 2 r + 2 rows and R pixels (a centred window: output (x, y) needs input
+// (x + R, y + R)) and the catalog's pipeline depth.
 #include <gtest/gtest.h>
 
 #include "models/kernels/crossb_preprocess.h"
@@ -39,7 +40,7 @@ void streams_records_at_radius(int r, int clog2_line) {
     const auto mp = model::crossb_preprocess::from_config(config);
     EXPECT_EQ(model::crossb_preprocess::latency(mp), 5 + 2 * clog2_line);
     const double cycles = first_frame.to_seconds() / 10e-9;
-    EXPECT_NEAR(cycles, 40 * 25 + (4 * r + 4) * 40 + 2 * r + 2 + model::crossb_preprocess::latency(mp), 2.0);
+    EXPECT_NEAR(cycles, 40 * 25 + (2 * r + 2) * 40 + 2 * r + 2 + model::crossb_preprocess::latency(mp), 2.0);
     EXPECT_EQ(block->report().at("frames"), 2);
 }
 

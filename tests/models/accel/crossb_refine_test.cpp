@@ -1,7 +1,8 @@
 // The crossb_refine block: bit-exact with the frame kernel, TAU and DELTA
 // latched at ap_start, and the frame time: (W x H + lag) x ii cycles plus the
-// pipeline depth, the lag being 2 max_arm + 1 rows (the window's rows and the
-// inpainting's row).
+// pipeline depth, the lag being max_arm + 1 rows (the regions' look-ahead of
+// max_arm rows, and the voted row the inpainting needs whole before its first
+// pixel leaves).
 #include <gtest/gtest.h>
 
 #include "models/kernels/crossb_refine.h"
@@ -62,7 +63,7 @@ TEST(CrossbRefineBlock, StreamsTheRefinedMapWithTheLatchedParameters) {
     bench.run();
     const auto p = model::crossb_refine::from_config(test::block_config("refine", "crossb_refine", extra));
     const double cycles = first_frame.to_seconds() / 10e-9;
-    EXPECT_NEAR(cycles, 40 * 20 + 7 * 40 + model::crossb_refine::default_latency(p), 2.0);
+    EXPECT_NEAR(cycles, 40 * 20 + (3 + 1) * 40 + model::crossb_refine::default_latency(p), 2.0);
     const auto rep = block->report();
     EXPECT_EQ(rep.at("frames"), 2);
 }
