@@ -2,12 +2,12 @@
 ADSW design of seed 002): the VP's disparity map equals the frame-level kernels
 bit for bit (tools/adsw_reference.cpp), run-time options reach the blocks, the
 frame time follows the matcher's ii of Pdis x Prow, and bad arguments exit 2."""
-import random
 
 import pytest
 
 from conftest import BIN
-from test_census import read_pgm, reference, write_pgm
+from images import read_pgm8, shifted_pair
+from test_census import reference
 
 CONFIG = "configs/adsw_640x480.yaml"
 REFERENCE = BIN.parent.parent / "tools" / "stereovp-adsw-reference"
@@ -19,12 +19,7 @@ SHIFT = 7
 @pytest.fixture
 def pair(tmp_path):
     """A textured left image and the right one seen SHIFT pixels further: disparity SHIFT."""
-    rng = random.Random(11)
-    left = [rng.randrange(256) for _ in range(W * H)]
-    right = [left[y * W + min(W - 1, x + SHIFT)] for y in range(H) for x in range(W)]
-    write_pgm(tmp_path / "left.pgm", W, H, left)
-    write_pgm(tmp_path / "right.pgm", W, H, right)
-    return tmp_path / "left.pgm", tmp_path / "right.pgm"
+    return shifted_pair(tmp_path, W, H, SHIFT, seed=11)
 
 
 def run_small(stereovp, tmp_path, pair, argv=()):
@@ -37,7 +32,7 @@ def test_disparity_equals_the_frame_kernels_bit_for_bit(stereovp, tmp_path, pair
     r = run_small(stereovp, tmp_path, pair)
     assert r.rc == 0, r.err
     assert "adsw_stereo: PASS" in r.out
-    got = read_pgm(tmp_path / "disparity.pgm")
+    got = read_pgm8(tmp_path / "disparity.pgm")
     assert got == reference(tmp_path, pair, tool=REFERENCE)
     # A uniform shift of a random texture: every pixel whose windows see the
     # shifted texture is SHIFT, the left border is inpainted from its right.
@@ -52,7 +47,7 @@ def test_runtime_options_reach_the_blocks(stereovp, tmp_path, pair):
     r = run_small(stereovp, tmp_path, pair, argv=options)
     assert r.rc == 0, r.err
     assert "--max-disparity 4 --weight-limit 1 --spatial-shift 0" in r.out
-    got = read_pgm(tmp_path / "disparity.pgm")
+    got = read_pgm8(tmp_path / "disparity.pgm")
     assert got == reference(tmp_path, pair, *options, tool=REFERENCE)
     assert max(got[2]) <= 4 and got[2].count(SHIFT) == 0, "a shift of 7 is out of range"
 

@@ -1,6 +1,5 @@
 """census_stereo on configs/census_640x480.yaml: the VP's disparity map equals
 the frame-level kernels bit for bit; timing figures; image options and bad input."""
-import random
 import re
 import subprocess
 from pathlib import Path
@@ -8,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from conftest import BIN, ROOT
+from images import read_pgm8, shifted_pair
 
 CONFIG = "configs/census_640x480.yaml"
 REFERENCE = BIN.parent.parent / "tools" / "stereovp-census-reference"
@@ -15,26 +15,10 @@ W, H = 96, 64  # a small frame: the blocks take any size up to max_width x max_h
 SMALL = ["--width", W, "--height", H, "--frames", 2]
 
 
-def write_pgm(path, w, h, pixels):
-    path.write_bytes(b"P5\n%d %d\n255\n" % (w, h) + bytes(pixels))
-
-
-def read_pgm(path):
-    data = path.read_bytes()
-    magic, w, h, maxval, pixels = data.split(maxsplit=4)
-    assert magic == b"P5" and maxval == b"255"
-    return int(w), int(h), pixels
-
-
 @pytest.fixture
 def pair(tmp_path):
     """A textured left image and the right one seen 7 pixels further: disparity 7."""
-    rng = random.Random(5)
-    left = [rng.randrange(256) for _ in range(W * H)]
-    right = [left[y * W + min(W - 1, x + 7)] for y in range(H) for x in range(W)]
-    write_pgm(tmp_path / "left.pgm", W, H, left)
-    write_pgm(tmp_path / "right.pgm", W, H, right)
-    return tmp_path / "left.pgm", tmp_path / "right.pgm"
+    return shifted_pair(tmp_path, W, H, 7, seed=5)
 
 
 def run_small(stereovp, tmp_path, left, right, *extra, argv=()):
@@ -48,14 +32,14 @@ def reference(tmp_path, pair, *options, tool=REFERENCE):
     ref = tmp_path / "reference.pgm"
     subprocess.run([str(tool), str(pair[0]), str(pair[1]), str(ref), *map(str, options)], check=True,
                    capture_output=True)
-    return read_pgm(ref)
+    return read_pgm8(ref)
 
 
 def test_disparity_equals_the_frame_kernels_bit_for_bit(stereovp, tmp_path, pair):
     r = run_small(stereovp, tmp_path, *pair)
     assert r.rc == 0, r.err
     assert "census_stereo: PASS" in r.out
-    got, want = read_pgm(tmp_path / "disparity.pgm"), reference(tmp_path, pair, "--delta", 2)
+    got, want = read_pgm8(tmp_path / "disparity.pgm"), reference(tmp_path, pair, "--delta", 2)
     assert got[:2] == (W, H)
     assert got == want, "VP disparity differs from models/kernels census_pipeline"
     # Most of a textured shift-by-7 pair is found at 7 (left border and invalid pixels aside).
@@ -68,7 +52,7 @@ def test_disparity_at_a_runtime_range_equals_the_kernels_at_that_range(stereovp,
     r = run_small(stereovp, tmp_path, *pair, argv=["--max-disparity", d, "--delta", delta])
     assert r.rc == 0, r.err
     assert f"--delta {delta} --max-disparity {d} (synthesised max_disparity 64)" in r.out
-    got = read_pgm(tmp_path / "disparity.pgm")
+    got = read_pgm8(tmp_path / "disparity.pgm")
     assert got == reference(tmp_path, pair, "--max-disparity", d, "--delta", delta)
     assert max(got[2]) <= d + 1, "candidates 0..d, invalid d+1"
     if d >= 7:
@@ -166,7 +150,7 @@ def test_640x480_accelerator_is_about_325_fps(stereovp, tmp_path):
 ])
 def test_bad_image_options_and_parameters_exit_2_with_a_message(stereovp, tmp_path, pair, option, message):
     raw = tmp_path / "left.raw"
-    raw.write_bytes(read_pgm(pair[0])[2])
+    raw.write_bytes(read_pgm8(pair[0])[2])
     dcm = tmp_path / "scan.dcm"
     dcm.write_bytes(bytes(128) + b"DICM" + b"\xff" * 16)
     names = {"LEFT": str(pair[0]), "RAW": str(raw), "DCM": str(dcm)}
@@ -187,15 +171,15 @@ def test_bad_image_options_and_parameters_exit_2_with_a_message(stereovp, tmp_pa
 def test_pgm_and_raw_images_never_load_opencv(stereovp, tmp_path, pair):
     """PGM and raw8 are read and written natively; the OpenCV module is for everything else."""
     raw = tmp_path / "right.raw"
-    raw.write_bytes(read_pgm(pair[1])[2])
+    raw.write_bytes(read_pgm8(pair[1])[2])
     r = stereovp("run", CONFIG, "--load", f"{pair[0]}@left", "--load", f"{raw}@right:{W}x{H}",
                  "--dump", f"disparity:{W}x{H}:pgm8@{tmp_path / 'd.pgm'}",
                  "--dump", f"disparity:{W}x{H}:raw8@{tmp_path / 'd.raw'}",
                  firmware="census_stereo", argv=SMALL, env={"LD_DEBUG": "files"})
     assert r.rc == 0, r.err
     assert "stereovp_opencv" not in r.err and "libopencv" not in r.err
-    assert read_pgm(tmp_path / "d.pgm")[2] == (tmp_path / "d.raw").read_bytes()
-    assert read_pgm(tmp_path / "d.pgm") == reference(tmp_path, pair), "the raw right image is the PGM's pixels"
+    assert read_pgm8(tmp_path / "d.pgm")[2] == (tmp_path / "d.raw").read_bytes()
+    assert read_pgm8(tmp_path / "d.pgm") == reference(tmp_path, pair), "the raw right image is the PGM's pixels"
     png = stereovp("run", CONFIG, "--load", f"{pair[0]}@left", "--load", f"{raw}@right:{W}x{H}",
                    "--dump", f"disparity:{W}x{H}:png8@{tmp_path / 'd.png'}",
                    firmware="census_stereo", argv=SMALL, env={"LD_DEBUG": "files"})

@@ -3,12 +3,12 @@ design with tophat of seed 003): the VP's disparity map equals the frame-level
 kernels bit for bit (tools/crossb_reference.cpp), run-time options and --set
 synthesis knobs reach the blocks, the frame time follows the matcher's and the
 refinement's ii of ceil((D + 1) / Pdis), and bad arguments exit 2."""
-import random
 
 import pytest
 
 from conftest import BIN
-from test_census import read_pgm, reference, write_pgm
+from images import read_pgm8, shifted_pair
+from test_census import reference
 
 CONFIG = "configs/crossb_640x480.yaml"
 REFERENCE = BIN.parent.parent / "tools" / "stereovp-crossb-reference"
@@ -20,12 +20,7 @@ SHIFT = 7
 @pytest.fixture
 def pair(tmp_path):
     """A textured left image and the right one seen SHIFT pixels further: disparity SHIFT."""
-    rng = random.Random(11)
-    left = [rng.randrange(256) for _ in range(W * H)]
-    right = [left[y * W + min(W - 1, x + SHIFT)] for y in range(H) for x in range(W)]
-    write_pgm(tmp_path / "left.pgm", W, H, left)
-    write_pgm(tmp_path / "right.pgm", W, H, right)
-    return tmp_path / "left.pgm", tmp_path / "right.pgm"
+    return shifted_pair(tmp_path, W, H, SHIFT, seed=11)
 
 
 def run_small(stereovp, tmp_path, pair, argv=(), options=()):
@@ -38,7 +33,7 @@ def test_disparity_equals_the_frame_kernels_bit_for_bit(stereovp, tmp_path, pair
     r = run_small(stereovp, tmp_path, pair)
     assert r.rc == 0, r.err
     assert "crossb_stereo: PASS" in r.out
-    got = read_pgm(tmp_path / "disparity.pgm")
+    got = read_pgm8(tmp_path / "disparity.pgm")
     assert got == reference(tmp_path, pair, tool=REFERENCE)
     # A uniform shift of a random texture: every pixel whose regions see the
     # shifted texture is SHIFT, the left border is inpainted from its right.
@@ -52,7 +47,7 @@ def test_runtime_options_reach_the_blocks(stereovp, tmp_path, pair):
     r = run_small(stereovp, tmp_path, pair, argv=options)
     assert r.rc == 0, r.err
     assert "--max-disparity 4 --tau 7 --tophat-weight 0 --delta 1" in r.out
-    got = read_pgm(tmp_path / "disparity.pgm")
+    got = read_pgm8(tmp_path / "disparity.pgm")
     assert got == reference(tmp_path, pair, *options, tool=REFERENCE)
     assert max(got[2]) <= 4 and got[2].count(SHIFT) == 0, "a shift of 7 is out of range"
 
@@ -63,7 +58,7 @@ def test_synthesis_knobs_set_the_regions_and_the_frame_time(stereovp, tmp_path, 
              "--set", "components.match.parallel_disparities=65", "--set", "components.refine.parallel_disparities=33"]
     r = run_small(stereovp, tmp_path, pair, options=knobs)
     assert r.rc == 0, r.err
-    got = read_pgm(tmp_path / "disparity.pgm")
+    got = read_pgm8(tmp_path / "disparity.pgm")
     assert got == reference(tmp_path, pair, "--tophat-radius", 1, "--max-arm", 4, tool=REFERENCE)
     # The matcher at ii 1, the refinement's 65 bins on 33 units at ii 2.
     assert r.report["pipeline"]["analytic"]["stage_frame_s"] == pytest.approx(W * H * 2 / 100e6)

@@ -4,11 +4,11 @@ against the same config on the TLM models: the same disparity map byte for
 byte, the same per-block spans and the same pipeline frame time, to the
 cycle rounding derived below; a parameter set no built model has stops with
 exit 2."""
-import random
 
 import pytest
 
 from conftest import BIN
+from images import shifted_pair
 
 CONFIG = "configs/census_640x480.yaml"
 BLOCKS = ["mean_left", "mean_right", "census_left", "census_right", "hamming", "lr_check", "median"]
@@ -20,19 +20,10 @@ DEPTH = 16  # beats of every stream's FIFO in the config
 FRAMES = 3
 
 
-def write_pgm(path, w, h, pixels):
-    path.write_bytes(b"P5\n%d %d\n255\n" % (w, h) + bytes(pixels))
-
-
 @pytest.fixture
 def pair(tmp_path):
     """A textured pair, the right image shifted by 5 pixels."""
-    rng = random.Random(11)
-    left = [rng.randrange(256) for _ in range(W * H)]
-    right = [left[y * W + min(W - 1, x + 5)] for y in range(H) for x in range(W)]
-    write_pgm(tmp_path / "left.pgm", W, H, left)
-    write_pgm(tmp_path / "right.pgm", W, H, right)
-    return tmp_path / "left.pgm", tmp_path / "right.pgm"
+    return shifted_pair(tmp_path, W, H, 5, seed=11)
 
 
 def run(stereovp, tmp_path, pair, tag, *sets, frames=1):

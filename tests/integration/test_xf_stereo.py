@@ -4,7 +4,6 @@ VP's rectified pair and disparities equal the frame-level kernels bit for bit
 the same rows, the pipelined frame overlaps remap and matching, and bad input
 exits 2 with a message. Small frames and a reduced disparity range (via
 --set) keep the runs short; the 1080p figures are bench/xf_speed.py's."""
-import random
 import re
 import subprocess
 from pathlib import Path
@@ -12,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from conftest import BIN, ROOT
+from images import read_pgm, shifted_pair
 
 BM = "configs/zu9eg_xf_bm_1080p.yaml"
 SGBM = "configs/zu9eg_xf_sgbm_1080p.yaml"
@@ -24,30 +24,6 @@ SMALL_SGBM = ["--set", f"components.sgbm.ndisp={NDISP}", "--set", f"components.s
 
 needs_chessboards = pytest.mark.skipif(not (CHESSBOARDS / "stereo_calib.xml").exists(),
                                        reason="opencv-doc's chessboard pairs are not installed")
-
-
-def write_pgm(path, w, h, pixels):
-    path.write_bytes(b"P5\n%d %d\n255\n" % (w, h) + bytes(pixels))
-
-
-def read_pgm(path):
-    """(width, height, maxval, pixel bytes) of a binary PGM; '#' comments allowed."""
-    data = path.read_bytes()
-    fields, pos = [], 0
-    while len(fields) < 4:
-        while data[pos:pos + 1].isspace():
-            pos += 1
-        if data[pos:pos + 1] == b"#":
-            pos = data.index(b"\n", pos) + 1
-            continue
-        end = pos
-        while not data[end:end + 1].isspace():
-            end += 1
-        fields.append(data[pos:end])
-        pos = end
-    assert fields[0] == b"P5"
-    w, h, maxval = map(int, fields[1:])
-    return w, h, maxval, data[pos + 1:]
 
 
 def calibrate(stereovp, *args):
@@ -71,12 +47,7 @@ def chessboard_calibration(tmp_path_factory):
 @pytest.fixture
 def pair(tmp_path):
     """A textured left image and the right one seen 7 pixels further: disparity 7."""
-    rng = random.Random(10)
-    left = [rng.randrange(256) for _ in range(W * H)]
-    right = [left[y * W + min(W - 1, x + 7)] for y in range(H) for x in range(W)]
-    write_pgm(tmp_path / "left.pgm", W, H, left)
-    write_pgm(tmp_path / "right.pgm", W, H, right)
-    return tmp_path / "left.pgm", tmp_path / "right.pgm"
+    return shifted_pair(tmp_path, W, H, 7, seed=10)
 
 
 def run_xf(stereovp, tmp_path, config, calib, pair, extra=(), argv=(), frames=2):
