@@ -1,7 +1,7 @@
 // adsw_refine: both matching maps in, the refined left map out, through the
 // refinement kernel's line stream; DELTA, SEG_TOLERANCE and MIN_VOTES are
 // latched at ap_start. The inpainting needs the whole voted row, so an output
-// row waits one input row more than the vote window alone would.
+// row waits one input row more than the centred vote window alone would.
 #include <algorithm>
 
 #include "models/accel/hls_block_registry.h"

@@ -1,7 +1,7 @@
 // crossb_refine: both matching maps in, the refined left map out, through the
 // cross-based refinement kernel's line stream; TAU and DELTA are latched at
 // ap_start. The inpainting needs the whole voted row, so an output row waits
-// one input row more than its window of 2 max_arm + 1 rows alone would.
+// one input row more than its centred window of 2 max_arm + 1 rows alone would.
 #include <algorithm>
 
 #include "models/accel/hls_block_registry.h"
