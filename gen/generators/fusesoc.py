@@ -1,8 +1,9 @@
-"""FuseSoC CAPI2 cores (fusesoc/*.core) and the self-checking benches (tb/*_tb.v).
+"""FuseSoC CAPI2 cores (fusesoc/*.core).
 
 One core per hls instance, named stereovp:<platform>:<instance>:1.0, with the
 block's RTL, the instance's parameter values as the core's defaults and three
-targets: `lint` (Verilator -Wall), `sim` (Icarus, the instance's bench) and
+targets: `lint` (Verilator -Wall), `sim` (edalize's sim flow: Icarus runs the
+instance's cocotb bench, tb/<instance>_test.py, the one tb/run.py runs) and
 `synth` (Vivado, ZU9EG); one core stereovp:<platform>:pl_top:1.0 with the whole
 RTL and the clock constraints. File paths are relative to the core file, so the
 output directory can be moved as a whole (`fusesoc --cores-root OUTDIR/fusesoc`).
@@ -13,10 +14,10 @@ from typing import Any, Dict, List, Optional
 
 import yaml
 
-from ..testbench import instance_testbench
 from .base import Generator, OutputDir
+from .cocotb_benches import PACKAGE, bench_pymodule, package_files
 from .pl_top import top_model
-from .rtl import block_modules, verilog_params, _rel
+from .rtl import block_modules, verilog_params
 
 VERSION = "1.0"
 # The Zynq UltraScale+ of the platforms (ZCU102's ZU9EG); an FPGA engineer
@@ -50,18 +51,45 @@ def _dump(core: Dict[str, Any]) -> str:
     return "CAPI=2:\n" + yaml.safe_dump(core, sort_keys=False, default_flow_style=False, width=100)
 
 
+def bench_files(inst: str) -> List[Dict[str, Dict[str, str]]]:
+    """The instance's cocotb bench module and the package it imports, copied into
+    the work root: edalize runs vvp there, and cocotb imports from its directory."""
+    names = [f"{bench_pymodule(inst)}.py"] + [f"{PACKAGE}/{f}" for f in package_files()]
+    return [{f"../tb/{n}": {"copyto": n}} for n in names]
+
+
+# edalize 0.6.8's sim flow sets cocotb's test module, libpython and interpreter but
+# not GPI_USERS, without which cocotb 2.1's VPI library exits at once; vvp exits 0
+# whatever the tests' verdict, which cocotb writes to results.xml.
+SIM_NOTE = ("cocotb bench {bench} under Icarus. Needs cocotb-config on PATH and "
+            "GPI_USERS=\"$(cocotb-config --libpython);$(cocotb-config --pygpi-entry-point)\"; "
+            "the verdict is results.xml in the work root: python3 -m cocotb_tools.check_results "
+            "build/<core>/sim/results.xml exits 0 only if every test passed")
+
+
+def sim_target(top: str, inst: str, params: List[str]) -> Dict[str, Any]:
+    """edalize's sim flow with cocotb: the DUT itself is the toplevel, at the core's
+    parameters, under the timescale tb/run.py gives cocotb's runner (1ns/1ps)."""
+    target: Dict[str, Any] = {"description": SIM_NOTE.format(bench=f"tb/{bench_pymodule(inst)}.py"),
+                              "flow": "sim", "filesets": ["rtl", "tb"], "toplevel": top,
+                              "flow_options": {"tool": "icarus", "cocotb_module": bench_pymodule(inst),
+                                               "timescale": "1ns/1ps", "iverilog_options": ["-g2005"]}}
+    if params:
+        target["parameters"] = list(params)
+    return target
+
+
 def block_core(config: Dict[str, Any], block, comp: Dict[str, Any]) -> str:
     params = {p["name"]: {"datatype": "int", "default": int(comp[p["param"]]), "paramtype": "vlogparam",
                           "description": p["description"] or p["param"]}
               for p in verilog_params(block)}
     targets = {"default": {"filesets": ["rtl"], "toplevel": block.type}}
     targets.update(_lint_synth_targets(block.type, list(params), xdc=False))
-    targets["sim"] = {"default_tool": "icarus", "filesets": ["rtl", "tb"], "toplevel": "tb",
-                      "tools": {"icarus": {"iverilog_options": ["-g2005"]}}}
+    targets["sim"] = sim_target(block.type, comp["name"], list(params))
     core = {"name": core_name(config, comp["name"]),
             "description": f"{comp['name']}: {block.type} of {config['platform']['name']} ({block.description})",
             "filesets": {"rtl": {"files": _files(block_modules(block)), "file_type": "verilogSource"},
-                         "tb": {"files": [f"../tb/{comp['name']}_tb.v"], "file_type": "verilogSource"}},
+                         "tb": {"files": bench_files(comp["name"]), "file_type": "user"}},
             "parameters": params, "targets": targets}
     return _dump(core)
 
@@ -88,7 +116,5 @@ class FuseSoc(Generator):
         for comp in hls_instances(config):
             block = self.catalog.get(comp["type"])
             out.write(f"fusesoc/{comp['name']}.core", block_core(config, block, comp))
-            out.write(f"tb/{comp['name']}_tb.v", instance_testbench(
-                block, comp, _rel(block.file), core_name(config, comp["name"])))
         clocks = [d["clk"] for d in top_model(config, self.catalog)["domains"]]
         out.write("fusesoc/pl_top.core", top_core(config, rtl_files, clocks))

@@ -3,8 +3,8 @@
 Mirrors models/common/register_bank.cpp: rw/wo stored, w1c, w1s, tow, wo reads
 0, rc cleared by a read, and the per-field precedence of a hardware change in
 the cycle of a bus access. An element is the JSON-able dict the generator
-writes into each bench (gen/testbench.py: reset, owned and the access masks),
-so the RTL is checked against the catalog, never against itself.
+writes into each bench (gen/generators/cocotb_benches.py: reset, owned and the
+access masks), so the RTL is checked against the catalog, never against itself.
 """
 
 OKAY, SLVERR, DECERR = 0, 2, 3

@@ -72,7 +72,8 @@ def pypi_env(var, folder, module):
     """An environment whose python imports `module`: the folder run.sh installs the
     PyPI packages into (`var` overrides build/<folder>), or this interpreter's own."""
     env = dict(os.environ)
-    deps = os.environ.get(var, os.path.join(ROOT, "build", folder))
+    # Absolute: the tools run from other directories (an output, a FuseSoC work root).
+    deps = os.path.abspath(os.environ.get(var, os.path.join(ROOT, "build", folder)))
     if os.path.isdir(os.path.join(deps, module)):
         env["PYTHONPATH"] = deps
         return env

@@ -1,6 +1,6 @@
 """Icarus helpers of the RTL tests that are not generated benches: compiling and
-running a Verilog top (the pl_top decoder), and the sliding
-window generator's bench with its Python model."""
+running a Verilog top (the pl_top decoder, with an AXI4-Lite master's tasks), and
+the sliding window generator's bench with its Python model."""
 import os
 import subprocess
 
@@ -15,6 +15,54 @@ def run_icarus(workdir, sources, top_text, timeout=120):
                    capture_output=True, text=True)
     r = subprocess.run(["vvp", "-n", exe], capture_output=True, text=True, timeout=timeout)
     return r.stdout + r.stderr
+
+
+def master_tasks(aw):
+    """AXI4-Lite master tasks wr/rd; signals change at negedge, readies sampled there."""
+    return f"""
+    reg  [{aw - 1}:0] awaddr, araddr;
+    reg         awvalid = 0, wvalid = 0, bready = 0, arvalid = 0, rready = 0;
+    reg  [31:0] wdata;
+    reg  [3:0]  wstrb;
+    wire        awready, wready, bvalid, arready, rvalid;
+    wire [1:0]  bresp, rresp;
+    wire [31:0] rdata;
+    integer errors = 0;
+    task wr(input [{aw - 1}:0] a, input [31:0] d, input [3:0] s, input [1:0] resp);
+        reg aw_ok, w_ok;
+        begin
+            @(negedge clk); awaddr = a; awvalid = 1; wdata = d; wstrb = s; wvalid = 1;
+            aw_ok = 0; w_ok = 0;
+            while (!(aw_ok && w_ok)) begin
+                if (awvalid && awready) aw_ok = 1;
+                if (wvalid && wready) w_ok = 1;
+                @(negedge clk);
+                if (aw_ok) awvalid = 0;
+                if (w_ok) wvalid = 0;
+            end
+            bready = 1;
+            while (!bvalid) @(negedge clk);
+            if (bresp !== resp) begin
+                errors = errors + 1;
+                $display("FAIL write %h: bresp %b, expected %b", a, bresp, resp);
+            end
+            @(negedge clk); bready = 0;
+        end
+    endtask
+    task rd(input [{aw - 1}:0] a, input [31:0] expect_data, input [1:0] resp);
+        begin
+            @(negedge clk); araddr = a; arvalid = 1;
+            while (!arready) @(negedge clk);
+            @(negedge clk); arvalid = 0; rready = 1;
+            while (!rvalid) @(negedge clk);
+            if (rdata !== expect_data || rresp !== resp) begin
+                errors = errors + 1;
+                $display("FAIL read %h: %h/%b, expected %h/%b", a, rdata, rresp, expect_data, resp);
+            end
+            @(negedge clk); rready = 0;
+        end
+    endtask
+"""
 
 
 def window_testbench(k, bits, depth, width, height, frames=2):

@@ -1,7 +1,9 @@
-"""Hand-off files (fusesoc/, ipxact/, vivado/, constraints/, tb/) of census_640x480,
+"""Hand-off files (fusesoc/, ipxact/, vivado/, constraints/) of census_640x480,
 checked with the tools that read them: FuseSoC's CAPI2 parser, xmllint against the
-IEEE 1685-2014 schema, tclsh (Vivado commands recorded, not run), Icarus. The
-expectations come from the resolved config and the catalog, not from the generators."""
+IEEE 1685-2014 schema, tclsh (Vivado commands recorded, not run), FuseSoC's sim
+flow running a cocotb bench under Icarus. The expectations come from the resolved
+config and the catalog, not from the generators; the cores' sim targets are held
+to the bench list tb/run.py runs (tb/benches.json)."""
 import json
 import os
 import re
@@ -52,33 +54,107 @@ def test_fusesoc_parses_every_core(out, config):
     plat = config["platform"]["name"]
     assert set(info) == {f"stereovp:{plat}:{c['name']}:1.0" for c in hls(config)} | {f"stereovp:{plat}:pl_top:1.0"}
     rtl = out / "fusesoc"
+    benches = json.loads((out / "tb" / "benches.json").read_text())
+    package = sorted(f"stereovp_tb/{p.name}" for p in (out / "tb" / "stereovp_tb").glob("*.py"))
     for comp in hls(config):
         targets = info[f"stereovp:{plat}:{comp['name']}:1.0"]
-        assert {t: targets[t]["tool"] for t in ("lint", "sim", "synth")} == \
-            {"lint": "verilator", "sim": "icarus", "synth": "vivado"}
-        assert targets["lint"]["toplevel"] == comp["type"] and targets["sim"]["toplevel"] == "tb"
+        assert {t: targets[t]["tool"] for t in ("lint", "synth")} == {"lint": "verilator", "synth": "vivado"}
+        assert targets["lint"]["toplevel"] == comp["type"]
         assert targets["synth"]["parameters"]["MAX_WIDTH"] == comp["max_width"]
         assert targets["synth"]["parameters"]["LATENCY"] == comp["latency"]
-        files = [f for f, _ in targets["sim"]["files"]]
-        assert f"../tb/{comp['name']}_tb.v" in files and f"../rtl/{comp['type']}.v" in files
-        assert all((rtl / f).resolve().is_file() for f in files), files
+        # sim: edalize's sim flow runs the instance's cocotb bench on the DUT tb/run.py
+        # builds (same toplevel, sources and parameters), at run.py's timescale.
+        sim, bench = targets["sim"], benches[comp["name"]]
+        assert sim["flow"] == "sim" and sim["flow_options"]["tool"] == "icarus"
+        assert sim["flow_options"]["cocotb_module"] == bench["test_module"]
+        assert sim["flow_options"]["timescale"] == "1ns/1ps"
+        assert sim["toplevel"] == bench["toplevel"] == comp["type"]
+        assert sim["parameters"] == bench["parameters"] == targets["synth"]["parameters"]
+        assert [f for f, t, _ in sim["files"] if t == "verilogSource"] == [f"../{f}" for f in bench["sources"]]
+        # The bench module and its package land in the work root, where vvp runs.
+        copied = {to: f for f, t, to in sim["files"] if t == "user"}
+        assert copied == {n: f"../tb/{n}" for n in [f"{bench['test_module']}.py"] + package}
+        assert all((rtl / f).resolve().is_file() for f, _, _ in sim["files"]), sim["files"]
     top = info[f"stereovp:{plat}:pl_top:1.0"]["synth"]
-    assert ("../constraints/clocks.xdc", "xdc") in [tuple(f) for f in top["files"]]
+    assert ("../constraints/clocks.xdc", "xdc") in [(f, t) for f, t, _ in top["files"]]
     listed = [f"../rtl/{f}" for f in (out / "rtl" / "files.f").read_text().split()]
-    assert [f for f, t in top["files"] if t == "verilogSource"] == listed
+    assert [f for f, t, _ in top["files"] if t == "verilogSource"] == listed
+
+
+def fusesoc_cocotb_env():
+    """FuseSoC and cocotb importable, cocotb-config on PATH and GPI_USERS set as
+    docs/generator.md tells a user to (edalize 0.6.8 predates cocotb 2.1's
+    GPI_USERS); None when a piece is missing."""
+    fs, cc = fusesoc_env(), pypi_env("STEREOVP_PYCOCOTB", "pycocotb", "cocotbext")
+    if fs is None or cc is None or shutil.which("iverilog") is None:
+        return None
+    env = dict(fs)
+    paths = [p for e in (fs, cc) for p in e.get("PYTHONPATH", "").split(os.pathsep) if p]
+    env["PYTHONPATH"] = os.pathsep.join(dict.fromkeys(paths))
+    bin_dir = os.path.abspath(os.path.join(os.environ.get("STEREOVP_PYCOCOTB", os.path.join(ROOT, "build", "pycocotb")),
+                                           "bin"))
+    env["PATH"] = os.pathsep.join([bin_dir, env.get("PATH", "")])
+    if shutil.which("cocotb-config", path=env["PATH"]) is None:
+        return None
+    config = lambda arg: subprocess.run(["cocotb-config", arg], capture_output=True, text=True, env=env,
+                                        check=True).stdout.strip()
+    env["GPI_USERS"] = f"{config('--libpython')};{config('--pygpi-entry-point')}"
+    return env
+
+
+def fusesoc_sim(cores_root, name, build_root, env):
+    """`fusesoc run --target sim NAME:1.0`: its result, the work root edalize ran vvp
+    in (BUILD_ROOT/<name, sanitised>/sim) and the build's name there."""
+    r = subprocess.run([sys.executable, "-m", "fusesoc.main", "--cores-root", str(cores_root), "run",
+                        "--build-root", str(build_root), "--target", "sim", name],
+                       capture_output=True, text=True, env=env, cwd=build_root.parent, timeout=300)
+    sanitised = f"{name.replace(':', '_')}_1.0"
+    return r, build_root / sanitised / "sim", sanitised
+
+
+def junit_counts(path):
+    """(tests, failures + errors) of a JUnit file, as cocotb writes results.xml."""
+    import xml.etree.ElementTree as ET
+    tests = failed = 0
+    for suite in ET.parse(path).getroot().iter("testsuite"):
+        tests += int(suite.get("tests", 0))
+        failed += int(suite.get("failures", 0)) + int(suite.get("errors", 0))
+    return tests, failed
 
 
 def test_fusesoc_sim_target_runs_the_bench(out, config, tmp_path):
-    """`fusesoc run --target sim` of one instance: FuseSoC and edalize build the
-    core's file list with Icarus and the bench passes."""
-    env = fusesoc_env()
-    if env is None or shutil.which("iverilog") is None:
-        pytest.skip("fusesoc or iverilog not installed")
-    name = f"stereovp:{config['platform']['name']}:lr_check"
-    r = subprocess.run([sys.executable, "-m", "fusesoc.main", "--cores-root", str(out / "fusesoc"), "run",
-                        "--build-root", str(tmp_path / "build"), "--target", "sim", name],
-                       capture_output=True, text=True, env=env, cwd=tmp_path, timeout=300)
-    assert r.returncode == 0 and "\nPASS\n" in r.stdout, r.stdout + r.stderr
+    """`fusesoc run --target sim` of hamming (D = 64, 48-bit codes; test_cocotb.py runs
+    its bench at D = 15 only): edalize builds the core's RTL with Icarus at the
+    instance's parameters and runs the cocotb bench tb/run.py runs; cocotb's
+    results.xml says it passed. vvp exits 0 whatever the verdict, so the same run with
+    one output's tlast broken must leave a failure there."""
+    env = fusesoc_cocotb_env()
+    if env is None:
+        pytest.skip("fusesoc, cocotb/cocotbext-axi, cocotb-config or iverilog not installed "
+                    "(run.sh installs them into build/pydeps and build/pycocotb)")
+    comp = next(c for c in hls(config) if c["name"] == "hamming")
+    name = f"stereovp:{config['platform']['name']}:hamming"
+    r, work, build = fusesoc_sim(out / "fusesoc", name, tmp_path / "build", env)
+    assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-4000:]
+    assert junit_counts(work / "results.xml") == (1, 0), r.stdout[-4000:]
+    assert re.search(r"hamming_test\.control_and_streams +PASS", r.stdout), r.stdout[-4000:]
+    # The bench run is the generated one, on the instance's DUT at its parameters.
+    assert (work / "hamming_test.py").read_text() == (out / "tb" / "hamming_test.py").read_text()
+    scr = (work / f"{build}.scr").read_text()
+    for key in ("max_width", "max_height", "max_disparity", "census_bits", "latency"):
+        assert f"+parameter+{comp['type']}.{key.upper()}={comp[key]}\n" in scr, scr
+    assert (comp["max_disparity"], comp["census_bits"]) == (64, 48)
+    assert (work / "timescale.v").read_text().strip() == "`timescale 1ns/1ps"
+
+    broken = tmp_path / "broken"
+    shutil.copytree(out, broken)
+    rtl = broken / "rtl" / f"{comp['type']}.v"
+    text = rtl.read_text()
+    line = re.search(r"assign m_axis_disp_rl_tlast = .*;", text)[0]
+    rtl.write_text(text.replace(line, "assign m_axis_disp_rl_tlast = 1'b0;"))
+    r, work, _ = fusesoc_sim(broken / "fusesoc", name, tmp_path / "broken_build", env)
+    assert r.returncode == 0 and junit_counts(work / "results.xml") == (1, 1), r.stdout[-4000:]
+    assert "m_axis_disp_rl beat" in r.stdout, r.stdout[-4000:]
 
 
 def verilog_ports(text, module):
@@ -186,15 +262,3 @@ def test_xdc_constrains_the_block_clock(out, config):
     assert [line for line in lines if line.startswith("CALL create_clock")] == \
         [f"CALL create_clock -name clk_100mhz -period {period:.3f} clk_100mhz"]
     assert not any(line.startswith(("CALL set_clock_groups", "CALL set_bus_skew")) for line in lines)
-
-
-@pytest.mark.skipif(shutil.which("iverilog") is None, reason="iverilog not installed")
-def test_emitted_testbench_passes(out, tmp_path):
-    """The bench a user gets for hamming (D = 64, 48-bit codes), run as its header says."""
-    rtl = [str(out / "rtl" / f) for f in (out / "rtl" / "files.f").read_text().split()]
-    exe = str(tmp_path / "tb.vvp")
-    subprocess.run(["iverilog", "-g2005", "-s", "tb", "-o", exe, str(out / "tb" / "hamming_tb.v"), *rtl],
-                   check=True, capture_output=True, text=True)
-    r = subprocess.run(["vvp", "-n", exe], capture_output=True, text=True, timeout=120)
-    assert r.stdout.strip().endswith("PASS"), r.stdout
-    assert len(list((out / "tb").glob("*_tb.v"))) == 7

@@ -12,7 +12,7 @@ import pytest
 import icarus_tb
 from conftest import CONFIG_NAMES, CONFIGS
 
-from gen import expr, testbench
+from gen import expr
 from gen.generators.rtl import regs_model, skeleton_model
 from gen.resources import estimate
 from gen.tb_lib.regmodel import Element
@@ -145,7 +145,7 @@ module tb;
     reg clk = 0, other_clk = 0, rstn = 0;
     always #{5000 if bus == "100mhz" else 3333} clk = !clk;
     always #6821 other_clk = !other_clk;
-{testbench.master_tasks('', 32)}
+{icarus_tb.master_tasks(32)}
     pl_top dut ({', '.join(conns)});
     initial begin
         repeat (4) @(negedge other_clk);
