@@ -68,12 +68,17 @@ def generated(tmp_path_factory, catalog):
     return out
 
 
+def pypi_dir(var, folder):
+    """The folder run.sh installs PyPI packages into (`var` overrides build/<folder>),
+    absolute: the tools run from other directories (an output, a FuseSoC work root)."""
+    return os.path.abspath(os.environ.get(var, os.path.join(ROOT, "build", folder)))
+
+
 def pypi_env(var, folder, module):
-    """An environment whose python imports `module`: the folder run.sh installs the
-    PyPI packages into (`var` overrides build/<folder>), or this interpreter's own."""
+    """An environment whose python imports `module`: from pypi_dir(var, folder), or
+    this interpreter's own."""
     env = dict(os.environ)
-    # Absolute: the tools run from other directories (an output, a FuseSoC work root).
-    deps = os.path.abspath(os.environ.get(var, os.path.join(ROOT, "build", folder)))
+    deps = pypi_dir(var, folder)
     if os.path.isdir(os.path.join(deps, module)):
         env["PYTHONPATH"] = deps
         return env

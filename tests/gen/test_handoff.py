@@ -13,7 +13,7 @@ import sys
 
 import pytest
 
-from conftest import ROOT, pypi_env, run
+from conftest import ROOT, pypi_dir, pypi_env, run
 
 CONFIG = "configs/census_640x480.yaml"
 SCHEMA = os.path.join(ROOT, "third_party", "ipxact-1685-2014", "index.xsd")
@@ -91,8 +91,7 @@ def fusesoc_cocotb_env():
     env = dict(fs)
     paths = [p for e in (fs, cc) for p in e.get("PYTHONPATH", "").split(os.pathsep) if p]
     env["PYTHONPATH"] = os.pathsep.join(dict.fromkeys(paths))
-    bin_dir = os.path.abspath(os.path.join(os.environ.get("STEREOVP_PYCOCOTB", os.path.join(ROOT, "build", "pycocotb")),
-                                           "bin"))
+    bin_dir = os.path.join(pypi_dir("STEREOVP_PYCOCOTB", "pycocotb"), "bin")
     env["PATH"] = os.pathsep.join([bin_dir, env.get("PATH", "")])
     if shutil.which("cocotb-config", path=env["PATH"]) is None:
         return None
