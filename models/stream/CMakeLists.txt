@@ -1,1 +1,1 @@
-stereovp_add_component(stream SOURCES axi_stream.cpp DEPS PkgConfig::SystemC stereovp_common)
+stereovp_add_component(stream SOURCES axi_stream.cpp cdc_fifo.cpp DEPS PkgConfig::SystemC stereovp_common)
