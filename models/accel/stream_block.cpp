@@ -61,6 +61,8 @@ void StreamBlock::connect(const std::string& port, AxiStreamChannel* channel) {
         for (Port& p : *ports)
             if (p.name == port) {
                 p.channel = channel;
+                // A camera's FIFO drains at the rate this block takes pixels.
+                if (channel && ports == &inputs_) channel->set_reader_pace(period_ * double(params_.ii));
                 return;
             }
     throw std::invalid_argument(std::string(name()) + ": no stream port '" + port + "'");

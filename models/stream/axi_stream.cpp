@@ -44,15 +44,30 @@ void AxiStreamChannel::enqueue(StreamPacket&& packet, sc_time first_beat) {
     const sc_time begin = std::max(first_beat, wire_free_);
     const sc_time arrival = std::max(begin + on_wire, sc_time_stamp());
     wire_free_ = arrival;
+    push(std::move(packet), {begin, arrival, std::max<uint64_t>(beats, 1), width_bytes_}, on_wire);
+}
+
+void AxiStreamChannel::push(StreamPacket&& packet, const BeatTimes& times, sc_time on_wire) {
     busy_ += on_wire;
     held_ += packet.data.size();
     bytes_ += packet.data.size();
     ++packets_;
     last_count_ += packet.last;
     user_count_ += packet.user;
-    queue_.push_back({std::move(packet), {begin, arrival, std::max<uint64_t>(beats, 1), width_bytes_}});
+    queue_.push_back({std::move(packet), times});
     written_.notify(sc_core::SC_ZERO_TIME);
     trace_fill();
+}
+
+void AxiStreamChannel::pull(sc_time asked) {
+    if (!source_ || !queue_.empty()) return;
+    StreamPacket packet;
+    BeatTimes times;
+    if (!source_->pull(asked, packet, times)) return;
+    const uint64_t beats = (packet.data.size() + width_bytes_ - 1) / width_bytes_;
+    times.beats = std::max<uint64_t>(beats, 1);
+    times.width_bytes = width_bytes_;
+    push(std::move(packet), times, period_ * double(beats));
 }
 
 void AxiStreamChannel::set_trace(TraceRecorder* trace) {
@@ -79,6 +94,7 @@ bool AxiStreamChannel::take(StreamPacket& packet, BeatTimes& times, bool whole, 
                             const Cancelled& cancelled) {
     const sc_time start = sc_time_stamp();
     for (;;) {
+        pull(start);
         if (queue_.empty()) {
             if (wake) sc_core::wait(written_ | *wake);
             else sc_core::wait(written_);
@@ -110,6 +126,7 @@ void AxiStreamChannel::pop_front(StreamPacket& packet, BeatTimes& times) {
 }
 
 bool AxiStreamChannel::poll(StreamPacket& packet, BeatTimes& times, sc_time by) {
+    pull(by);
     if (queue_.empty() || queue_.front().times.of_byte(0) > by) return false;
     pop_front(packet, times);
     return true;

@@ -31,6 +31,19 @@ struct BeatTimes {
     }
 };
 
+/// @brief The writer of a link that cannot be held back (a camera): the link
+/// asks it for the next packet when its reader asks, so the writer can decide
+/// what a full FIFO lost from when the reader wanted its data (CdcFifo).
+class PulledSource {
+public:
+    /// The next packet for a reader that asked at `asked`, with the times its
+    /// beats became visible to the reader; false if none is ready yet.
+    virtual bool pull(sc_core::sc_time asked, StreamPacket& packet, BeatTimes& times) = 0;
+
+protected:
+    ~PulledSource() = default;
+};
+
 /// @brief An AXI4-Stream link with a FIFO of `depth` beats of `width_bits`
 /// between one writer and one reader, at packet granularity.
 ///
@@ -75,6 +88,15 @@ public:
     const std::string& name() const { return name_; }
     unsigned width_bytes() const { return width_bytes_; }
     uint64_t clock_hz() const { return clock_hz_; }
+    /// Packets come from `source` instead of write() (the link is its
+    /// cross-clock FIFO); source_ready() wakes a reader waiting for one.
+    void set_source(PulledSource* source) { source_ = source; }
+    void source_ready() { written_.notify(sc_core::SC_ZERO_TIME); }
+    /// The reader's own rate, one beat per `pace` at most (its II x period);
+    /// what a pulled source's FIFO drains at.
+    void set_reader_pace(sc_core::sc_time pace) { reader_pace_ = pace; }
+    sc_core::sc_time reader_pace() const { return std::max(reader_pace_, period_); }
+
     /// Time on the wire: the busy fraction of the link is busy_time() / elapsed.
     sc_core::sc_time busy_time() const { return busy_; }
     uint64_t capacity_bytes() const { return capacity_; }
@@ -99,6 +121,9 @@ private:
     bool fits(const StreamPacket& p) const { return queue_.empty() || held_ + p.data.size() <= capacity_; }
     bool admit(StreamPacket& packet, const sc_core::sc_event* wake, const Cancelled& cancelled);
     void enqueue(StreamPacket&& packet, sc_core::sc_time first_beat);
+    void push(StreamPacket&& packet, const BeatTimes& times, sc_core::sc_time on_wire);
+    // Asks the source for a packet if none is queued.
+    void pull(sc_core::sc_time asked);
 
     std::string name_;
     unsigned width_bytes_;
@@ -119,6 +144,8 @@ private:
     sc_core::sc_event read_;
     class TraceRecorder* trace_ = nullptr;
     unsigned trace_pid_ = 0;
+    PulledSource* source_ = nullptr;
+    sc_core::sc_time reader_pace_;
 };
 
 }  // namespace stereovp
