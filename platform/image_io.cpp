@@ -61,9 +61,12 @@ void check_fits(const MemoryTarget& target, int width, int height, const std::st
 }  // namespace
 
 GreyImage decode_image(std::vector<uint8_t> bytes, const LoadSpec& spec) {
-    const std::string option = "--load " + spec.file + (spec.target.empty() ? "" : "@" + spec.target);
+    return decode_image(std::move(bytes), spec, "--load " + spec.file + (spec.target.empty() ? "" : "@" + spec.target));
+}
+
+GreyImage decode_image(std::vector<uint8_t> bytes, const LoadSpec& spec, const std::string& option) {
     if (ends_with(spec.file, ".raw")) {
-        if (!spec.width) throw InputError(option + ": a .raw file needs its size, FILE@BUFFER:WxH");
+        if (!spec.width) throw InputError(option + ": a .raw file needs its size (W x H)");
         const uint64_t want = uint64_t(spec.width) * uint64_t(spec.height);
         if (bytes.size() != want)
             throw InputError(option + ": " + spec.file + " holds " + bytes_text(bytes.size()) + ", not the " +
@@ -80,7 +83,7 @@ GreyImage decode_image(std::vector<uint8_t> bytes, const LoadSpec& spec) {
     } catch (const SetupError&) {
         throw;
     } catch (const std::runtime_error& e) {
-        throw InputError("--load " + spec.file + ": " + e.what());
+        throw InputError(option + ": " + e.what());
     }
 }
 
@@ -134,6 +137,20 @@ MemoryTarget resolve_target(const nlohmann::json& config, const std::string& tar
     t.limit = b.at("size").get<uint64_t>();
     t.label = "buffer " + target + " (" + bytes_text(t.limit) + ")";
     return t;
+}
+
+GreyImage read_frame_file(const std::string& file, int width, int height, const std::string& label) {
+    std::vector<uint8_t> bytes;
+    try {
+        bytes = read_input_file(file, kMaxImageFile);
+    } catch (const InputFileError& e) {
+        throw InputError(label + ": cannot read the file as an image: " + e.what());
+    }
+    LoadSpec spec;
+    spec.file = file;
+    spec.width = width;
+    spec.height = height;
+    return decode_image(std::move(bytes), spec, label);
 }
 
 std::pair<int, int> load_image(Platform& platform, const LoadSpec& spec) {

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "platform/config.h"
+#include "platform/image_io.h"
 #include "platform/trace_options.h"
 
 namespace stereovp {
@@ -104,6 +105,13 @@ void Platform::build(const ModelRegistry& registry, const PlatformOptions& optio
         warnings_.push_back(message);
     };
     context_->timing_only = options.timing_only;
+    context_->load_frame = [](const std::string& file, unsigned width, unsigned height) {
+        try {
+            return read_frame_file(file, int(width), int(height), file).pixels;
+        } catch (const InputError& e) {
+            throw ConfigEntryError("frames", e.what());
+        }
+    };
     if (!options.trace.empty()) {
         try {
             trace_ = std::make_unique<TraceRecorder>(options.trace);

@@ -46,6 +46,9 @@ struct BuildContext {
     std::map<std::string, AxiStreamChannel*> stream_ends;
     /// Reports a run-time problem a model detects (stderr now, and report.json).
     std::function<void(const std::string&)> warn = [](const std::string&) {};
+    /// An image file decoded to width x height 8-bit grey, resized as --load
+    /// does (a camera's frames); throws ConfigEntryError("frames", why).
+    std::function<std::vector<uint8_t>(const std::string& file, unsigned width, unsigned height)> load_frame;
     /// Timing only: blocks keep time, handshakes and traffic but compute no pixels.
     bool timing_only = false;
 };
