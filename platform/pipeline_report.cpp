@@ -183,32 +183,36 @@ nlohmann::json measured(const std::vector<Frame>& f) {
 
 bool streaming(const PipelineStage& s) { return s.kind == "block" || s.kind == "stream" || s.kind == "dma"; }
 
-const PipelineStage* slowest(const std::vector<PipelineStage>& stages, bool want_streaming) {
+const PipelineStage* slowest(const std::vector<PipelineStage>& stages, const std::function<bool(const PipelineStage&)>& want) {
     const PipelineStage* best = nullptr;
     for (const auto& s : stages)
-        if (streaming(s) == want_streaming && (!best || s.frame_s > best->frame_s)) best = &s;
+        if (want(s) && (!best || s.frame_s > best->frame_s)) best = &s;
     return best;
 }
 
 // Frames one at a time (the firmware waits for each) also pay the fill on the streaming
 // path; a port or memory serves a frame's bytes whenever they come, so it bounds the
-// period alone.
+// period alone, and so does a camera, whose period holds its blanking, in which
+// the fill of a pipeline that keeps up with it passes.
 nlohmann::json analytic(const std::vector<PipelineStage>& stages, double fill_s, bool overlapped) {
-    const PipelineStage* stream = slowest(stages, true);
-    const PipelineStage* memory = slowest(stages, false);
+    const PipelineStage* stream = slowest(stages, [](const PipelineStage& s) { return streaming(s); });
+    const PipelineStage* memory = slowest(stages, [](const PipelineStage& s) { return !streaming(s) && s.kind != "camera"; });
+    const PipelineStage* camera = slowest(stages, [](const PipelineStage& s) { return s.kind == "camera"; });
     const double stream_only_s = stream ? stream->frame_s : 0, memory_s = memory ? memory->frame_s : 0;
+    const double camera_s = camera ? camera->frame_s : 0;
     const double stream_s = overlapped ? stream_only_s : stream_only_s + fill_s;
-    const bool memory_bound = memory_s > stream_s;
-    const PipelineStage* bound = memory_bound ? memory : stream;
-    const double frame_s = std::max(stream_s, memory_s);
-    const double slowest_s = std::max(stream_only_s, memory_s);
+    const bool memory_bound = memory_s > stream_s && memory_s >= camera_s;
+    const bool camera_bound = camera_s > stream_s && camera_s > memory_s;
+    const PipelineStage* bound = camera_bound ? camera : memory_bound ? memory : stream;
+    const double frame_s = std::max({stream_s, memory_s, camera_s});
+    const double slowest_s = std::max({stream_only_s, memory_s, camera_s});
     return {{"bound_by", bound ? bound->name : ""},
             {"stage_frame_s", bound ? bound->frame_s : 0.0},
             {"fill_s", fill_s},
             {"frame_s", frame_s},
             {"fps", frame_s > 0 ? 1.0 / frame_s : 0.0},
             {"throughput_fps", slowest_s > 0 ? 1.0 / slowest_s : 0.0},
-            {"includes_fill", !overlapped && !memory_bound}};
+            {"includes_fill", !overlapped && !memory_bound && !camera_bound}};
 }
 
 }  // namespace
@@ -253,6 +257,10 @@ nlohmann::json pipeline_report(const PipelineInputs& in) {
                   r.at("frames").get<uint64_t>() > 0;
     }
     out["started"] = started;
+    // A camera cannot wait: what its FIFO lost is missing from the frames.
+    for (const auto& [name, r] : in.components.items())
+        if (r.is_object() && r.contains("fifo") && r.at("fifo").at("pixels_lost").get<uint64_t>() > 0)
+            out["lost_pixels"][name] = r.at("fifo").at("pixels_lost");
     if (frames.empty()) return out;  // no frame completed: no rate to report
     out["measured"] = measured(frames);
     const double period = out["measured"]["frame_s"];
@@ -280,8 +288,20 @@ nlohmann::json pipeline_report(const PipelineInputs& in) {
             out["bottleneck"] = "firmware between frames";
         else out["bottleneck"] = "pipeline latency";
     }
+    if (out.contains("lost_pixels") && !out.contains("bottleneck")) out["bottleneck"] = "camera FIFO overflow";
     return out;
 }
+
+namespace {
+std::string lost_text(const nlohmann::json& p) {
+    std::string text;
+    if (!p.contains("lost_pixels")) return text;
+    for (const auto& [name, n] : p.at("lost_pixels").items())
+        text += "; " + name + " LOST " + std::to_string(n.get<uint64_t>()) +
+                " pixels (its cross-clock FIFO overflowed: frames are incomplete)";
+    return text;
+}
+}  // namespace
 
 std::string pipeline_summary(const nlohmann::json& p) {
     if (p.empty()) return {};
@@ -289,8 +309,8 @@ std::string pipeline_summary(const nlohmann::json& p) {
     const int w = p.at("width"), h = p.at("height");
     if (p.at("frames").get<uint64_t>() == 0) {
         if (!p.value("started", false)) return {};  // the firmware never ran the pipeline
-        std::snprintf(buf, sizeof buf, "pipeline %dx%d: no frame completed\n", w, h);
-        return buf;
+        std::snprintf(buf, sizeof buf, "pipeline %dx%d: no frame completed", w, h);
+        return buf + lost_text(p) + "\n";
     }
     const auto& m = p.at("measured");
     const auto& a = p.at("analytic");
@@ -317,7 +337,7 @@ std::string pipeline_summary(const nlohmann::json& p) {
         std::snprintf(buf, sizeof buf, "; critical stage %s (%.1f%% busy)", p.at("critical_stage").get<std::string>().c_str(),
                       u * 100);
     }
-    return line + buf + "\n";
+    return line + buf + lost_text(p) + "\n";
 }
 
 std::string bus_headline(const nlohmann::json& bus) {

@@ -43,6 +43,15 @@ void dma_stages(const PipelineInputs& in, double frames, std::vector<PipelineSta
     }
 }
 
+// A camera sends a frame per frame period, whatever reads it.
+void camera_stages(const PipelineInputs& in, std::vector<PipelineStage>& out) {
+    for (const auto& c : in.config.at("components")) {
+        if (c.at("type") != "camera_input" || !in.components.contains(c.at("name"))) continue;
+        const auto& r = in.components.at(c.at("name"));
+        out.push_back({c.at("name"), "camera", r.at("frame_period_ps").get<double>() * 1e-12});
+    }
+}
+
 void port_stages(const PipelineInputs& in, double frames, std::vector<PipelineStage>& out) {
     if (!in.bus.contains("links")) return;
     const auto& ports = in.config.at("interconnect").at("ports");
@@ -82,6 +91,7 @@ std::vector<PipelineStage> pipeline_stages(const PipelineInputs& in, const std::
     const double n = double(frames);
     stream_stages(in, n, out);
     dma_stages(in, n, out);
+    camera_stages(in, out);
     port_stages(in, n, out);
     memory_stages(in, n, out);
     return out;
