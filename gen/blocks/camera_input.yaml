@@ -31,7 +31,7 @@ windows:
     c_prefix: CAMIN
     reserved: raz_wi
     registers:
-      - {name: CTRL, offset: 0x00, description: control, fields: [{name: ENABLE, bits: 0, description: "1 starts sending frames (the first at the write); 0 stops after the frame being sent"}]}
+      - {name: CTRL, offset: 0x00, description: control, fields: [{name: ENABLE, bits: 0, description: "1 starts sending frames (the first at the write); 0 stops after the frame being sent, at once in the blanking"}]}
       - {name: STATUS, offset: 0x04, description: status, fields: [{name: RUNNING, bits: 0, access: ro, description: a frame is being sent}, {name: OVERFLOW, bits: 1, access: w1c, description: "sticky: a pixel was lost since this bit was last cleared"}]}
       - {name: FRAMES, offset: 0x08, description: frames sent since reset, fields: [{name: COUNT, bits: "31:0", access: ro}]}
       - {name: LOST, offset: 0x0C, description: "pixels lost since reset: they arrived while the cross-clock FIFO was full", fields: [{name: COUNT, bits: "31:0", access: ro}]}

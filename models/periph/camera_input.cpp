@@ -83,9 +83,11 @@ void CameraInput::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay) {
 
 unsigned CameraInput::transport_dbg(tlm::tlm_generic_payload& trans) { return serve_register_debug(regs_, trans); }
 
+// Up to the simulation's time, not the bus access's: a core runs ahead of it by
+// up to its quantum, and a block may still ask for a line before it catches up.
 void CameraInput::settle() {
     if (!fifo_) return;
-    fifo_->settle((sc_time_stamp() + access_delay_).value());
+    fifo_->settle(sc_time_stamp().value());
     update_status();
 }
 
@@ -101,6 +103,7 @@ void CameraInput::thread() {
         sc_time start = sc_time_stamp();
         while (enabled_) {
             if (sc_time_stamp() < start) sc_core::wait(start - sc_time_stamp());
+            if (!enabled_) break;  // cleared in the blanking: no further frame
             send_frame(frames_sent_);
             start += frame_period();
         }

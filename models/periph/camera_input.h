@@ -25,9 +25,10 @@ class TraceRecorder;
 /// Frame n starts at enable + n x frame period (1 / frame_rate, or the raster
 /// (width + h_blank) x (height + v_blank) clocks when frame_rate is 0); line y
 /// of it at + y x (width + h_blank) clocks. Clearing ENABLE stops the camera
-/// after the frame it is sending. Frame n is image n mod count of `frames`.
+/// after the frame it is sending (in the blanking: at once). Frame n is image n mod count of `frames`.
 /// What the FIFO loses is decided by CdcFifo when the reader asks for a line,
-/// or when LOST, STATUS or the report is read: never later than it matters.
+/// or when LOST, STATUS or the report is read (then up to the simulation's
+/// time, which a core's access may be ahead of by its quantum).
 class CameraInput : public sc_core::sc_module, public PulledSource {
 public:
     SC_HAS_PROCESS(CameraInput);

@@ -68,7 +68,7 @@ void CdcFifo::report_loss(const Pending& p) {
 void CdcFifo::settle(uint64_t now_ps) {
     for (auto it = lines_.begin(); it != lines_.end();) {
         Pending& p = *it;
-        while (p.next < p.line.pixels.size() && arrival_ps(p, p.next) <= now_ps) decide(p, false, 0);
+        while (p.next < p.line.pixels.size() && arrival_ps(p, p.next) < now_ps) decide(p, false, 0);
         if (p.next < p.line.pixels.size()) return;  // later lines arrive after this one
         // Decided and nothing kept: the reader never sees it.
         if (p.kept.empty()) {

@@ -24,9 +24,12 @@ namespace stereovp {
 ///
 /// Lines are decided in order and lazily: a line's pixels when the reader
 /// asks for it (then its reads follow from the formula), and any pixel that
-/// arrived by `now` when settle(now) is called (a reader that has not asked
-/// for a line by now has read none of it, so those pixels' fate is already
-/// fixed). So the model is exact at pixel level without an event per pixel.
+/// arrived before `now` when settle(now) is called: a reader that has not
+/// asked for a line before now has read none of it, and one asking from now
+/// on reads after those pixels arrived, so their fate is already fixed. `now`
+/// must be a time every reader has reached (the simulation's, not a core's
+/// local time ahead of it). So the model is exact at pixel level without an
+/// event per pixel.
 class CdcFifo {
 public:
     struct Timing {
@@ -62,7 +65,7 @@ public:
 
     /// Queues a line (its pixels arrive from first_ps on, after every earlier line's).
     void offer(Line line);
-    /// Decides every pixel that arrived by now_ps.
+    /// Decides every pixel that arrived before now_ps.
     void settle(uint64_t now_ps);
     /// The reader asks for its next line at asked_ps: false if no line with a
     /// kept pixel has been offered (ask again once one is).

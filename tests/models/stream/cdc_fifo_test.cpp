@@ -107,8 +107,8 @@ TEST(CdcFifo, LossesAreFixedByTheTimeTheyArriveWithoutAReader) {
         EXPECT_EQ(in_line, kW - 16);
     });
     fifo.offer(line(0));
-    fifo.settle(100 * 8000);  // pixels 0..100 in: 16 kept, 85 lost so far
-    EXPECT_EQ(fifo.lost(), 85u);
+    fifo.settle(100 * 8000);  // pixels 0..99 in: 16 kept, 84 lost so far
+    EXPECT_EQ(fifo.lost(), 84u);
     EXPECT_EQ(calls, 0u);  // the line is not decided yet
     fifo.settle(kW * 8000);
     EXPECT_EQ(fifo.lost(), kW - 16);
