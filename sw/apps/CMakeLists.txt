@@ -21,14 +21,21 @@ stereovp_firmware(dma_loopback_irq CONFIG zu9eg SOURCES dma_loopback/main.c DEFI
 
 stereovp_firmware(dma_contention CONFIG zu9eg_contention SOURCES dma_contention/main.c)
 
-# DMA-fed pipelines of two images in, one disparity map out: one driver
+# Pipelines of two images in, one disparity map out: one driver
 # (stereo_pipeline/main.c), a header per pipeline naming the roles and options.
-stereovp_firmware(census_stereo CONFIG census_640x480 SOURCES stereo_pipeline/main.c ../lib/dma_channel.c
+# Its input side is the roles header's (stereo_pipeline/input.h): DMA-fed from
+# DDR (dma_roles.h, input_dma.c) or camera-fed (camera_roles.h, input_camera.c).
+set(STEREO_PIPELINE_SOURCES stereo_pipeline/main.c stereo_pipeline/dma_engines.c ../lib/dma_channel.c)
+set(STEREO_PIPELINE_DMA_SOURCES ${STEREO_PIPELINE_SOURCES} stereo_pipeline/input_dma.c)
+set(STEREO_PIPELINE_CAMERA_SOURCES ${STEREO_PIPELINE_SOURCES} stereo_pipeline/input_camera.c ../drivers/camera/camera.c)
+stereovp_firmware(census_stereo CONFIG census_640x480 SOURCES ${STEREO_PIPELINE_DMA_SOURCES}
                   DEFINES PIPELINE_HEADER=apps/census_stereo/pipeline.h)
-stereovp_firmware(adsw_stereo CONFIG adsw_640x480 SOURCES stereo_pipeline/main.c ../lib/dma_channel.c
+stereovp_firmware(adsw_stereo CONFIG adsw_640x480 SOURCES ${STEREO_PIPELINE_DMA_SOURCES}
                   DEFINES PIPELINE_HEADER=apps/adsw_stereo/pipeline.h)
-stereovp_firmware(crossb_stereo CONFIG crossb_640x480 SOURCES stereo_pipeline/main.c ../lib/dma_channel.c
+stereovp_firmware(crossb_stereo CONFIG crossb_640x480 SOURCES ${STEREO_PIPELINE_DMA_SOURCES}
                   DEFINES PIPELINE_HEADER=apps/crossb_stereo/pipeline.h)
+stereovp_firmware(crossb_camera CONFIG crossb_camera_640x480 SOURCES ${STEREO_PIPELINE_CAMERA_SOURCES}
+                  DEFINES PIPELINE_HEADER=apps/crossb_camera/pipeline.h)
 
 # The thesis system, pipelined (sw/apps/xf_stereo/system.h maps the configs' instances to their roles):
 # the same code on the StereoBM and the SemiGlobalBM SoC.

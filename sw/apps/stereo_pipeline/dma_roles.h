@@ -3,7 +3,7 @@
  * buffers `left`, `right` and `disparity` (8-bit pixels), dma_left's MM2S
  * streams the left image in and its S2MM the disparity map out, dma_right's
  * MM2S the right image. A pipeline.h includes this after soc.h, then names
- * its own blocks and options.
+ * its own blocks and options. The input side is input_dma.c.
  */
 #ifndef STEREO_PIPELINE_DMA_ROLES_H
 #define STEREO_PIPELINE_DMA_ROLES_H
@@ -14,6 +14,8 @@
 #if !defined(SOC_BUFFER_LEFT_BASE) || !defined(SOC_BUFFER_RIGHT_BASE) || !defined(SOC_BUFFER_DISPARITY_BASE)
 #error "sw/apps/stereo_pipeline/dma_roles.h: the config needs buffers left, right and disparity"
 #endif
+
+#define PIPE_INPUT_DMA 1
 
 /* DDR frames (config `buffers:`): 8-bit grey in, 8-bit disparity out. */
 #define PIPE_LEFT_BASE SOC_BUFFER_LEFT_BASE

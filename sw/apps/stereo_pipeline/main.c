@@ -1,32 +1,35 @@
 /*
- * Stereo pipeline driver, one source for every DMA-fed pipeline of two
- * images in and one disparity map out (census_stereo on
- * configs/census_640x480.yaml, adsw_stereo on configs/adsw_640x480.yaml):
- * for each of --frames frames, arms the output S2MM, starts every HLS block
- * (downstream first), streams the left and right images in with two MM2S
- * transfers, sleeps in WFI until the DMA completion interrupts, checks that
- * every block finished, and prints the frame time measured with the generic
- * timer. Exit 0 if every frame completed without error, 1 on a DMA or block
- * failure, BSP_EXIT_USAGE (2) for bad arguments.
+ * Stereo pipeline driver, one source for every pipeline of two images in and
+ * one disparity map out (census_stereo on configs/census_640x480.yaml,
+ * adsw_stereo, crossb_stereo, and crossb_camera on the camera-fed
+ * configs/crossb_camera_640x480.yaml): for each of --frames frames, arms the
+ * output S2MM, starts every HLS block (downstream first), starts the input
+ * (input.h: two MM2S transfers from DDR, or on the first frame the enable of
+ * two free-running cameras), sleeps in WFI until the DMA completion
+ * interrupts, checks that every block finished, and prints the frame time
+ * measured with the generic timer. Exit 0 if every frame completed without
+ * error (and the input's own criterion holds: no camera pixel lost), 1 on a
+ * DMA, block or input failure, BSP_EXIT_USAGE (2) for bad arguments.
  *
  * The pipeline header (PIPELINE_HEADER, set by sw/apps/CMakeLists.txt) maps
- * the config's instances to their roles and lists the pipeline's own options
- * (PIPE_OPTIONS) and the registers each sets (PIPE_SETTINGS).
+ * the config's instances to their roles (through dma_roles.h or
+ * camera_roles.h, which also choose the input side) and lists the pipeline's
+ * own options (PIPE_OPTIONS) and the registers each sets (PIPE_SETTINGS).
  *
  * Arguments (sw/README.md): --width W --height H (at most the blocks'
- * max_width x max_height), --frames N, then the pipeline's options.
- * Images: 8-bit grey, W x H, in the config's buffers `left` and `right`
- * (`stereovp run ... --load aloeL.png@left:640x480`); the 8-bit disparity map
- * goes to buffer `disparity`.
+ * max_width x max_height; with cameras, their sensor's size), --frames N,
+ * then the pipeline's options. DMA input: 8-bit grey, W x H, in the config's
+ * buffers `left` and `right` (`stereovp run ... --load aloeL.png@left:640x480`);
+ * the 8-bit disparity map goes to buffer `disparity`.
  */
 #include <inttypes.h>
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 
-#define PIPE_STR(x) #x
-#define PIPE_XSTR(x) PIPE_STR(x)
-#include PIPE_XSTR(PIPELINE_HEADER)
+#include "apps/stereo_pipeline/dma_engines.h"
+#include "apps/stereo_pipeline/input.h"
+#include "apps/stereo_pipeline/pipeline_header.h"
 #include "bsp/board.h"
 #include "bsp/bsp.h"
 #include "drivers/axidma/axidma.h"
@@ -34,7 +37,6 @@
 #include "drivers/hls/hls.h"
 #include "drivers/mmio.h"
 #include "drivers/timer/timer.h"
-#include "lib/dma_channel.h"
 #include "lib/options.h"
 
 #define DEFAULT_FRAMES 3u
@@ -97,63 +99,30 @@ static void setup_blocks(void)
     PIPE_SETTINGS(PIPE_SET)
 }
 
-/* ---- DMA ----------------------------------------------------------------- */
+/* ---- output DMA ---------------------------------------------------------- */
 
+static struct dma_channel out = {.name = "output S2MM", .dir = AXIDMA_S2MM, .irq = PIPE_DMA_OUT_IRQ};
 
-static axidma_t dma_left, dma_right, dma_out_own;
-static axidma_t *const dma_out = PIPE_DMA_OUT_BASE == PIPE_DMA_LEFT_BASE    ? &dma_left
-                                 : PIPE_DMA_OUT_BASE == PIPE_DMA_RIGHT_BASE ? &dma_right
-                                                                            : &dma_out_own;
-
-enum { CH_LEFT, CH_RIGHT, CH_OUT, NUM_CHANNELS };
-static struct dma_channel channels[NUM_CHANNELS] = {
-    [CH_LEFT] = {.name = "left MM2S", .dma = &dma_left, .dir = AXIDMA_MM2S, .irq = PIPE_DMA_LEFT_IRQ},
-    [CH_RIGHT] = {.name = "right MM2S", .dma = &dma_right, .dir = AXIDMA_MM2S, .irq = PIPE_DMA_RIGHT_IRQ},
-    [CH_OUT] = {.name = "output S2MM", .dma = NULL, .dir = AXIDMA_S2MM, .irq = PIPE_DMA_OUT_IRQ},
-};
-
-static int setup_dma(void)
-{
-    channels[CH_OUT].dma = dma_out;
-    if (axidma_init(&dma_left, PIPE_DMA_LEFT_BASE, PIPE_DMA_LEFT_LENGTH_WIDTH) != AXIDMA_OK ||
-        axidma_init(&dma_right, PIPE_DMA_RIGHT_BASE, PIPE_DMA_RIGHT_LENGTH_WIDTH) != AXIDMA_OK)
-        return -1;
-    if (dma_out == &dma_out_own &&
-        axidma_init(&dma_out_own, PIPE_DMA_OUT_BASE, PIPE_DMA_OUT_LENGTH_WIDTH) != AXIDMA_OK)
-        return -1;
-    for (unsigned i = 0; i < NUM_CHANNELS; i++) {
-        struct dma_channel *ch = &channels[i];
-        if (frame_bytes() > ch->dma->max_length)
-            return -1;
-        gic_connect(ch->irq, dma_channel_irq, ch);
-        gic_enable(ch->irq);
-        axidma_irq_enable(ch->dma, AXIDMA_IRQ_IOC | AXIDMA_IRQ_ERROR, ch->dir);
-    }
-    return 0;
-}
-
+/* The input's channels first, then the output's: the first failed or busy one
+ * decides (a busy channel is waited for even if a later one has failed). */
 static bool frame_finished(void)
 {
-    for (unsigned i = 0; i < NUM_CHANNELS; i++) {
-        if (channels[i].errors)
-            return true;
-        if (channels[i].busy)
-            return false;
-    }
-    return true;
+    input_state_t input = input_state();
+    if (input != INPUT_DONE)
+        return input == INPUT_FAILED;
+    return out.errors || !out.busy;
 }
 
 /* ---- one frame ----------------------------------------------------------- */
 
-/* Runs one frame; returns its time in ticks (start of input to the last
- * output byte in DDR), or 0 on error. */
-static uint64_t run_frame(void)
+/* Runs frame `frame`; returns its time in ticks (from *from, which the input
+ * may set, to the last output byte in DDR) and sets *from to that completion,
+ * or returns 0 on error. */
+static uint64_t run_frame(unsigned frame, uint64_t *from)
 {
-    for (unsigned i = 0; i < NUM_CHANNELS; i++) {
-        channels[i].busy = true;
-        channels[i].errors = 0;
-    }
-    if (axidma_simple_transfer(dma_out, PIPE_OUT_BASE, frame_bytes(), AXIDMA_S2MM) != AXIDMA_OK) {
+    out.busy = true;
+    out.errors = 0;
+    if (axidma_simple_transfer(out.dma, PIPE_OUT_BASE, frame_bytes(), AXIDMA_S2MM) != AXIDMA_OK) {
         printf(PIPE_NAME ": cannot arm the output DMA\n");
         return 0;
     }
@@ -161,13 +130,8 @@ static uint64_t run_frame(void)
         hls_start(&blocks[i].hls);
 
     bsp_irq_disable();
-    uint64_t start = timer_ticks();
-    int rc = axidma_simple_transfer(&dma_left, PIPE_LEFT_BASE, frame_bytes(), AXIDMA_MM2S);
-    if (rc == AXIDMA_OK)
-        rc = axidma_simple_transfer(&dma_right, PIPE_RIGHT_BASE, frame_bytes(), AXIDMA_MM2S);
-    if (rc != AXIDMA_OK) {
+    if (input_start_frame(frame, from) != 0) {
         bsp_irq_enable();
-        printf(PIPE_NAME ": cannot start the input DMAs (%d)\n", rc);
         return 0;
     }
     while (!frame_finished()) {
@@ -177,16 +141,14 @@ static uint64_t run_frame(void)
     }
     bsp_irq_enable();
 
-    bool ok = true;
-    for (unsigned i = 0; i < NUM_CHANNELS; i++) {
-        if (channels[i].errors) {
-            printf(PIPE_NAME ": %s error 0x%" PRIx32 "\n", channels[i].name, channels[i].errors);
-            ok = false;
-        }
+    bool ok = input_end_frame(frame) == 0;
+    if (out.errors) {
+        printf(PIPE_NAME ": %s error 0x%" PRIx32 "\n", out.name, out.errors);
+        ok = false;
     }
     if (!ok)
         return 0;
-    uint32_t received = axidma_s2mm_received(dma_out);
+    uint32_t received = axidma_s2mm_received(out.dma);
     if (received != frame_bytes()) {
         printf(PIPE_NAME ": output DMA received %" PRIu32 " bytes, expected %" PRIu32 "\n", received,
                frame_bytes());
@@ -194,7 +156,9 @@ static uint64_t run_frame(void)
     }
     for (unsigned i = 0; i < NUM_BLOCKS; i++)
         hls_wait_done(&blocks[i].hls);
-    return channels[CH_OUT].done_ticks - start;
+    uint64_t ticks = out.done_ticks - *from;
+    *from = out.done_ticks;
+    return ticks;
 }
 
 static void print_settings(void)
@@ -202,9 +166,9 @@ static void print_settings(void)
     printf(PIPE_NAME ": %" PRIu64 "x%" PRIu64 ", %" PRIu64 " frames,", run.width, run.height, run.frames);
 #define PIPE_PRINT(field, flag, def, lo, hi, help) printf(" " flag " %" PRIu64, run.field);
     PIPE_OPTIONS(PIPE_PRINT)
-    printf(" (synthesised max_disparity %u); left 0x%08" PRIx64 " right 0x%08" PRIx64 " -> disparity 0x%08" PRIx64
-           "\n", (unsigned)PIPE_MAX_DISPARITY, (uint64_t)PIPE_LEFT_BASE, (uint64_t)PIPE_RIGHT_BASE,
-           (uint64_t)PIPE_OUT_BASE);
+    printf(" (synthesised max_disparity %u);", (unsigned)PIPE_MAX_DISPARITY);
+    input_print_source();
+    printf(" -> disparity 0x%08" PRIx64 "\n", (uint64_t)PIPE_OUT_BASE);
 }
 
 int main(int argc, char **argv)
@@ -212,33 +176,45 @@ int main(int argc, char **argv)
     int parsed = options_parse(argc, argv, options, sizeof options / sizeof options[0]);
     if (parsed != 0)
         return parsed > 0 ? 0 : BSP_EXIT_USAGE;
-    if (frame_bytes() > PIPE_LEFT_SIZE || frame_bytes() > PIPE_RIGHT_SIZE || frame_bytes() > PIPE_OUT_SIZE) {
+    if (frame_bytes() > PIPE_OUT_SIZE) {
         printf(PIPE_NAME ": a %" PRIu64 "x%" PRIu64 " frame does not fit the config's buffers\n", run.width,
                run.height);
         return BSP_EXIT_USAGE;
     }
+    int rc = input_check_size((uint32_t)run.width, (uint32_t)run.height);
+    if (rc != 0)
+        return rc;
     print_settings();
     gic_init(BOARD_GIC_DIST_BASE, BOARD_GIC_CPU_BASE);
-    if (setup_dma() != 0) {
+    if (input_setup((uint32_t)run.width, (uint32_t)run.height) != 0 ||
+        pipe_dma_channel_setup(&out, PIPE_DMA_OUT_BASE, PIPE_DMA_OUT_LENGTH_WIDTH, frame_bytes()) != 0) {
         printf(PIPE_NAME ": DMA set-up failed (reset timeout or frame too long)\n");
         return 1;
     }
     setup_blocks();
     bsp_irq_enable();
 
-    uint64_t total_ticks = 0;
+    uint64_t from = 0, first_ticks = 0, later_ticks = 0;
     for (unsigned frame = 0; frame < run.frames; frame++) {
-        uint64_t ticks = run_frame();
-        if (ticks == 0)
+        uint64_t ticks = run_frame(frame, &from);
+        if (ticks == 0) {
+            input_stop();
             return 1;
-        total_ticks += ticks;
+        }
+        if (frame == 0)
+            first_ticks = ticks;
+        else
+            later_ticks += ticks;
         uint64_t us = timer_ticks_to_us(ticks);
         uint64_t fps_x10 = us ? 10000000u / us : 0;
-        printf(PIPE_NAME ": frame %u: %" PRIu64 " us (%" PRIu64 ".%" PRIu64 " fps)\n", frame, us, fps_x10 / 10u,
+        printf(PIPE_NAME ": frame %u: %" PRIu64 " us (%" PRIu64 ".%" PRIu64 " fps)", frame, us, fps_x10 / 10u,
                fps_x10 % 10u);
+        input_print_frame();
+        printf("\n");
     }
-    uint64_t mean_us = timer_ticks_to_us(total_ticks / run.frames);
-    printf(PIPE_NAME ": mean frame time %" PRIu64 " us\n", mean_us);
+    input_stop();
+    if (input_summary((unsigned)run.frames, first_ticks, later_ticks) != 0)
+        return 1;
     printf(PIPE_NAME ": PASS\n");
     return 0;
 }
