@@ -10,6 +10,16 @@ axis_data_fifo of the stream's depth on every stream that has one or whose
 ends' clocks differ (clock converting there), the interrupts on pl_ps_irq0/1 at
 the bit of their GIC ID, and the address map of the config.
 
+A component that is neither an hls block nor a DMA but ends a stream (a
+camera_input: the camera and its receiver are off chip) is outside the block
+design, as it is outside pl_top: its stream becomes an external AXI4-Stream
+interface port named as pl_top's (e.g. cam_left_m_axis) on an external clock
+port at the component's clock (cam_left_clk, with its own proc_sys_reset), into
+an independent-clock FIFO (the off-chip clock is unrelated to the PL clocks,
+whatever its frequency); its register window becomes an external AXI4-Lite
+master port (cam_left_s_axi, with the clock and reset it is driven on as output
+ports) at the window's address, on the clock of the blocks its streams feed.
+
 What a Zynq UltraScale+ cannot do is stated, not papered over: an interrupt ID
 outside the PL-to-PS ranges (SPI 121-128, 136-143) stays unconnected with a
 warning, and a register window outside the PS master ports' apertures or more
@@ -103,23 +113,56 @@ def _interrupts(comps: List[Dict[str, Any]]) -> Tuple[List[Dict[str, Any]], List
     return irqs, unmapped
 
 
+def _in_design(comp: Dict[str, Any]) -> bool:
+    """A cell of the block design (a packaged hls block, an AXI DMA); the rest is off chip."""
+    return comp["kind"] in ("hls", "dma")
+
+
+def _externals(config: Dict[str, Any], comps: Dict[str, Dict[str, Any]], dom: Dict[int, int],
+               errors: List[str]) -> List[Dict[str, Any]]:
+    """The stream endpoints outside the design: their stream ports, the clock port
+    those run on, and the PL domain their register window is driven on (that of
+    the first block their streams meet)."""
+    ext: Dict[str, Dict[str, Any]] = {}
+    for s in config.get("streams") or []:
+        for inst, port, other, mode in ((s["from_instance"], s["from_port"], s["to_instance"], "Slave"),
+                                        (s["to_instance"], s["to_port"], s["from_instance"], "Master")):
+            comp = comps[inst]
+            if _in_design(comp):
+                continue
+            if not _in_design(comps[other]):
+                errors.append(f"stream {s['from']} -> {s['to']}: both ends are outside the block design")
+                continue
+            e = ext.setdefault(inst, {"name": inst, "clk": f"{inst}_clk", "hz": comp["clock"], "reset": f"rst_{inst}",
+                                      "regs": f"{inst}_s_axi", "domain": dom[comps[other]["clock"]], "ports": []})
+            e["ports"].append({"name": f"{inst}_{port}", "mode": mode, "bytes": (s["width"] + 7) // 8})
+    return list(ext.values())
+
+
+def _end(inst: str, port: str, comps: Dict[str, Dict[str, Any]], dom: Dict[int, int]) -> Dict[str, str]:
+    """A stream end's interface, clock and reset as Tcl getters: a cell's pins (Xilinx
+    IP names its streams in upper case) or the external ports of _externals."""
+    comp = comps[inst]
+    if not _in_design(comp):
+        return {"intf": f"[get_bd_intf_ports {inst}_{port}]", "clk": f"[get_bd_ports {inst}_clk]",
+                "rstn": f"[get_bd_pins rst_{inst}/peripheral_aresetn]"}
+    d = dom[comp["clock"]]
+    return {"intf": f"[get_bd_intf_pins {inst}/{port.upper() if comp['kind'] == 'dma' else port}]",
+            "clk": f"[get_bd_pins ps/pl_clk{d}]", "rstn": f"[get_bd_pins rst_{domain_name(comp['clock'])}/peripheral_aresetn]"}
+
+
 def _streams(config: Dict[str, Any], comps: Dict[str, Dict[str, Any]], dom: Dict[int, int]) -> List[Dict[str, Any]]:
-    """Each config stream's two pins (Xilinx IP names theirs in upper case) and its FIFO."""
+    """Each config stream's two ends and its FIFO."""
     streams = []
     for i, s in enumerate(config.get("streams") or []):
-        ends = []
-        for inst, port in ((s["from_instance"], s["from_port"]), (s["to_instance"], s["to_port"])):
-            comp = comps[inst]
-            ends.append({"pin": f"{inst}/{port.upper() if comp['kind'] == 'dma' else port}",
-                         "domain": dom.get(comp.get("clock"), 0)})
+        src, dst = (_end(s["from_instance"], s["from_port"], comps, dom), _end(s["to_instance"], s["to_port"], comps, dom))
         depth = s.get("depth") or 0
-        crossing = ends[0]["domain"] != ends[1]["domain"]
+        crossing = src["clk"] != dst["clk"]
         fifo = None
         if depth or crossing:                      # a clock crossing needs one even at depth 0
             fifo = {"name": f"fifo_st{i}", "depth": max(16, 1 << expr.clog2(max(depth, 1))),
                     "bytes": (s["width"] + 7) // 8, "async": int(crossing)}
-        streams.append({"from": s["from"], "to": s["to"], "src": ends[0], "dst": ends[1], "fifo": fifo,
-                        "depth": depth})
+        streams.append({"from": s["from"], "to": s["to"], "src": src, "dst": dst, "fifo": fifo, "depth": depth})
     return streams
 
 
@@ -137,8 +180,12 @@ def bd_model(config: Dict[str, Any], catalog: Any) -> Dict[str, Any]:
                           "streams": [s.name for s in block.streams], "registers": _register_rows(block),
                           "size": block.register_windows()[0].size})
     slaves, errors = [], []
-    for c in hls + dmas:
-        seg = f"{c['name']}/s_axi_control/Reg" if c["kind"] == "hls" else f"{c['name']}/S_AXI_LITE/Reg"
+    externals = _externals(config, comps, dom, errors)
+    windows = [(c, f"{c['name']}/s_axi_control" if c["kind"] == "hls" else f"{c['name']}/S_AXI_LITE", "pins",
+                dom[c["clock"]]) for c in hls + dmas]
+    windows += [(comps[e["name"]], e["regs"], "ports", e["domain"]) for e in externals if comps[e["name"]]["regions"]]
+    for c, pin, getter, domain in windows:
+        seg = f"{pin}/Reg"
         region = c["regions"][0]
         master = next((m for m in PS_MASTERS if m[3] <= region["base"] and
                        region["base"] + region["size"] <= m[3] + m[4]), None)
@@ -146,9 +193,8 @@ def bd_model(config: Dict[str, Any], catalog: Any) -> Dict[str, Any]:
             errors.append(f"{c['name']}: window 0x{region['base']:X} is in no PS master aperture "
                           f"(M_AXI_HPM0_FPD 0xA0000000, M_AXI_HPM1_FPD 0xB0000000, M_AXI_HPM0_LPD 0x80000000)")
             continue
-        pin = f"{c['name']}/s_axi_control" if c["kind"] == "hls" else f"{c['name']}/S_AXI_LITE"
-        slaves.append({"name": c["name"], "pin": pin, "seg": seg, "base": region["base"], "size": region["size"],
-                       "master": master[0], "domain": dom[c["clock"]]})
+        slaves.append({"name": c["name"], "intf": f"[get_bd_intf_{getter} {pin}]", "seg": seg, "base": region["base"],
+                       "size": region["size"], "master": master[0], "domain": domain})
     masters = []
     for m in PS_MASTERS:
         mine = [s for s in slaves if s["master"] == m[0]]
@@ -178,6 +224,7 @@ def bd_model(config: Dict[str, Any], catalog: Any) -> Dict[str, Any]:
     streams = _streams(config, comps, dom)
     if len(domains) > MAX_PL_CLOCKS:
         errors.append(f"{len(domains)} clock domains; the PS has {MAX_PL_CLOCKS} PL clocks (pl_clk0..3)")
+    domains_names = [domain_name(f) for f in domains]
     return {"config": config, "platform": config["platform"]["name"], "part": PART, "version": VERSION,
             "domains": [{"index": i, "hz": f, "mhz": _mhz(f), "name": domain_name(f)} for i, f in enumerate(domains)],
             "types": types, "hls": [{"name": c["name"], "type": c["type"], "domain": dom[c["clock"]],
@@ -187,6 +234,7 @@ def bd_model(config: Dict[str, Any], catalog: Any) -> Dict[str, Any]:
             "ddr": [{"name": d["name"], "base": d["base"], "range": min(d["size"], HP_DDR_LOW - d["base"])}
                     for d in ddr if d["base"] < HP_DDR_LOW],
             "irqs": irqs, "unmapped_irqs": unmapped, "streams": streams, "errors": errors,
+            "externals": [{**e, "mhz": _mhz(e["hz"]), "domain_name": domains_names[e["domain"]]} for e in externals],
             "irq_groups": sorted({i["group"] for i in irqs}), "tcl_text": _tcl_text}
 
 
@@ -199,8 +247,12 @@ def xdc_model(config: Dict[str, Any], catalog: Any) -> Dict[str, Any]:
         if f["module"] == "stereovp_axis_async_fifo":
             crossings += [{"name": f["name"], "src": "wgray", "dst": "wgray_m1", "period": f["m_dom"]["period"]},
                           {"name": f["name"], "src": "rgray", "dst": "rgray_s1", "period": f["s_dom"]["period"]}]
+    domains = clock_domains(config)
+    comps = {c["name"]: c for c in config["components"]}
+    externals = _externals(config, comps, {f: i for i, f in enumerate(domains)}, [])
     return {"platform": config["platform"]["name"], "domains": top["domains"], "crossings": crossings,
-            "bd_domains": [{**domain_pins(f), "index": i} for i, f in enumerate(clock_domains(config))]}
+            "bd_domains": [{**domain_pins(f), "index": i} for i, f in enumerate(domains)],
+            "bd_externals": [{**domain_pins(e["hz"]), "port": e["clk"]} for e in externals]}
 
 
 class Vivado(Generator):
