@@ -14,6 +14,7 @@
 #ifndef STEREO_PIPELINE_INPUT_H
 #define STEREO_PIPELINE_INPUT_H
 
+#include <stdbool.h>
 #include <stdint.h>
 
 /* Before anything is set up: 0 if a width x height frame can come in, else
@@ -27,11 +28,12 @@ void input_print_source(void);
  * or the frame is longer than a length register). */
 int input_setup(uint32_t width, uint32_t height);
 
-/* Starts frame `frame`'s input, with IRQs masked, after the blocks started.
- * Sets *from to the tick the frame's time counts from when this input starts
- * the clock (the DMAs: every frame; the cameras: at their enable), else
- * leaves it (the previous frame's completion). 0, or -1 after saying why. */
-int input_start_frame(unsigned frame, uint64_t *from);
+/* Starts frame `frame`'s input (`last`: the run's last frame), with IRQs
+ * masked, after the blocks started. Sets *from to the tick the frame's time
+ * counts from when this input starts the clock (the DMAs: every frame; the
+ * cameras: at their enable), else leaves it (the previous frame's
+ * completion). 0, or -1 after saying why. */
+int input_start_frame(unsigned frame, bool last, uint64_t *from);
 
 /* While waiting for the frame: the input has failed (the wait ends), is still
  * in flight, or is done. */

@@ -7,7 +7,9 @@
  * in DDR, inside the cameras' vertical blanking. The cameras run freely from
  * their enable: a frame's time is S2MM completion to S2MM completion (the
  * cameras' period once sustained), the first frame's from the enable (a
- * camera frame plus the pipeline's drain). The run passes if no pixel was lost.
+ * camera frame plus the pipeline's drain). The cameras are disabled while
+ * they send the last frame, so they stop after it. The run passes if no pixel
+ * was lost.
  */
 #include <inttypes.h>
 #include <stdio.h>
@@ -27,6 +29,13 @@
  * ever (a camera that stopped sending). Longer than any camera frame period
  * down to 1 fps, so a slow camera is no failure. */
 #define FRAME_TIMEOUT_MS 1000u
+
+/* How often the last frame's start is looked for (STATUS.RUNNING). A frame's
+ * active part lasts longer than this at any sensible size and pixel clock
+ * (640x480 at 20 MHz: 19.2 ms), so the disable lands inside it. Back-to-back
+ * reads (every ~50 ns) made the VP's camera model lose most of the following
+ * frame's pixels; reads 10 us apart lose none. */
+#define RUNNING_POLL_US 10u
 
 enum { CAM_LEFT, CAM_RIGHT, NUM_CAMERAS };
 static const char *const names[NUM_CAMERAS] = {"cam_left", "cam_right"};
@@ -75,13 +84,28 @@ int input_setup(uint32_t width, uint32_t height)
     return 0;
 }
 
-int input_start_frame(unsigned frame, uint64_t *from)
+int input_start_frame(unsigned frame, bool last, uint64_t *from)
 {
-    timer_oneshot_ticks(timer_us_to_ticks(FRAME_TIMEOUT_MS * 1000ull));
+    uint64_t timeout = timer_us_to_ticks(FRAME_TIMEOUT_MS * 1000ull);
+    timer_oneshot_ticks(timeout);
     if (frame == 0) {
         *from = timer_ticks();
         for (unsigned i = 0; i < NUM_CAMERAS; i++)
             camera_enable(&cameras[i]);
+    }
+    if (last) {
+        /* A camera stops after the frame it is sending: disabled once the last
+         * frame has begun, it sends no frame after it that no block would read
+         * (its pixels would be lost). STATUS is read every RUNNING_POLL_US, not
+         * back to back (that loses pixels in the VP's camera model: see the
+         * note at RUNNING_POLL_US). IRQs are masked here, so the poll has its
+         * own deadline; past it the watchdog ends the wait. */
+        uint64_t deadline = timer_ticks() + timeout;
+        for (unsigned i = 0; i < NUM_CAMERAS; i++) {
+            while (!camera_running(&cameras[i]) && timer_ticks() < deadline)
+                timer_delay_us(RUNNING_POLL_US);
+            camera_disable(&cameras[i]);
+        }
     }
     return 0;
 }
@@ -90,6 +114,17 @@ int input_start_frame(unsigned frame, uint64_t *from)
 input_state_t input_state(void)
 {
     return timer_expired() ? INPUT_FAILED : INPUT_DONE;
+}
+
+/* Says so and returns true if a pixel was lost (as of the last frame's end). */
+static bool failed_by_losses(void)
+{
+    if (!lost[CAM_LEFT] && !lost[CAM_RIGHT] && !overflow)
+        return false;
+    printf(PIPE_NAME ": FAIL: pixels lost (%s %" PRIu32 ", %s %" PRIu32
+           "): a camera's cross-clock FIFO overflowed (its block was not reading)\n",
+           names[CAM_LEFT], lost[CAM_LEFT], names[CAM_RIGHT], lost[CAM_RIGHT]);
+    return true;
 }
 
 int input_end_frame(unsigned frame)
@@ -102,10 +137,10 @@ int input_end_frame(unsigned frame)
         overflow = camera_overflow(&cameras[i]) || overflow;
     }
     if (timed_out) {
-        printf(PIPE_NAME ": frame %u not in DDR within %u ms (cameras sent %" PRIu32 " and %" PRIu32
-               " frames, lost %" PRIu32 " and %" PRIu32 " pixels)\n",
-               frame, FRAME_TIMEOUT_MS, sent[CAM_LEFT], sent[CAM_RIGHT],
-               lost[CAM_LEFT], lost[CAM_RIGHT]);
+        printf(PIPE_NAME ": frame %u not in DDR within %u ms (cameras sent %" PRIu32 " and %" PRIu32 " frames)\n",
+               frame, FRAME_TIMEOUT_MS, sent[CAM_LEFT], sent[CAM_RIGHT]);
+        /* The likely cause: a frame short of lost pixels ends only with the next one's. */
+        failed_by_losses();
         return -1;
     }
     return 0;
@@ -137,9 +172,5 @@ int input_summary(unsigned frames, uint64_t first_ticks, uint64_t later_ticks)
     printf(PIPE_NAME ": lost pixels: %s %" PRIu32 ", %s %" PRIu32 "; frames sent: %s %" PRIu32 ", %s %" PRIu32 "\n",
            names[CAM_LEFT], lost[CAM_LEFT], names[CAM_RIGHT], lost[CAM_RIGHT], names[CAM_LEFT], sent[CAM_LEFT],
            names[CAM_RIGHT], sent[CAM_RIGHT]);
-    if (lost[CAM_LEFT] || lost[CAM_RIGHT] || overflow) {
-        printf(PIPE_NAME ": FAIL: pixels lost: a camera's cross-clock FIFO overflowed (its block was not reading)\n");
-        return 1;
-    }
-    return 0;
+    return failed_by_losses() ? 1 : 0;
 }

@@ -46,9 +46,10 @@ int input_setup(uint32_t width, uint32_t height)
     return 0;
 }
 
-int input_start_frame(unsigned frame, uint64_t *from)
+int input_start_frame(unsigned frame, bool last, uint64_t *from)
 {
     (void)frame;
+    (void)last;
     for (unsigned i = 0; i < NUM_CHANNELS; i++) {
         channels[i].busy = true;
         channels[i].errors = 0;

@@ -130,7 +130,7 @@ static uint64_t run_frame(unsigned frame, uint64_t *from)
         hls_start(&blocks[i].hls);
 
     bsp_irq_disable();
-    if (input_start_frame(frame, from) != 0) {
+    if (input_start_frame(frame, frame + 1u == run.frames, from) != 0) {
         bsp_irq_enable();
         return 0;
     }

@@ -23,6 +23,11 @@ void camera_disable(const camera_t *cam)
     mmio_write32(cam->base, CAMIN_CTRL_OFFSET, 0);
 }
 
+bool camera_running(const camera_t *cam)
+{
+    return (mmio_read32(cam->base, CAMIN_STATUS_OFFSET) & CAMIN_STATUS_RUNNING_MASK) != 0;
+}
+
 uint32_t camera_width(const camera_t *cam)
 {
     return MMIO_FIELD_GET(mmio_read32(cam->base, CAMIN_WIDTH_OFFSET), CAMIN_WIDTH_VALUE_MASK, CAMIN_WIDTH_VALUE_SHIFT);

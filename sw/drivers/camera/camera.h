@@ -21,6 +21,8 @@ void camera_init(camera_t *cam, uintptr_t base);
 void camera_enable(const camera_t *cam);
 /* Stops after the frame being sent; the counters keep their values. */
 void camera_disable(const camera_t *cam);
+/* STATUS.RUNNING: a frame is being sent (from its first pixel to its last). */
+bool camera_running(const camera_t *cam);
 
 /* The sensor's size (the WIDTH and HEIGHT registers). */
 uint32_t camera_width(const camera_t *cam);
