@@ -42,8 +42,8 @@ static const char *const names[NUM_CAMERAS] = {"cam_left", "cam_right"};
 static const uintptr_t bases[NUM_CAMERAS] = {PIPE_CAM_LEFT_BASE, PIPE_CAM_RIGHT_BASE};
 static camera_t cameras[NUM_CAMERAS];
 /* LOST at set-up (it counts since reset), and LOST since then, FRAMES and
- * OVERFLOW as of the last frame's end: a frame begun after it (disabled
- * cameras finish it, unread) is not the run's. */
+ * OVERFLOW as of the last frame's end: what the cameras do after the run's
+ * frames is not the run's. */
 static uint32_t lost_at_setup[NUM_CAMERAS], lost[NUM_CAMERAS], sent[NUM_CAMERAS];
 static bool overflow;
 
