@@ -51,12 +51,12 @@ sc_time CameraInput::frame_period() const {
     return std::max(raster, sc_time::from_value(static_cast<uint64_t>(std::llround(1e12 / params_.frame_rate))));
 }
 
-void CameraInput::connect(AxiStreamChannel* channel) {
+void CameraInput::connect(AxiStreamChannel* channel, uint64_t read_hz) {
     channel_ = channel;
     if (!channel_) return;
     CdcFifo::Timing t;
     t.write_period_ps = pixel_.value();
-    t.read_period_ps = period_of(channel_->clock_hz()).value();
+    t.read_period_ps = period_of(read_hz ? read_hz : channel_->clock_hz()).value();
     t.sync_stages = unsigned(params_.sync_stages);
     t.depth = channel_->capacity_bytes() / channel_->width_bytes();
     fifo_ = std::make_unique<CdcFifo>(t);
@@ -143,7 +143,9 @@ void CameraInput::send_frame(uint64_t frame) {
 
 bool CameraInput::pull(sc_time asked, StreamPacket& packet, BeatTimes& times) {
     CdcFifo::Delivered d;
-    if (!fifo_ || !fifo_->take(asked.value(), d)) return false;
+    if (!fifo_) return false;
+    fifo_->set_read_pace(channel_->reader_pace().value());
+    if (!fifo_->take(asked.value(), d)) return false;
     update_status();
     packet.data = std::move(d.pixels);
     packet.user = d.user;

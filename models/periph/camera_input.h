@@ -38,8 +38,9 @@ public:
     CameraInput(sc_core::sc_module_name name, const model::camera_input::Params& params,
                 std::vector<std::vector<uint8_t>> images);
 
-    /// The stream the camera feeds (its depth is the FIFO's); null: the pixels go nowhere.
-    void connect(AxiStreamChannel* channel);
+    /// The stream the camera feeds (its depth is the FIFO's), read on a
+    /// `read_hz` clock; null: the pixels go nowhere.
+    void connect(AxiStreamChannel* channel, uint64_t read_hz);
     void set_trace(TraceRecorder* trace);
 
     bool pull(sc_core::sc_time asked, StreamPacket& packet, BeatTimes& times) override;

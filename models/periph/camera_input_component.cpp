@@ -24,6 +24,18 @@ std::vector<std::vector<uint8_t>> load_frames(const model::camera_input::Params&
     return frames;
 }
 
+// The clock of the component reading `endpoint`'s stream: the FIFO's read side
+// (the stream's own clock is the slower end's, which is the camera's here).
+uint64_t reader_clock(const nlohmann::json& config, const std::string& endpoint) {
+    for (const auto& s : config.at("streams")) {
+        if (s.at("from") != endpoint) continue;
+        for (const auto& c : config.at("components"))
+            if (c.at("name") == s.at("to_instance") && c.contains("clock")) return c.at("clock").get<uint64_t>();
+        return s.at("clock").get<uint64_t>();
+    }
+    return 0;
+}
+
 class CameraComponent : public Component {
 public:
     CameraComponent(const nlohmann::json& cfg, BuildContext& ctx)
@@ -35,7 +47,7 @@ public:
 private:
     CameraComponent(const std::string& name, const model::camera_input::Params& p, BuildContext& ctx)
         : camera_(name.c_str(), p, load_frames(p, ctx)) {
-        camera_.connect(ctx.stream(name + ".m_axis"));
+        camera_.connect(ctx.stream(name + ".m_axis"), reader_clock(ctx.config, name + ".m_axis"));
         camera_.set_trace(ctx.interconnect->trace());
     }
     // report() settles the FIFO up to now, which changes what it reports, not what happened.

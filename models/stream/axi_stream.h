@@ -92,10 +92,11 @@ public:
     /// cross-clock FIFO); source_ready() wakes a reader waiting for one.
     void set_source(PulledSource* source) { source_ = source; }
     void source_ready() { written_.notify(sc_core::SC_ZERO_TIME); }
-    /// The reader's own rate, one beat per `pace` at most (its II x period);
-    /// what a pulled source's FIFO drains at.
+    /// The reader's own rate, one beat per `pace` at most (its II x period;
+    /// zero: not given), what a pulled source's FIFO drains at on its read
+    /// clock (the link's own clock is the slower end's, here the writer's).
     void set_reader_pace(sc_core::sc_time pace) { reader_pace_ = pace; }
-    sc_core::sc_time reader_pace() const { return std::max(reader_pace_, period_); }
+    sc_core::sc_time reader_pace() const { return reader_pace_; }
 
     /// Time on the wire: the busy fraction of the link is busy_time() / elapsed.
     sc_core::sc_time busy_time() const { return busy_; }
