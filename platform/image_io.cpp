@@ -61,12 +61,13 @@ void check_fits(const MemoryTarget& target, int width, int height, const std::st
 }  // namespace
 
 GreyImage decode_image(std::vector<uint8_t> bytes, const LoadSpec& spec) {
-    return decode_image(std::move(bytes), spec, "--load " + spec.file + (spec.target.empty() ? "" : "@" + spec.target));
+    return decode_image(std::move(bytes), spec, "--load " + spec.file);
 }
 
-GreyImage decode_image(std::vector<uint8_t> bytes, const LoadSpec& spec, const std::string& option) {
+GreyImage decode_image(std::vector<uint8_t> bytes, const LoadSpec& spec, const std::string& label) {
+    const std::string option = label + (spec.target.empty() ? "" : "@" + spec.target);
     if (ends_with(spec.file, ".raw")) {
-        if (!spec.width) throw InputError(option + ": a .raw file needs its size (W x H)");
+        if (!spec.width) throw InputError(option + ": a .raw file needs its size, FILE@BUFFER:WxH");
         const uint64_t want = uint64_t(spec.width) * uint64_t(spec.height);
         if (bytes.size() != want)
             throw InputError(option + ": " + spec.file + " holds " + bytes_text(bytes.size()) + ", not the " +
@@ -83,7 +84,7 @@ GreyImage decode_image(std::vector<uint8_t> bytes, const LoadSpec& spec, const s
     } catch (const SetupError&) {
         throw;
     } catch (const std::runtime_error& e) {
-        throw InputError(option + ": " + e.what());
+        throw InputError(label + ": " + e.what());
     }
 }
 

@@ -59,7 +59,7 @@ MemoryTarget resolve_target(const nlohmann::json& config, const std::string& tar
 /// natively, the rest through the OpenCV module. InputError naming spec.file
 /// for anything that cannot or will not be decoded (OpenCV's pixel limit too).
 GreyImage decode_image(std::vector<uint8_t> bytes, const LoadSpec& spec);
-/// The same, with `label` opening every message instead of the --load option.
+/// The same, with `label` opening every message instead of "--load FILE".
 GreyImage decode_image(std::vector<uint8_t> bytes, const LoadSpec& spec, const std::string& label);
 /// A file read and decoded to width x height grey (a camera's frame); InputError opening with `label`.
 GreyImage read_frame_file(const std::string& file, int width, int height, const std::string& label);
