@@ -15,6 +15,12 @@ def run(*args, cwd=ROOT):
     return subprocess.run([sys.executable, *args], cwd=cwd, capture_output=True, text=True)
 
 
+def repo_config(path, catalog):
+    """A config of the repository (path relative to its root), resolved by the validator."""
+    from gen.config import load_config
+    return load_config(os.path.join(ROOT, path), catalog=catalog)
+
+
 @pytest.fixture(scope="session")
 def catalog():
     from gen import catalog as cat

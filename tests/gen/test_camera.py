@@ -10,24 +10,20 @@ import subprocess
 
 import pytest
 
-from conftest import ROOT, run
+from conftest import ROOT, repo_config
 
 CONFIG = "configs/crossb_camera_640x480.yaml"
 STUB = os.path.join(ROOT, "tests", "gen", "tcl_stub.tcl")
 
 
 @pytest.fixture(scope="module")
-def out(tmp_path_factory):
-    d = tmp_path_factory.mktemp("camera") / "out"
-    r = run("-m", "gen", CONFIG, "-o", str(d))
-    assert r.returncode == 0, r.stderr
-    return d
+def out(generated):
+    return generated["crossb_camera_640x480"]
 
 
 @pytest.fixture(scope="module")
 def config(catalog):
-    from gen.config import load_config
-    return load_config(os.path.join(ROOT, CONFIG), catalog=catalog)
+    return repo_config(CONFIG, catalog)
 
 
 def cameras(config):

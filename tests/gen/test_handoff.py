@@ -13,7 +13,7 @@ import sys
 
 import pytest
 
-from conftest import ROOT, pypi_dir, pypi_env, run
+from conftest import ROOT, pypi_dir, pypi_env, repo_config, run
 
 CONFIG = "configs/census_640x480.yaml"
 SCHEMA = os.path.join(ROOT, "third_party", "ipxact-1685-2014", "index.xsd")
@@ -30,8 +30,7 @@ def out(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def config(catalog):
-    from gen.config import load_config
-    return load_config(os.path.join(ROOT, CONFIG), catalog=catalog)
+    return repo_config(CONFIG, catalog)
 
 
 def hls(config):
