@@ -61,7 +61,6 @@ void CameraInput::connect(AxiStreamChannel* channel, uint64_t read_hz) {
     t.depth = channel_->capacity_bytes() / channel_->width_bytes();
     fifo_ = std::make_unique<CdcFifo>(t);
     fifo_->set_loss_hook([this](uint64_t at, uint64_t, uint64_t total) {
-        regs_.set_bits(cam::STATUS::offset, cam::STATUS::OVERFLOW::mask);
         if (trace_) trace_->counter(trace_pid_, "lost pixels", sc_time::from_value(at), double(total));
     });
     channel_->set_source(this);
@@ -91,10 +90,12 @@ void CameraInput::settle() {
     update_status();
 }
 
+// OVERFLOW is sticky for losses since the firmware last cleared it, not for every loss ever.
 void CameraInput::update_status() {
     if (!fifo_) return;
     regs_.set(cam::LOST::offset, uint32_t(fifo_->lost()));
-    if (fifo_->lost()) regs_.set_bits(cam::STATUS::offset, cam::STATUS::OVERFLOW::mask);
+    if (fifo_->lost() > lost_flagged_) regs_.set_bits(cam::STATUS::offset, cam::STATUS::OVERFLOW::mask);
+    lost_flagged_ = fifo_->lost();
 }
 
 void CameraInput::thread() {
@@ -129,6 +130,7 @@ void CameraInput::send_frame(uint64_t frame) {
         l.user = y == 0;
         l.last = y + 1 == std::size_t(params_.height);
         fifo_->settle(line.value());
+        update_status();
         fifo_->offer(std::move(l));
         channel_->source_ready();
     }

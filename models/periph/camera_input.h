@@ -68,6 +68,7 @@ private:
     sc_core::sc_event enable_;
     bool enabled_ = false, running_ = false;
     uint64_t frames_sent_ = 0, pixels_sent_ = 0;
+    uint64_t lost_flagged_ = 0;  // losses STATUS.OVERFLOW has been set for
     sc_core::sc_time first_frame_, last_frame_;
     TraceRecorder* trace_ = nullptr;
     unsigned trace_pid_ = 0, track_ = 0;
