@@ -1,7 +1,6 @@
 #include "models/periph/cadence_uart.h"
 
 #include <gtest/gtest.h>
-#include <tlm_utils/simple_initiator_socket.h>
 
 #include <cstdio>
 #include <functional>
@@ -9,42 +8,15 @@
 #include <sstream>
 
 #include "stereovp/regs/cadence_uart.h"
-#include "tests/support/register_io.h"
+#include "tests/support/register_driver.h"
 #include "tests/support/sc_bench.h"
-#include "tests/support/tlm_protocol_checker.h"
 
 namespace stereovp {
 namespace {
 
 namespace uart = regs::cadence_uart;
 
-// Drives the UART's registers the way a bare-metal driver does, from a thread,
-// through the TLM protocol checker.
-struct Driver : sc_core::sc_module {
-    SC_HAS_PROCESS(Driver);
-    tlm_utils::simple_initiator_socket<Driver> socket{"socket"};
-    test::TlmProtocolChecker checker{"checker"};
-    test::BenchBody body{"driver"};
-    std::function<void(Driver&)> checks;
-    Driver(sc_core::sc_module_name n, CadenceUart& uart, std::function<void(Driver&)> c)
-        : sc_module(n), checks(std::move(c)) {
-        socket.bind(checker.target_socket);
-        checker.initiator_socket.bind(uart.target_socket);
-        SC_THREAD(run);
-    }
-    void run() {
-        body.run([this] { checks(*this); });
-    }
-    tlm::tlm_response_status access(bool write, uint64_t a, uint32_t& v) {
-        return test::register_access(socket, write, a, v);
-    }
-    uint32_t rd(uint64_t a) {
-        uint32_t v = 0;
-        EXPECT_EQ(access(false, a, v), tlm::TLM_OK_RESPONSE);
-        return v;
-    }
-    void wr(uint64_t a, uint32_t v) { EXPECT_EQ(access(true, a, v), tlm::TLM_OK_RESPONSE); }
-};
+using Driver = test::RegisterDriver;
 
 TEST(CadenceUart, TransmitsWhenEnabledAndReportsStatus) {
     const std::string path = ::testing::TempDir() + "uart_out.txt";

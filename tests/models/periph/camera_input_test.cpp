@@ -4,14 +4,12 @@
 #include "models/periph/camera_input.h"
 
 #include <gtest/gtest.h>
-#include <tlm_utils/simple_initiator_socket.h>
 
 #include <functional>
 
 #include "stereovp/regs/camera_input.h"
-#include "tests/support/register_io.h"
+#include "tests/support/register_driver.h"
 #include "tests/support/sc_bench.h"
-#include "tests/support/tlm_protocol_checker.h"
 
 namespace stereovp {
 namespace {
@@ -20,28 +18,7 @@ namespace cam = regs::camera_input;
 using sc_core::sc_time;
 using sc_core::SC_US;
 
-struct Driver : sc_core::sc_module {
-    SC_HAS_PROCESS(Driver);
-    tlm_utils::simple_initiator_socket<Driver> socket{"socket"};
-    test::TlmProtocolChecker checker{"checker"};
-    test::BenchBody body{"driver"};
-    std::function<void(Driver&)> checks;
-    Driver(sc_core::sc_module_name n, CameraInput& c, std::function<void(Driver&)> f)
-        : sc_module(n), checks(std::move(f)) {
-        socket.bind(checker.target_socket);
-        checker.initiator_socket.bind(c.target_socket);
-        SC_THREAD(run);
-    }
-    void run() {
-        body.run([this] { checks(*this); });
-    }
-    uint32_t rd(uint64_t a) {
-        uint32_t v = 0;
-        EXPECT_EQ(test::register_access(socket, false, a, v), tlm::TLM_OK_RESPONSE);
-        return v;
-    }
-    void wr(uint64_t a, uint32_t v) { EXPECT_EQ(test::register_access(socket, true, a, v), tlm::TLM_OK_RESPONSE); }
-};
+using Driver = test::RegisterDriver;
 
 TEST(CameraInput, CountsFramesAndWhatAnUnreadFifoLoses) {
     // 8x4 frames at 10 MHz (100 ns a pixel), 2 clocks and 1 line of blanking:

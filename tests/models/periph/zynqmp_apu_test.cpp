@@ -4,54 +4,32 @@
 #include "models/periph/zynqmp_apu.h"
 
 #include <gtest/gtest.h>
-#include <tlm_utils/simple_initiator_socket.h>
 
 #include <functional>
 
 #include "stereovp/regs/zynqmp_apu.h"
-#include "tests/support/register_io.h"
+#include "tests/support/register_driver.h"
 #include "tests/support/sc_bench.h"
-#include "tests/support/tlm_protocol_checker.h"
 
 namespace stereovp {
 namespace {
 
 namespace apu = regs::zynqmp_apu;
 
-// Drives the registers from a thread, through the TLM protocol checker.
-struct Driver : sc_core::sc_module {
-    SC_HAS_PROCESS(Driver);
-    tlm_utils::simple_initiator_socket<Driver> socket{"socket"};
-    test::TlmProtocolChecker checker{"checker"};
-    test::BenchBody body{"driver"};
-    std::function<void(Driver&)> checks;
-    Driver(sc_core::sc_module_name n, ZynqmpApu& apu, std::function<void(Driver&)> c)
-        : sc_module(n), checks(std::move(c)) {
-        socket.bind(checker.target_socket);
-        checker.initiator_socket.bind(apu.target_socket);
-        SC_THREAD(run);
-    }
-    void run() {
-        body.run([this] { checks(*this); });
-    }
-    uint32_t rd(uint64_t a) {
-        uint32_t v = 0;
-        EXPECT_EQ(test::register_access(socket, false, a, v), tlm::TLM_OK_RESPONSE);
-        return v;
-    }
-    void wr(uint64_t a, uint32_t v) { EXPECT_EQ(test::register_access(socket, true, a, v), tlm::TLM_OK_RESPONSE); }
-    void wr64(uint64_t a, uint64_t v) {
-        tlm::tlm_generic_payload t;
-        sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
-        t.set_command(tlm::TLM_WRITE_COMMAND);
-        t.set_address(a);
-        t.set_data_ptr(reinterpret_cast<unsigned char*>(&v));
-        t.set_data_length(8);
-        t.set_streaming_width(8);
-        socket->b_transport(t, delay);
-        EXPECT_EQ(t.get_response_status(), tlm::TLM_OK_RESPONSE);
-    }
-};
+using Driver = test::RegisterDriver;
+
+// A 64-bit write (RVBAR as one access).
+void wr64(test::RegisterDriver& drv, uint64_t a, uint64_t v) {
+    tlm::tlm_generic_payload t;
+    sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+    t.set_command(tlm::TLM_WRITE_COMMAND);
+    t.set_address(a);
+    t.set_data_ptr(reinterpret_cast<unsigned char*>(&v));
+    t.set_data_length(8);
+    t.set_streaming_width(8);
+    drv.socket->b_transport(t, delay);
+    EXPECT_EQ(t.get_response_status(), tlm::TLM_OK_RESPONSE);
+}
 
 TEST(ZynqmpApu, ResetValuesMaskAndRvbar) {
     ZynqmpApu a("apu");
@@ -66,7 +44,7 @@ TEST(ZynqmpApu, ResetValuesMaskAndRvbar) {
         drv.wr(apu::IDS::offset, 1);
         EXPECT_EQ(drv.rd(apu::IMR::offset), 1u) << "IDS masks";
         // boot.S: one 64-bit store of the vector base into RVBARADDR0L/H; bits [1:0] of L are reserved.
-        drv.wr64(apu::RVBARADDR0L::offset, 0x0000008012345677ull);
+        wr64(drv, apu::RVBARADDR0L::offset, 0x0000008012345677ull);
         EXPECT_EQ(drv.rd(apu::RVBARADDR0L::offset), 0x12345674u);
         EXPECT_EQ(drv.rd(apu::RVBARADDR0H::offset), 0x80u);
         drv.wr(0x94, 0xFFFFFFFF);  // PWRSTAT, not modelled: RAZ/WI
