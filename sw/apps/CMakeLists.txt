@@ -45,3 +45,9 @@ stereovp_firmware(xf_stereo_sgbm CONFIG zu9eg_xf_sgbm_1080p SOURCES xf_stereo/ma
 # built for each config whose cases it runs (DMA loopback; HLS blocks).
 stereovp_firmware(misbehave CONFIG zu9eg SOURCES misbehave/main.c)
 stereovp_firmware(misbehave_census CONFIG census_640x480 SOURCES misbehave/main.c)
+
+# Event-camera stereo (seeds/004): DVS pair -> spiking network -> S2MM; one source, an ELF per SoC
+# (the random-dot and the Aloe network differ in their synthesised sizes).
+set(EVENT_STEREO_SOURCES event_stereo/main.c ../lib/dma_channel.c ../drivers/dvs/dvs.c)
+stereovp_firmware(event_stereo CONFIG events_rds SOURCES ${EVENT_STEREO_SOURCES})
+stereovp_firmware(event_stereo_aloe CONFIG events_aloe SOURCES ${EVENT_STEREO_SOURCES})

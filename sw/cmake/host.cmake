@@ -21,7 +21,7 @@ endif()
 # The configs sw/apps/CMakeLists.txt builds apps for. A plain variable, not a
 # cache entry, so a build directory made before a config was added still gets it.
 set(STEREOVP_FIRMWARE_CONFIG_NAMES zu9eg zu9eg_contention census_640x480 zu9eg_xf_bm_1080p zu9eg_xf_sgbm_1080p
-    adsw_640x480 crossb_640x480 crossb_camera_640x480)
+    adsw_640x480 crossb_640x480 crossb_camera_640x480 events_rds events_aloe)
 
 set(_fw_configs)
 set(_fw_deps)
