@@ -33,7 +33,15 @@ FUNCTIONS: Dict[str, Callable[..., Any]] = {
     "ceil": lambda x: int(math.ceil(x)), "floor": lambda x: int(math.floor(x)),
     "min": min, "max": max, "clog2": clog2, "abs": abs,
     "bits": lambda x: max(1, int(x).bit_length()),  # bits to hold the value x
+    # RAMB18 primitives of one memory of depth words of width bits (gen/resources.py),
+    # for formulas that place a memory by its size (BRAM or DDR).
+    "bram18k": lambda depth, width: _bram18k(int(depth), int(width)),
 }
+
+
+def _bram18k(depth: int, width: int) -> int:
+    from .resources import bram18k   # resources imports this module
+    return bram18k(1, depth, width)
 
 
 class ExprError(ValueError):
@@ -68,7 +76,8 @@ def evaluate(text: Any, env: Mapping[str, Any]) -> Any:
 
 
 def _eval(node: ast.AST, env: Mapping[str, Any], src: str) -> Any:
-    if isinstance(node, ast.Constant) and isinstance(node.value, (int, float, bool)):
+    # Strings only for comparing an enum parameter ("state_memory == 'ddr'").
+    if isinstance(node, ast.Constant) and isinstance(node.value, (int, float, bool, str)):
         return node.value
     if isinstance(node, ast.Name):
         if node.id in ("true", "false"):
@@ -170,6 +179,9 @@ def _cxx(node: ast.AST, rename: Callable[[str], str], src: str) -> str:
         return "true" if node.value else "false"
     if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)):
         return _cxx_number(node.value)
+    if isinstance(node, ast.Constant) and isinstance(node.value, str) and '"' not in node.value \
+            and "\\" not in node.value:
+        return f'std::string("{node.value}")'
     if isinstance(node, ast.Name):
         if node.id in ("true", "false"):
             return node.id

@@ -70,9 +70,16 @@ def skeleton_model(block: Block) -> Dict[str, Any]:
     lb = block.line_buffers[0] if block.line_buffers and wg else None
     # Line buffers beyond the window generator's are datapath memories: the
     # placeholder writes and reads them so that synthesis keeps their BRAM.
-    memories = [{"name": m.name, "count": expr.to_verilog(m.count), "depth": expr.to_verilog(m.depth),
-                 "width": f"({expr.to_verilog(m.rows)}) * ({expr.to_verilog(m.bits)})"}
-                for m in block.line_buffers[1 if lb else 0:]]
+    # A memory placed by a non-integer parameter (spiking_stereo's neuron state,
+    # BRAM or DDR by state_memory) has no Verilog count: the placeholder names it
+    # in a comment instead of holding it.
+    memories, unplaced = [], []
+    for m in block.line_buffers[1 if lb else 0:]:
+        try:
+            memories.append({"name": m.name, "count": expr.to_verilog(m.count), "depth": expr.to_verilog(m.depth),
+                             "width": f"({expr.to_verilog(m.rows)}) * ({expr.to_verilog(m.bits)})"})
+        except expr.ExprError:
+            unplaced.append(m.name)
     return {"module": block.type, "regs_module": f"{block.namespace(window)}_regs",
             "aw": expr.clog2(window.size), "params": verilog_params(block), "ins": ins, "outs": outs,
             "registers": window.registers, "extra_regs": extra,
@@ -81,7 +88,7 @@ def skeleton_model(block: Block) -> Dict[str, Any]:
             "line_buffer": None if lb is None else {"rows": expr.to_verilog(lb.rows),
                                                     "depth": expr.to_verilog(lb.depth),
                                                     "bits": expr.to_verilog(lb.bits)},
-            "memories": memories, "block": block, "datapath": block.rtl_datapath}
+            "memories": memories, "unplaced_memories": unplaced, "block": block, "datapath": block.rtl_datapath}
 
 
 def shared_modules(blocks: List[Block]) -> List[str]:

@@ -68,6 +68,13 @@ void StreamBlock::connect(const std::string& port, AxiStreamChannel* channel) {
     throw std::invalid_argument(std::string(name()) + ": no stream port '" + port + "'");
 }
 
+AxiStreamChannel* StreamBlock::channel_of(const std::string& port) const {
+    for (const auto* ports : {&inputs_, &outputs_})
+        for (const Port& p : *ports)
+            if (p.name == port) return p.channel;
+    throw std::invalid_argument(std::string(name()) + ": no stream port '" + port + "'");
+}
+
 void StreamBlock::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay) {
     access_delay_ = delay;
     serve_register_access(regs_, trans);
@@ -94,7 +101,7 @@ void StreamBlock::update_irq() {
 void StreamBlock::thread() {
     for (;;) {
         while (!(regs_.get(hc::CTRL::offset) & hc::CTRL::AP_START::mask)) sc_core::wait(start_);
-        run_frame();
+        run();
     }
 }
 
@@ -114,13 +121,30 @@ void StreamBlock::reject_start() {
     running_ = false;
 }
 
-void StreamBlock::run_frame() {
+void StreamBlock::begin_run() {
     running_ = true;
     frame_start_ = sc_time_stamp();
+    regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_IDLE::mask | hc::CTRL::AP_READY::mask);
+}
+
+void StreamBlock::input_done() {
+    // ap_ready: the last input is in; HLS clears ap_start here unless auto_restart.
+    if (!(regs_.get(hc::CTRL::offset) & hc::CTRL::AUTO_RESTART::mask)) regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_START::mask);
+    regs_.set_bits(hc::CTRL::offset, hc::CTRL::AP_READY::mask);
+    set_event(hc::ISR::AP_READY::mask);
+}
+
+void StreamBlock::end_run() {
+    regs_.set_bits(hc::CTRL::offset, hc::CTRL::AP_DONE::mask | hc::CTRL::AP_IDLE::mask);
+    set_event(hc::ISR::AP_DONE::mask);
+    running_ = false;
+}
+
+void StreamBlock::run_frame() {
     // A refused size is not this block's frame: the report keeps the last one it ran.
     const uint32_t width = regs_.get(hc::WIDTH::offset), height = regs_.get(hc::HEIGHT::offset);
+    begin_run();
     latch_parameters();
-    regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_IDLE::mask | hc::CTRL::AP_READY::mask);
     const bool bad_size = width == 0 || height == 0 || width > params_.max_width || height > params_.max_height;
     if (bad_size) {
         if (warn_ && !warned_size_) {
@@ -157,10 +181,7 @@ void StreamBlock::run_frame() {
         else process_line(ptrs);
         emit_ready(step, false);
     }
-    // ap_ready: the last input pixel is in; HLS clears ap_start here unless auto_restart.
-    if (!(regs_.get(hc::CTRL::offset) & hc::CTRL::AUTO_RESTART::mask)) regs_.clear_bits(hc::CTRL::offset, hc::CTRL::AP_START::mask);
-    regs_.set_bits(hc::CTRL::offset, hc::CTRL::AP_READY::mask);
-    set_event(hc::ISR::AP_READY::mask);
+    input_done();
     if (!inputs_.empty() && inputs_[0].channel && !saw_tlast_ && !input_ended_) ++stats_.tlast_missing;
     if (timing_only_)
         while (blanks_ < height_) produce_blank();
@@ -173,8 +194,6 @@ void StreamBlock::run_frame() {
 
 // ap_done, statistics and the frame's trace spans.
 void StreamBlock::finish_frame() {
-    regs_.set_bits(hc::CTRL::offset, hc::CTRL::AP_DONE::mask | hc::CTRL::AP_IDLE::mask);
-    set_event(hc::ISR::AP_DONE::mask);
     if (trace_) {
         // Started before its data arrived (the firmware starts blocks first): show the wait apart.
         const uint64_t frame = stats_.frames;
@@ -185,7 +204,7 @@ void StreamBlock::finish_frame() {
                      {{"frame", frame}, {"width", uint64_t(width_)}, {"height", uint64_t(height_)}, {"bytes_out", bytes}});
     }
     stats_.add_frame(frame_start_, first_in_, sc_time_stamp());
-    running_ = false;
+    end_run();
 }
 
 void BlockFrameStats::add_frame(sc_time start, sc_time first_in, sc_time done) {

@@ -136,9 +136,10 @@ public:
     void connect(const std::string& port, AxiStreamChannel* channel);
     const std::vector<std::string>& port_names() const { return port_names_; }
 
-    nlohmann::json report() const;
+    virtual ~StreamBlock() = default;
+    virtual nlohmann::json report() const;
     /// What the block waits for now: a stream's data, room on a stream, or nothing.
-    std::vector<std::string> activity() const;
+    virtual std::vector<std::string> activity() const;
     /// Where refused starts and similar run-time problems are reported.
     void set_warning_sink(std::function<void(const std::string&)> warn) { warn_ = std::move(warn); }
     /// Frame spans on a track of its own in trace.json (null: no trace).
@@ -171,6 +172,27 @@ protected:
     virtual void process_line(const std::vector<const uint8_t*>& inputs) = 0;
     /// After the last input line: produce the remaining output lines.
     virtual void end_frame() = 0;
+
+    /// One ap_start to ap_done. The default runs a frame of lines with the hooks
+    /// above; a block whose work is not lines (spiking_stereo's events) runs its
+    /// own, keeping this class's ap_ctrl_hs behaviour through the calls below.
+    virtual void run() { run_frame(); }
+    /// ap_start taken: running, ap_idle and ap_ready low.
+    void begin_run();
+    /// The last input is in: ap_ready (interrupt), ap_start cleared unless auto_restart.
+    void input_done();
+    /// ap_done and ap_idle (interrupt), not running.
+    void end_run();
+    /// A start refused (bad size or parameters): done at once, counted.
+    void reject_start();
+    /// A run-time problem for the run's warnings (none without a sink).
+    void warn(const std::string& message) const {
+        if (warn_) warn_(message);
+    }
+    const BlockFrameStats& frame_stats() const { return stats_; }
+    bool running() const { return running_; }
+    /// The stream bound to a catalog port (null: unconnected).
+    AxiStreamChannel* channel_of(const std::string& port) const;
     /// Queues the next output line of output `port` (width x bytes_per_pixel bytes).
     void produce(unsigned port, const void* line);
     /// Block-specific entries of report() (e.g. a remap's window misses).
@@ -205,7 +227,6 @@ private:
     LineEnd assemble_line(Port& port, std::vector<uint8_t>& line, sc_core::sc_time& first, sc_core::sc_time& ready);
     void consume_line(int step, std::vector<std::vector<uint8_t>>& lines, std::vector<const uint8_t*>& ptrs);
     void produce_blank();
-    void reject_start();
     void emit_ready(int y_done, bool tail);
     void output_thread();
     void write_line(OutputLine& line);

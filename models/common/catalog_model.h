@@ -94,6 +94,14 @@ constexpr auto num(T v) {
     else return static_cast<std::int64_t>(v);
 }
 
+/// An enum parameter as an operand: compared with string constants.
+inline const std::string& num(const std::string& v) { return v; }
+
+/// gen/expr.py's bram18k(depth, width): one memory's RAMB18 primitives.
+inline std::int64_t bram18k(std::int64_t depth, std::int64_t width) {
+    return bram18k_count(static_cast<int>(depth), static_cast<int>(width));
+}
+
 inline double truediv(double a, double b) { return a / b; }
 
 inline std::int64_t floordiv(std::int64_t a, std::int64_t b) {
