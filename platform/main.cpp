@@ -11,6 +11,7 @@
 
 #include "platform/config.h"
 #include "platform/image_io.h"
+#include "platform/event_summary.h"
 #include "platform/pipeline_report.h"
 #include "models/common/model_registry.h"
 #include "platform/opencv_module.h"
@@ -161,6 +162,7 @@ int run_command(const RunArgs& a) {
     }
     const RunFigures figures = run_figures(platform);
     const std::string summary = platform.bus_summary() + pipeline_summary(figures.pipeline) +
+                                event_summary(figures.components) +
                                 (figures.pipeline.contains("measured") ? bus_headline(figures.bus) : "");
     if (!summary.empty()) std::fprintf(stderr, "%s", summary.c_str());  // stderr: stdout is the UART's
     if (a.timing_only) std::fprintf(stderr, "stereovp: note: --timing-only: the blocks computed no pixels, their outputs are zeros\n");

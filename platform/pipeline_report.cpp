@@ -23,10 +23,17 @@ struct Graph {
     std::set<std::string> blocks, sources, sinks;
 };
 
-Graph pipeline_graph(const nlohmann::json& config) {
+// Frame blocks only: an event block (report kind "events", spiking_stereo) has
+// no frames; stderr's event summary reports it.
+Graph pipeline_graph(const nlohmann::json& config, const nlohmann::json& components) {
     Graph g;
-    for (const auto& c : config.at("components"))
-        if (c.value("kind", "") == "hls") g.blocks.insert(c.at("name").get<std::string>());
+    for (const auto& c : config.at("components")) {
+        const std::string name = c.at("name");
+        if (c.value("kind", "") != "hls") continue;
+        const auto r = components.find(name);
+        if (r != components.end() && r->value("kind", "") == "events") continue;
+        g.blocks.insert(name);
+    }
     for (const auto& s : config.at("streams")) {
         const std::string from = s.at("from_instance"), to = s.at("to_instance");
         const bool from_block = g.blocks.count(from), to_block = g.blocks.count(to);
@@ -218,7 +225,7 @@ nlohmann::json analytic(const std::vector<PipelineStage>& stages, double fill_s,
 }  // namespace
 
 nlohmann::json pipeline_report(const PipelineInputs& in) {
-    const Graph all = pipeline_graph(in.config);
+    const Graph all = pipeline_graph(in.config, in.components);
     const std::vector<Graph> parts = connected_pipelines(all);
     if (parts.empty()) return nlohmann::json::object();
     // The headline: of the pipelines that ran the most frames (set-up work such as
