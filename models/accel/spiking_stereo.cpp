@@ -12,7 +12,6 @@
 // input FIFO's back-pressure holds) and to send the outputs gathered so far,
 // one packet, when their last word leaves the pipeline.
 #include <algorithm>
-#include <cmath>
 #include <deque>
 #include <limits>
 #include <optional>
@@ -70,6 +69,7 @@ private:
         uint64_t next_time() const;
     };
 
+    // StreamBlock's line hooks: never called, run() replaces its line loop.
     void begin_frame(int, int) override {}
     void process_line(const std::vector<const uint8_t*>&) override {}
     void end_frame() override {}

@@ -132,3 +132,29 @@ def test_bad_catalog(case):
     with pytest.raises(GenError) as info:
         cat.load(case)
     assert [str(d) for d in info.value.diagnostics] == expected
+
+
+@pytest.mark.parametrize("width,height,memory,count,bram", [
+    # 3 x 32 x (16 x 64 - 120) = 86,784 neurons of 50 bits: 85 x 3 RAMB18 in 1Kx18.
+    (64, 32, "auto", 1, 255), (64, 32, "ddr", 0, 0), (64, 32, "bram", 1, 255),
+    # 250 x 250: 2,910,000 neurons, 8,526 RAMB18 > 2 x 912: DDR.
+    (250, 250, "auto", 0, 0)])
+def test_spiking_stereo_places_its_state_by_size(catalog, width, height, memory, count, bram):
+    from gen.resources import estimate
+    snn = catalog.get("spiking_stereo")
+    params = {n: s.get("default") for n, s in snn.params.items()}
+    params.update(max_width=width, max_height=height, state_memory=memory)
+    est = estimate(snn, params)
+    (state,) = est["line_buffers"]
+    assert state["depth"] == 3 * height * (16 * width - 15 * 16 // 2) and state["bits"] == 50
+    assert (state["count"], est["bram18k"]) == (count, bram)
+
+
+def test_expressions_compare_enums_and_count_ram18():
+    from gen import expr
+    assert expr.evaluate("1 if m == 'ddr' else 0", {"m": "ddr"}) == 1
+    assert expr.evaluate("m != 'ddr'", {"m": "bram"}) is True
+    assert expr.evaluate("bram18k(86784, 50)", {}) == bram18k(1, 86784, 50) == 255
+    assert expr.to_cxx("m == 'ddr'", lambda n: f"p.{n}") == '((catalog::num(p.m) == std::string("ddr")))'
+    with pytest.raises(expr.ExprError):
+        expr.to_verilog("m == 'ddr'")
