@@ -1,6 +1,6 @@
 stereovp_add_gtest(units_test SOURCES units_test.cpp DEPS stereovp_platform LABELS unit SYSTEMC)
 # SYSTEMC: stereovp_platform links libsystemc, whose main() would otherwise win.
-stereovp_add_gtest(platform_util_test SOURCES sha256_test.cpp process_test.cpp pgm_test.cpp image_format_test.cpp
+stereovp_add_gtest(platform_util_test SOURCES sha256_test.cpp process_test.cpp pgm_test.cpp image_format_test.cpp event_summary_test.cpp
   DEPS stereovp_platform opencv_imgcodecs LABELS unit SYSTEMC)
 
 # `cmake --install` into a scratch prefix, then the installed binary from another directory.
