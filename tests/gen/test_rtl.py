@@ -183,7 +183,11 @@ def test_yosys_infers_estimated_bram(generated, catalog, tmp_path):
         params = {p["param"]: comp[p["param"]] for p in model["params"]}
         work = tmp_path / comp["name"]
         work.mkdir()
-        return comp["name"], yosys_bram(files, comp["type"], params, work), estimate(block, comp)["bram18k"]
+        # A memory the placeholder only names (placed by an enum: spiking_stereo's
+        # neuron state) is estimated but not in the skeleton.
+        est = estimate(block, comp)
+        unplaced = sum(b["bram18k"] for b in est["line_buffers"] if b["name"] in model["unplaced_memories"])
+        return comp["name"], yosys_bram(files, comp["type"], params, work), est["bram18k"] - unplaced
 
     # Plus one full-HD case where the buffer needs several primitives (RAMB36 pairs).
     mean = catalog.get("mean_filter")
