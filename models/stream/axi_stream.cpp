@@ -90,6 +90,29 @@ void AxiStreamChannel::write_produced(StreamPacket&& packet, sc_time first_beat)
     enqueue(std::move(packet), first_beat);
 }
 
+bool AxiStreamChannel::write_timed(StreamPacket&& packet, const std::vector<sc_time>& offered,
+                                   const sc_core::sc_event* wake, const Cancelled& cancelled) {
+    const uint64_t beats = (packet.data.size() + width_bytes_ - 1) / width_bytes_;
+    if (offered.size() != beats) throw std::invalid_argument(name_ + ": write_timed needs one time per beat");
+    const sc_time asked = sc_time_stamp();
+    if (!admit(packet, wake, cancelled)) return false;
+    const sc_time admitted = sc_time_stamp();
+    BeatTimes times;
+    times.beats = std::max<uint64_t>(beats, 1);
+    times.width_bytes = width_bytes_;
+    times.each.reserve(beats);
+    sc_time crossed = wire_free_;
+    for (const sc_time& o : offered) {
+        crossed = std::max(admitted > asked ? std::max(o, admitted) : o, crossed) + period_;
+        times.each.push_back(crossed);
+    }
+    times.begin = beats ? times.each.front() - period_ : admitted;
+    times.arrival = beats ? crossed : admitted;
+    wire_free_ = std::max(wire_free_, times.arrival);
+    push(std::move(packet), times, period_ * double(beats));
+    return true;
+}
+
 bool AxiStreamChannel::take(StreamPacket& packet, BeatTimes& times, bool whole, const sc_core::sc_event* wake,
                             const Cancelled& cancelled) {
     const sc_time start = sc_time_stamp();

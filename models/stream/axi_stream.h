@@ -19,14 +19,17 @@ struct StreamPacket {
 };
 
 /// @brief When each beat of a packet crossed its link: evenly spread over
-/// (begin, arrival], the last at `arrival`.
+/// (begin, arrival], the last at `arrival`, or each at its own time in
+/// `each` (a packet of words sent at their own time stamps, write_timed()).
 struct BeatTimes {
     sc_core::sc_time begin, arrival;
     uint64_t beats = 1;
     unsigned width_bytes = 1;
+    std::vector<sc_core::sc_time> each;  ///< per beat; empty: evenly spread
     /// When the beat holding byte `index` of the packet had crossed.
     sc_core::sc_time of_byte(std::size_t index) const {
         const uint64_t beat = std::min<uint64_t>(index / width_bytes, beats - 1);
+        if (!each.empty()) return each[beat];
         return begin + (arrival - begin) * (double(beat + 1) / double(beats));
     }
 };
@@ -72,6 +75,15 @@ public:
     /// `first_beat` (an image line leaving a pipeline); its beats use the link
     /// from then on, so a link as fast as the writer adds no time.
     void write_produced(StreamPacket&& packet, sc_core::sc_time first_beat);
+    /// From an SC_THREAD: a packet whose beat i the writer offered at
+    /// `offered[i]` (not decreasing, none after now): a writer batching
+    /// irregularly timed words (AER events) into one packet. Each beat crosses
+    /// one cycle after the later of its offer and the beat before it, so a
+    /// reader sees the times it would have seen word by word. If the packet
+    /// has to wait for room, its beats are offered when it is admitted instead.
+    /// Returns false (packet not queued) if cancelled.
+    bool write_timed(StreamPacket&& packet, const std::vector<sc_core::sc_time>& offered,
+                     const sc_core::sc_event* wake = nullptr, const Cancelled& cancelled = {});
     /// From an SC_THREAD: the next packet once its last beat has crossed.
     /// Returns false (nothing taken) if cancelled.
     bool read(StreamPacket& packet, const sc_core::sc_event* wake = nullptr, const Cancelled& cancelled = {});
