@@ -154,6 +154,13 @@ GreyImage read_frame_file(const std::string& file, int width, int height, const 
     return decode_image(std::move(bytes), spec, label);
 }
 
+std::vector<uint8_t> decode_grey(const std::string& file, int& width, int& height) {
+    GreyImage img = read_frame_file(file, 0, 0, file);
+    width = img.width;
+    height = img.height;
+    return std::move(img.pixels);
+}
+
 std::pair<int, int> load_image(Platform& platform, const LoadSpec& spec) {
     const std::string option = "--load " + spec.file + "@" + spec.target;
     const MemoryTarget target = resolve_target(platform.config(), spec.target, option);

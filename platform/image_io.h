@@ -63,6 +63,9 @@ GreyImage decode_image(std::vector<uint8_t> bytes, const LoadSpec& spec);
 GreyImage decode_image(std::vector<uint8_t> bytes, const LoadSpec& spec, const std::string& label);
 /// A file read and decoded to width x height grey (a camera's frame); InputError opening with `label`.
 GreyImage read_frame_file(const std::string& file, int width, int height, const std::string& label);
+/// The file at its own size, as read_frame_file (labelled by its name), its
+/// size in width and height: BuildContext::decode_image.
+std::vector<uint8_t> decode_grey(const std::string& file, int& width, int& height);
 
 /// Reads (a regular file of at most 1 GiB) and converts the file (InputError:
 /// unreadable, larger than its buffer, a :WxH that does not fit checked before

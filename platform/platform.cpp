@@ -112,6 +112,7 @@ void Platform::build(const ModelRegistry& registry, const PlatformOptions& optio
             throw ConfigEntryError("frames", e.what());
         }
     };
+    context_->decode_image = decode_grey;
     if (!options.trace.empty()) {
         try {
             trace_ = std::make_unique<TraceRecorder>(options.trace);

@@ -49,6 +49,9 @@ struct BuildContext {
     /// An image file decoded to width x height 8-bit grey, resized as --load
     /// does (a camera's frames); throws ConfigEntryError("frames", why).
     std::function<std::vector<uint8_t>(const std::string& file, unsigned width, unsigned height)> load_frame;
+    /// An image file decoded to 8-bit grey at its own size, returned in
+    /// width and height (an event source's scene); throws InputError(why).
+    std::function<std::vector<uint8_t>(const std::string& file, int& width, int& height)> decode_image;
     /// Timing only: blocks keep time, handshakes and traffic but compute no pixels.
     bool timing_only = false;
 };

@@ -3,3 +3,4 @@ stereovp_add_gtest(gic400_test SOURCES gic400_test.cpp DEPS stereovp_periph LABE
 stereovp_add_gtest(gic400_registers_test SOURCES gic400_registers_test.cpp DEPS stereovp_periph LABELS unit SYSTEMC)
 stereovp_add_gtest(zynqmp_apu_test SOURCES zynqmp_apu_test.cpp DEPS stereovp_periph LABELS unit SYSTEMC)
 stereovp_add_gtest(camera_input_test SOURCES camera_input_test.cpp DEPS stereovp_periph LABELS unit SYSTEMC)
+stereovp_add_gtest(dvs_stereo_test SOURCES dvs_stereo_test.cpp DEPS stereovp_periph LABELS unit SYSTEMC)
