@@ -11,6 +11,7 @@ kind: peripheral
 description: Stereo pair of DVS event sensors (random-dot stereogram, Aloe saccades or an event file) sending AER words on two streams at their time stamps.
 params:
   base: {type: address, required: true, description: register window base}
+  clock: {type: frequency, default: 100MHz, min: 1MHz, max: 600MHz, description: "clock of the sensors' AER receiver in the PL, which puts at most one word a cycle on each stream (a stream runs at the slower of its two ends' clocks)"}
   scene: {type: enum, values: [rds, saccade, file], default: rds, description: "rds: the seed's dynamic random-dot stereogram; saccade: an image pair with ground truth moved by saccades; file: an event file (.svpevt)"}
   file: {type: string, default: "", description: "scene file: the event file (docs/EVENTS.md), relative to the working directory"}
   seed: {type: int, default: 1, min: 0, max: 4294967295, description: "rds: the random dots' seed"}

@@ -140,11 +140,11 @@ std::uint64_t DvsStereo::events_by(const Side& s, sc_time t) const {
     return n;
 }
 
-// Stalls by `t`: those counted, and while a side waits for room, every event
-// of it due by then (none of them can enter).
+// Stalls by `t`: those counted, and while a side has waited for room since
+// before `t`, every event of it due by then (none of them can enter).
 std::uint64_t DvsStereo::stalls_by(const Side& s, sc_time t) const {
     std::uint64_t n = s.stalls;
-    if (!s.blocked) return n;
+    if (!s.blocked || t <= s.blocked_since) return n;
     for (std::size_t i = s.next; i < s.words.words.size() && due(s, i) <= t; ++i)
         n += aer::word_kind(s.words.words[i]) == aer::WordKind::event;
     return n;
@@ -188,21 +188,22 @@ void DvsStereo::send(Side& s) {
         p.data = aer::to_bytes(words);
         p.last = has_end;
         // An event stalls when it enters its stream after it was due: its packet
-        // finds no room, or it is late already.
-        const bool full = s.channel && s.channel->bytes_held() &&
-                          s.channel->bytes_held() + p.data.size() > s.channel->capacity_bytes();
-        std::uint64_t events = 0, stalled = 0;
+        // waits for room (a zero-time wait, for the reader to take the packet
+        // before it in the same instant, is none), or it is late already.
+        std::uint64_t events = 0, late_events = 0;
         std::size_t first_event = k;
         for (std::size_t i = s.next; i < k; ++i) {
             if (aer::word_kind(s.words.words[i]) != aer::WordKind::event) continue;
             ++events;
             first_event = std::min(first_event, i);
-            stalled += full || (late && due(s, i) < asked);
+            late_events += late && due(s, i) < asked;
         }
         const std::uint64_t ticks = words.size() - events - has_end;
-        s.blocked = full;
+        s.blocked = true;
+        s.blocked_since = asked;
         const bool sent = !s.channel || s.channel->write_timed(std::move(p), offered, &stop_, [this] { return !enabled_; });
         s.blocked = false;
+        const std::uint64_t stalled = sc_time_stamp() > asked ? events : late_events;
         s.stalls += stalled;
         if (stalled) s.max_delay = std::max(s.max_delay, sc_time_stamp() - due(s, first_event));
         if (!sent) {

@@ -64,7 +64,8 @@ private:
         std::size_t next = 0;             ///< first word not sent
         std::size_t pending_end = 0;      ///< waiting for words [next, pending_end) to be due
         bool waiting = false;
-        bool blocked = false;             ///< waiting for room on the stream
+        bool blocked = false;             ///< in the stream's write: waiting for room if time passes
+        sc_core::sc_time blocked_since;
         std::uint64_t events = 0, ticks = 0, stalls = 0, packets = 0;
         sc_core::sc_time max_delay;
         bool ended = false;
