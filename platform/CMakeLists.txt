@@ -11,7 +11,7 @@ endif()
 stereovp_add_component(platform
   SOURCES config.cpp config_cache.cpp process.cpp install_layout.cpp sha256.cpp units.cpp platform.cpp
     simulation.cpp process_clock.cpp report.cpp image_io.cpp pgm.cpp
-    opencv_module.cpp output_file.cpp results.cpp pipeline_report.cpp pipeline_stages.cpp python_tool.cpp trace_options.cpp batch.cpp
+    opencv_module.cpp output_file.cpp results.cpp pipeline_report.cpp pipeline_stages.cpp python_tool.cpp trace_options.cpp batch.cpp record_events.cpp
   DEPS PkgConfig::SystemC nlohmann_json::nlohmann_json stereovp_cpu stereovp_debug stereovp_bus stereovp_stream stereovp_common
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,${_model_libraries}>" ${CMAKE_DL_LIBS})
 target_compile_definitions(stereovp_platform PRIVATE STEREOVP_PYTHON="${STEREOVP_GEN_PYTHON}")

@@ -19,6 +19,7 @@
 #include "platform/batch.h"
 #include "platform/process_clock.h"
 #include "platform/python_tool.h"
+#include "platform/record_events.h"
 #include "platform/report.h"
 #include "platform/results.h"
 #include "platform/simulation.h"
@@ -218,6 +219,12 @@ int sc_main(int argc, char** argv) {
     CLI::App* eval = app.add_subcommand("eval", "accuracy of a disparity map (bad-1, bad-2, density) or of disparity events (PCM)")->allow_extras();
     eval->footer("  --disparity D --gt G [--scale S] [--gt-scale S] [--invalid V]...\n"
                  "  --events OUT (--gt-events RECORDING | --gt MAP [--gt-scale S])");
+    stereovp::RecordEventsArgs rec;
+    CLI::App* record = app.add_subcommand("record-events", "write the recording a config's dvs_stereo source sends, with ground truth");
+    record->add_option("config", rec.config, "SoC config: YAML, or a resolved config (JSON)")->required();
+    record->add_option("--set", rec.sets, "override a config value, KEY.PATH=VALUE (repeatable)");
+    record->add_option("-c,--component", rec.component, "the dvs_stereo component (default: the config's only one)");
+    record->add_option("-o,--output", rec.output, "event file to write (.svpevt, docs/EVENTS.md)")->required();
     CLI::App* calib = app.add_subcommand("calibrate", "stereo calibration from chessboard pairs")->allow_extras();
     calib->footer("  --list XML | --pair LEFT RIGHT ... [--board WxH] [--square S] [--alpha A] [--out FILE.yml] [--params FILE.bin]\n"
                   "  --identity WxH --params FILE.bin\n  --check-rows LEFT RIGHT [--board WxH]");
@@ -257,6 +264,7 @@ int sc_main(int argc, char** argv) {
     try {
         if (eval->parsed()) return stereovp::opencv_module().eval(eval->remaining());
         if (calib->parsed()) return stereovp::opencv_module().calibrate(calib->remaining());
+        if (record->parsed()) return stereovp::record_events(rec);
         for (const auto& [tool, module] : tools) {
             if (!tool->parsed()) continue;
             std::vector<std::string> args = {tool->get_name()};
