@@ -31,7 +31,7 @@ components:
   ocm: {type: sram, base: 0xFFFC0000, size: 256KiB}
   uart0: {type: cadence_uart, base: 0xFF000000, irq: 53, ref_clock: 100MHz}
   gic: {type: gic400, base: 0xF9010000, cpu_interface: 0xF9020000}
-  dvs: {type: dvs_stereo, base: 0xA0200000, scene: saccade, width: 160, height: 139,
+  dvs: {type: dvs_stereo, base: 0xA0200000, clock: 200MHz, scene: saccade, width: 160, height: 139,
         duration: 200ms, contrast_threshold: 0.15, refractory: 100us, saccade_amplitude: 3,
         saccade_period: 3ms, frame_rate: 2000, readout_rate: 12000000}
   # The network's sizes are synthesis parameters; its thresholds and weights are registers

@@ -33,7 +33,7 @@ components:
   ocm: {type: sram, base: 0xFFFC0000, size: 256KiB}
   uart0: {type: cadence_uart, base: 0xFF000000, irq: 53, ref_clock: 100MHz}
   gic: {type: gic400, base: 0xF9010000, cpu_interface: 0xF9020000}
-  dvs: {type: dvs_stereo, base: 0xA0200000, scene: rds, width: 250, height: 250, seed: 1,
+  dvs: {type: dvs_stereo, base: 0xA0200000, clock: 200MHz, scene: rds, width: 250, height: 250, seed: 1,
         duration: 200ms, update_hz: 100, flip_probability: 0.2, readout_rate: 12000000}
   # The network's sizes are synthesis parameters; its thresholds and weights are registers
   # (event_stereo's arguments). tau_c 4 us with theta_c / w = 1.25: S = 5.5 us.

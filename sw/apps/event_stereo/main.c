@@ -243,7 +243,7 @@ int main(int argc, char **argv)
     accumulate((const uint64_t *)(uintptr_t)SOC_BUFFER_EVENTS_BASE, received / 8u, width, height,
                (uint8_t *)(uintptr_t)SOC_BUFFER_MAP_BASE, &tally);
 
-    const uint32_t left = dvs_events(&dvs, DVS_LEFT), right = dvs_events(&dvs, DVS_RIGHT);
+    const uint32_t left = dvs_events_left(&dvs), right = dvs_events_right(&dvs);
     const uint32_t processed = hls_read(&snn, SNN_EVENTS_OFFSET), dropped = hls_read(&snn, SNN_DROPPED_OFFSET);
     const uint32_t outputs = hls_read(&snn, SNN_OUTPUTS_OFFSET);
     const uint64_t us = timer_ticks_to_us(ticks);
