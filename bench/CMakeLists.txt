@@ -49,3 +49,9 @@ add_executable(event_stereo event_stereo.cpp)
 target_include_directories(event_stereo PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(event_stereo PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(event_stereo PRIVATE stereovp_kernels stereovp_eval opencv_core opencv_imgproc opencv_imgcodecs)
+
+# The DVS event source model's speed: 1 M RDS events through its streams (docs/PERFORMANCE.md).
+add_executable(dvs_source_bench dvs_source_bench.cpp)
+target_include_directories(dvs_source_bench PRIVATE ${PROJECT_SOURCE_DIR} ${STEREOVP_GEN_CXX_DIR})
+target_compile_options(dvs_source_bench PRIVATE ${STEREOVP_WARNINGS})
+target_link_libraries(dvs_source_bench PRIVATE stereovp_periph)
