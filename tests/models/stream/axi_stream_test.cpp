@@ -133,5 +133,36 @@ TEST(AxiStream, BeatsProducedAtTheLinkRateArriveWhenTheLastIsProduced) {
     EXPECT_EQ(slow_arrival, sc_time(6, SC_US)) << "at 50 MHz the 100 beats need 2 us from the first";
 }
 
+TEST(AxiStream, TimedBeatsCrossACycleAfterTheirOfferOrTheBeatBefore) {
+    AxiStreamChannel ch("s", 64, 4, 100000000);  // 4 words; a beat per 10 ns
+    const sc_time ns(1, sc_core::SC_NS);
+    Side writer("w", [&] {
+        sc_core::wait(sc_time(5, SC_US));
+        // Offered at 1 us, 1 us (a cycle later) and 3 us: written once the last is due.
+        ch.write_timed(packet(24), {sc_time(1, SC_US), sc_time(1, SC_US), sc_time(3, SC_US)});
+        // Does not fit beside the first (4 words): offered when admitted, at the reader's take.
+        ch.write_timed(packet(16, true), {sc_time(4, SC_US), sc_time(5, SC_US)});
+    });
+    std::vector<BeatTimes> got;
+    Side reader("r", [&] {
+        sc_core::wait(sc_time(7, SC_US));
+        for (int i = 0; i < 2; ++i) {
+            StreamPacket p;
+            BeatTimes t;
+            ch.read_beats(p, t);
+            got.push_back(t);
+        }
+    });
+    test::run_bench();
+    ASSERT_EQ(got.size(), 2u);
+    EXPECT_EQ(got[0].of_byte(0), sc_time(1, SC_US) + 10 * ns);
+    EXPECT_EQ(got[0].of_byte(8), sc_time(1, SC_US) + 20 * ns);
+    EXPECT_EQ(got[0].of_byte(16), sc_time(3, SC_US) + 10 * ns);
+    EXPECT_EQ(got[1].of_byte(0), sc_time(7, SC_US) + 10 * ns);
+    EXPECT_EQ(got[1].of_byte(8), sc_time(7, SC_US) + 20 * ns);
+    EXPECT_EQ(got[1].arrival, got[1].of_byte(8));
+    EXPECT_GT(ch.writer_stall(), sc_time(1999, sc_core::SC_NS));
+}
+
 }  // namespace
 }  // namespace stereovp
