@@ -214,7 +214,7 @@ void DvsStereo::send(Side& s) {
         s.ticks += ticks;
         ++s.packets;
         s.next = k;
-        if (trace_)
+        if (trace_ && events)  // a packet of ticks changes no count
             trace_->counter(trace_pid_, std::string(s.name) + " events sent", sc_time_stamp(), double(s.events));
         if (has_end) {
             s.ended = true;
