@@ -86,7 +86,9 @@ DvsStereo::DvsStereo(sc_core::sc_module_name name, const model::dvs_stereo::Para
             regs_.set_bits(dvs::STATUS::offset, dvs::STATUS::RUNNING::mask);
             enable_.notify(access_delay_);
         } else if (!on && enabled_) {
+            // A core's access may be ahead of the simulation by its quantum: the stop is at its time.
             enabled_ = false;
+            stop_at_ = sc_time_stamp() + access_delay_;
             stop_.notify(access_delay_);
         }
     });
@@ -168,10 +170,10 @@ void DvsStereo::send(Side& s) {
     const std::size_t j = packet_end(s);
     s.pending_end = j;
     s.waiting = true;
-    if (enabled_ && sc_time_stamp() < due(s, j - 1)) sc_core::wait(due(s, j - 1) - sc_time_stamp(), stop_);
+    if (!stopped() && sc_time_stamp() < due(s, j - 1)) sc_core::wait(due(s, j - 1) - sc_time_stamp(), stop_);
     s.waiting = false;
     std::size_t k = j;
-    if (!enabled_)  // stopped: only the words due by now were read out
+    if (stopped())  // only the words due by now were read out
         while (k > s.next && due(s, k - 1) > sc_time_stamp()) --k;
     if (k > s.next) {
         const bool has_end = k == s.words.words.size();
@@ -201,7 +203,7 @@ void DvsStereo::send(Side& s) {
         const std::uint64_t ticks = words.size() - events - has_end;
         s.blocked = true;
         s.blocked_since = asked;
-        const bool sent = !s.channel || s.channel->write_timed(std::move(p), offered, &stop_, [this] { return !enabled_; });
+        const bool sent = !s.channel || s.channel->write_timed(std::move(p), offered, &stop_, [this] { return stopped(); });
         s.blocked = false;
         const std::uint64_t stalled = sc_time_stamp() > asked ? events : late_events;
         s.stalls += stalled;
@@ -221,7 +223,7 @@ void DvsStereo::send(Side& s) {
             return;
         }
     }
-    if (!enabled_) end(s);
+    if (stopped()) end(s);
 }
 
 // END at the stop, after the words sent; it waits for room like any word.

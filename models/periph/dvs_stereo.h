@@ -84,6 +84,7 @@ private:
     std::uint64_t stalls_by(const Side& s, sc_core::sc_time t) const;
     sc_core::sc_time due(const Side& s, std::size_t i) const;
     void update_status();
+    bool stopped() const { return !enabled_ && sc_core::sc_time_stamp() >= stop_at_; }
 
     model::dvs_stereo::Params params_;
     DvsRecording rec_;
@@ -91,6 +92,7 @@ private:
     RegisterBank regs_;
     sc_core::sc_time access_delay_;
     sc_core::sc_time start_;           ///< the enable of the current run
+    sc_core::sc_time stop_at_;         ///< the disable that ends it
     std::uint64_t run_ = 0;           ///< enables so far
     std::uint64_t side_run_[2] = {0, 0};
     bool enabled_ = false;
