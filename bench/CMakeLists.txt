@@ -50,16 +50,14 @@ target_include_directories(event_stereo PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(event_stereo PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(event_stereo PRIVATE stereovp_kernels stereovp_eval opencv_core opencv_imgproc opencv_imgcodecs)
 
-<<<<<<< HEAD
 # The spiking_stereo block model's wall time per event beside the plain kernel (issue 12 item 5, docs/PERFORMANCE.md).
 add_executable(spiking_stereo_vp spiking_stereo_vp.cpp)
 target_include_directories(spiking_stereo_vp PRIVATE ${PROJECT_SOURCE_DIR} ${STEREOVP_GEN_CXX_DIR})
 target_compile_options(spiking_stereo_vp PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(spiking_stereo_vp PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,stereovp_accel>" stereovp_kernels)
-=======
+
 # The DVS event source model's speed: 1 M RDS events through its streams (docs/PERFORMANCE.md).
 add_executable(dvs_source_bench dvs_source_bench.cpp)
 target_include_directories(dvs_source_bench PRIVATE ${PROJECT_SOURCE_DIR} ${STEREOVP_GEN_CXX_DIR})
 target_compile_options(dvs_source_bench PRIVATE ${STEREOVP_WARNINGS})
 target_link_libraries(dvs_source_bench PRIVATE stereovp_periph)
->>>>>>> issue-12b
