@@ -4,7 +4,8 @@
 // kernel's counters, and its run takes the cycles of every event's work
 // (computed here from the kernel's EventWork) times the period, plus the
 // pipeline depth; with the state in DDR each event takes at least its state
-// bytes over the port; bad programming is rejected at once.
+// bytes over the port; ap_done raises the interrupt; bad programming is
+// rejected at once.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -146,12 +147,18 @@ void run_recording(const nlohmann::json& cfg, unsigned lanes, unsigned ddr_port_
     uint32_t counts[5] = {};
     bench.body = [&](test::Bench& b) {
         b.wr(0, sr::FILTER_US::offset, filter_us);
+        b.wr(0, sr::GIE::offset, sr::GIE::ENABLE::mask);
+        b.wr(0, sr::IER::offset, sr::IER::AP_DONE::mask);
         b.start(0, kSensorWidth, kHeight);
+        EXPECT_FALSE(rig.block->irq.level());
         sc_core::sc_spawn([&] { feed_words(rig.left, lw, 50); });
         sc_core::sc_spawn([&] { feed_words(rig.right, rw, 77); });
         got = collect_events(rig.out, framing);
         sc_core::wait(sc_time(1, sc_core::SC_US));
         EXPECT_TRUE(b.rd(0, sr::CTRL::offset) & sr::CTRL::AP_DONE::mask);
+        EXPECT_TRUE(rig.block->irq.level()) << "ap_done interrupt";
+        b.wr(0, sr::ISR::offset, sr::ISR::AP_DONE::mask);
+        EXPECT_FALSE(rig.block->irq.level()) << "cleared by the ISR toggle";
         const uint32_t regs[5] = {sr::EVENTS::offset, sr::DROPPED::offset, sr::CD_SPIKES::offset, sr::DD_SPIKES::offset,
                                   sr::OUTPUTS::offset};
         for (int i = 0; i < 5; ++i) counts[i] = b.rd(0, regs[i]);
