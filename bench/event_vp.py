@@ -10,7 +10,7 @@ usage: bench/event_vp.py [BUILD_DIR] [--seconds S] [--repeat N]
 The VP figure is report.json's wall_time.simulation_s (the scene is generated
 before the simulation starts, as the plain run generates it before its timer);
 the plain figure is event_stereo's "s host" of the network. Best of N runs of
-each. The two runs' outputs are compared word for word.
+each. The two runs' disparity events are compared word for word.
 """
 import argparse
 import json
@@ -67,7 +67,9 @@ def main():
             plain.append(plain_s)
         if vp_events != plain_events:
             raise SystemExit(f"the VP's source sent {vp_events} events, the plain run's recording has {plain_events}")
-        same = words_until_end((tmp / "vp.bin").read_bytes()) == (tmp / "rds_net.bin").read_bytes()
+        # Word for word up to END, whose time differs by design: the block's is the inputs' END
+        # (the recording's length), the plain stream's its last output's.
+        same = words_until_end((tmp / "vp.bin").read_bytes())[:-8] == (tmp / "rds_net.bin").read_bytes()[:-8]
         best_vp, best_plain = min(vp), min(plain)
         print(f"{vp_events} input events ({a.seconds} s of the RDS), best of {a.repeat}; outputs "
               f"{'identical' if same else 'DIFFER'}")

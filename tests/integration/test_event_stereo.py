@@ -34,11 +34,11 @@ def words_until_end(data):
 
 
 def recording_events(path):
-    """(left, right) event counts of an event file, by docs/EVENTS.md."""
+    """Left and right event counts and the last event's time (us) of an event file, by docs/EVENTS.md."""
     data = path.read_bytes()
     n = struct.unpack_from("<Q", data, 16)[0]
     eyes = [data[24 + 16 * i + 13] for i in range(n)]
-    return eyes.count(0), eyes.count(1)
+    return eyes.count(0), eyes.count(1), struct.unpack_from("<Q", data, 24 + 16 * (n - 1))[0]
 
 
 @pytest.fixture(scope="module")
@@ -67,13 +67,17 @@ def test_vp_equals_the_plain_network(stereovp, tmp_path, bench_files, scene):
     assert r.rc == 0, r.out + r.err
     assert "event_stereo: PASS" in r.out
     vp = words_until_end((tmp_path / "events.bin").read_bytes())
-    assert vp == (bench_files / f"{scene}_net.bin").read_bytes()
+    plain = (bench_files / f"{scene}_net.bin").read_bytes()
+    assert vp[:-8] == plain[:-8]  # the disparity events, word for word
 
     rec = tmp_path / "rec.svpevt"
     rr = stereovp("record-events", CONFIGS[scene], *sets, "-o", rec, report=False)
     assert rr.rc == 0, rr.err
     assert rec.read_bytes() == (bench_files / f"{scene}.svpevt").read_bytes()
-    left, right = recording_events(rec)
+    left, right, last_us = recording_events(rec)
+    # END carries the later of the inputs' ENDs: the recording's length, or just after its last
+    # event when the read-out delayed that beyond it (the plain stream's END: its last output's time).
+    assert int.from_bytes(vp[-8:], "little") == 1 << 63 | max(round(SECONDS[scene] * 1e6), last_us + 1)
     m = re.search(r"(\d+) left \+ (\d+) right events .* -> (\d+) processed, (\d+) dropped", r.out)
     assert m and [int(g) for g in m.groups()] == [left, right, left + right, 0]
     outputs = int(re.search(r"-> (\d+) disparity events", r.out).group(1))
@@ -104,7 +108,7 @@ def test_a_refused_parameter_exits_2(stereovp, tmp_path):
 
 
 def test_a_full_events_buffer_is_reported(stereovp, tmp_path):
-    # 4 KiB holds 512 words: the S2MM completes on its length before END's TLAST arrives.
-    r, _ = run_scene(stereovp, tmp_path, "rds", extra_sets=["--set", "buffers.events.size=4KiB"], dump=False)
+    # 4 KiB hold 512 words: the packet outgrows the S2MM's length (PG021: DMAIntErr, the channel halts).
+    r, _ = run_scene(stereovp, tmp_path, "rds", argv=["--capacity", "4096"], dump=False)
     assert r.rc == 1, r.out + r.err
-    assert "no END word in the 4096 bytes received" in r.out
+    assert "events S2MM error" in r.out and "longer than the 4096 bytes armed" in r.out

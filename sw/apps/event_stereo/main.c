@@ -11,6 +11,8 @@
  * block's value:
  *   --cd-weight N --cd-threshold N --dd-threshold N --w-exc N --w-inh N
  *   --w-rec N --filter-us N
+ * and --capacity N, the bytes of the events buffer the S2MM may fill (all of
+ * it, at most the DMA's length register).
  * Exit 0 when the run completed and the words agree with the network's and
  * the sensors' counters, 1 if not, BSP_EXIT_USAGE (2) for bad arguments or a
  * parameter the network refused.
@@ -63,7 +65,10 @@ static struct parameter parameters[] = {
 };
 #define NUM_PARAMETERS (sizeof parameters / sizeof parameters[0])
 
+static uint64_t capacity = SOC_BUFFER_EVENTS_SIZE;
+
 static const option_t options[] = {
+    {"--capacity", &capacity, 8, SOC_BUFFER_EVENTS_SIZE, "bytes of the events buffer the S2MM may fill, whole words"},
     {"--cd-weight", &parameters[0].value, 0, 0xFFFF, "coincidence detector input weight w (0: the block's)"},
     {"--cd-threshold", &parameters[1].value, 0, 0xFFFF, "coincidence threshold, w < theta_c <= 2w (0: the block's)"},
     {"--dd-threshold", &parameters[2].value, 0, 0xFFFF, "disparity detector threshold theta_d (0: the block's)"},
@@ -140,7 +145,11 @@ static bool wait_output(uint32_t duration_us)
     bsp_irq_enable();
     timer_cancel();
     if (out.errors) {
-        printf("event_stereo: %s error 0x%" PRIx32 "\n", out.name, out.errors);
+        printf("event_stereo: %s error 0x%" PRIx32, out.name, out.errors);
+        /* No bus error: DMAIntErr, which a packet longer than the S2MM's length gives. */
+        if (!(out.errors & (AXIDMA_ERROR_SLAVE | AXIDMA_ERROR_DECODE)))
+            printf(" (the network's output is longer than the %" PRIu64 " bytes armed, --capacity)", capacity);
+        printf("\n");
         return false;
     }
     if (out.busy && hls_is_idle(&snn) && hls_read(&snn, SNN_EVENTS_OFFSET) == 0) {
@@ -222,10 +231,13 @@ int main(int argc, char **argv)
         return 1;
     }
     setup_interrupts();
-    uint32_t capacity = SOC_BUFFER_EVENTS_SIZE < dma.max_length ? SOC_BUFFER_EVENTS_SIZE : dma.max_length;
-    capacity &= ~7u;
+    if (capacity % 8u || capacity > dma.max_length) {
+        printf("event_stereo: --capacity %" PRIu64 " is not whole 64-bit words within the %" PRIu32
+               "-byte length register\n", capacity, dma.max_length);
+        return BSP_EXIT_USAGE;
+    }
     out.busy = true;
-    if (axidma_simple_transfer(&dma, SOC_BUFFER_EVENTS_BASE, capacity, AXIDMA_S2MM) != AXIDMA_OK) {
+    if (axidma_simple_transfer(&dma, SOC_BUFFER_EVENTS_BASE, (uint32_t)capacity, AXIDMA_S2MM) != AXIDMA_OK) {
         printf("event_stereo: cannot arm the S2MM\n");
         return 1;
     }
