@@ -24,6 +24,7 @@ set(STEREOVP_FW_BSP_SOURCES
     bsp/console.c
     bsp/exception.c
     bsp/exit.c
+    bsp/mem.c
     drivers/uart/uart.c
     drivers/gic/gic.c
     drivers/timer/timer.c
