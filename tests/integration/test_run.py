@@ -31,6 +31,15 @@ def test_exit_code_is_the_firmwares(stereovp):
     assert r.rc == 42
 
 
+def test_bsp_memory_routines_on_the_target(stereovp):
+    # sw/apps/mem_routines checks the BSP's memset/memcpy/memmove as built for
+    # AArch64, on the ISS: lengths 0..144 x alignments 0..15, and per pair one
+    # memset, 16 memcpy source alignments and 33 memmove shifts (-16..16).
+    r = stereovp("run", DEFAULT, firmware="mem_routines")
+    assert r.rc == 0, r.out + r.err
+    assert f"mem_routines: {145 * 16 * (1 + 16 + 33)} cases PASS" in r.out
+
+
 def test_sim_time_is_instructions_over_frequency(stereovp):
     # Without I/O waits, simulated time is instructions x CPI / f.
     r = stereovp("run", DEFAULT, "--set", "cpu.frequency=600MHz", "--set", "cpu.cpi=2.0", firmware="compute_loop",
