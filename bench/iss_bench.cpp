@@ -103,6 +103,9 @@ double cpu_seconds() {
 double run_bare_once(const stereovp::ElfImage& img, const std::string& path) {
     uc_engine* uc;
     uc_open(UC_ARCH_ARM64, UC_MODE_ARM, &uc);
+    // The ISS as the VP configures it (models/cpu/unicorn_util.cpp): Unicorn's
+    // default 1 KiB page would measure Unicorn's default, not the VP's cost.
+    uc_ctl_set_page_size(uc, 4096);
     uc_ctl_set_cpu_model(uc, UC_CPU_ARM64_A53);
     uc_mem_map(uc, 0, 0x80000000ull, UC_PROT_ALL);
     uc_mmio_map(uc, 0xFF000000, 0x1000, uart_read, nullptr, uart_write, nullptr);

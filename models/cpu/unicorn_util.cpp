@@ -11,6 +11,12 @@ void check_uc(uc_err err, const std::string& what) {
 uc_engine* open_unicorn_a53() {
     uc_engine* uc = nullptr;
     check_uc(uc_open(UC_ARCH_ARM64, UC_MODE_ARM, &uc), "open");
+    // Unicorn leaves QEMU's ARM target at its 1 KiB minimum page (its choice of
+    // 4 KiB for v7+ is compiled out). The A53 has no 1 KiB pages, and 1 KiB
+    // quarters what a TLB entry and a translated block may span: a streaming
+    // store refills the TLB every 1 KiB, and a loop crossing a 1 KiB line
+    // leaves its block by a lookup instead of a chained jump.
+    check_uc(uc_ctl_set_page_size(uc, 4096), "set the 4 KiB page size");
     check_uc(uc_ctl_set_cpu_model(uc, UC_CPU_ARM64_A53), "select Cortex-A53");
     // Unicorn's model has EL2/EL3 with SCR_EL3.RW = 0, which makes EL1 AArch32
     // for ERET's legality check. Firmware handed over by a bootloader runs
