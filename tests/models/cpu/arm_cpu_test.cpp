@@ -6,6 +6,7 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include <cstring>
+#include <utility>
 
 #include "models/bus/router.h"
 #include "models/mem/memory.h"
@@ -83,12 +84,13 @@ struct Soc {
     std::unique_ptr<ArmCpu> cpu;
     test::BenchCompletion stopped{"the core stopped (exit or fault)",
                                   [this] { return cpu->stop().kind != CpuStop::Kind::none; }};
-    explicit Soc(const std::vector<uint32_t>& code, CpuParams params = {}) {
+    explicit Soc(const std::vector<uint32_t>& code, CpuParams params = {}) : Soc(program(code), params) {}
+    Soc(ElfImage image, CpuParams params) {
         router.add_target("ram", 0, 1 << 20).bind(ram.target_socket);
         router.add_target("probe", 0x200000, 0x1000).bind(probe.socket);
         cpu = std::make_unique<ArmCpu>("cpu", params,
                                        std::vector<AddressWindow>{{"ram", 0, 1 << 20}, {"probe", 0x200000, 0x1000}},
-                                       program(code));
+                                       std::move(image));
         cpu->initiator_socket.bind(checker.target_socket);
         checker.initiator_socket.bind(router.add_master("cpu"));
     }
@@ -161,6 +163,41 @@ TEST(ArmCpu, UnmappedReadStopsWithPcAndAddress) {
     EXPECT_NE(m.find("4-byte read at address 0x400008"), std::string::npos) << m;
     // The load is the program's second instruction.
     EXPECT_NE(m.find("by the instruction at PC 0x1004"), std::string::npos) << m;
+}
+
+// A store to a page the TLB first saw as data only, after code was
+// translated from that page, must still reach the translated code (the ISS
+// decides at the fill whether a page's stores may skip the code check).
+TEST(ArmCpu, StoreRetranslatesCodeOnAPageFirstStoredToAsData) {
+    constexpr uint64_t kPage = 0x3000;
+    const uint32_t movz_x2_2 = movz(2, 2);
+    ElfImage img = program({
+        movz(1, kPage),                     // 0x1000
+        0xF9008022,                         // str x2, [x1, #0x100]: the page's TLB entry, no code on it yet
+        movz(5, 0),                         // pass 0
+        0x140007FD,                         // b 0x3000
+        0xB50000C5,                         // 0x1010: cbnz x5, 0x1028
+        0x52800003u | (movz_x2_2 & 0xFFFF) << 5,        // movz w3, #lo16
+        0x72A00003u | (movz_x2_2 >> 16) << 5,           // movk w3, #hi16, lsl 16
+        0xB9000023,                         // str w3, [x1]: 0x3000 becomes movz x2, #2
+        movz(5, 1),                         // pass 1
+        0x140007F7,                         // b 0x3000
+    });
+    ASSERT_EQ(img.segments[0].bytes.size(), 0x28u);
+    std::vector<uint32_t> exit;
+    append_exit_with_x2(exit);  // 0x1028
+    auto& text = img.segments[0];
+    text.bytes.resize(text.bytes.size() + exit.size() * 4);
+    std::memcpy(text.bytes.data() + 0x28, exit.data(), exit.size() * 4);
+    text.memory_size = text.bytes.size();
+    const uint32_t callee[2] = {movz(2, 1), 0x17FFF803};  // movz x2, #1; b 0x1010
+    ElfImage::Segment code{kPage, 8, true, std::vector<uint8_t>(8)};
+    std::memcpy(code.bytes.data(), callee, 8);
+    img.segments.push_back(code);
+    Soc soc(std::move(img), CpuParams{});
+    test::run_bench(sc_time(1, sc_core::SC_SEC));
+    ASSERT_EQ(soc.cpu->stop().kind, CpuStop::Kind::exit) << soc.cpu->stop().message;
+    EXPECT_EQ(soc.cpu->stop().exit_code, 2);  // 1 if the second pass ran the stale translation
 }
 
 TEST(ArmCpu, GenericTimerCountsSimulatedTime) {
