@@ -11,6 +11,10 @@ Memory::Memory(sc_core::sc_module_name name, uint64_t size, sc_core::sc_time acc
     : sc_module(name), target_socket("target_socket"), size_(size), latency_(access_latency) {
     void* p = mmap(nullptr, size_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
     if (p == MAP_FAILED) throw std::bad_alloc();
+    // First touches of 4 KiB pages were a third of a store-bound firmware's CPU
+    // time (page faults and zeroing); 2 MiB pages take 512x fewer faults. Only
+    // advice: without transparent huge pages it changes nothing.
+    madvise(p, size_, MADV_HUGEPAGE);
     data_ = static_cast<uint8_t*>(p);
     target_socket.register_b_transport(this, &Memory::b_transport);
     target_socket.register_get_direct_mem_ptr(this, &Memory::get_direct_mem_ptr);
