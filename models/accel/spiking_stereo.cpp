@@ -33,6 +33,16 @@ using sc_core::sc_time_stamp;
 
 constexpr uint64_t kNever = std::numeric_limits<uint64_t>::max();
 
+// The counters the report gives for the last run and for all runs (the ones
+// the block's registers hold).
+nlohmann::json counter_fields(const kernels::SpikingStereoCounters& c) {
+    return {{"events", c.events},
+            {"dropped", c.dropped},
+            {"cd_spikes", c.cd_spikes},
+            {"dd_spikes", c.dd_spikes},
+            {"outputs", c.outputs}};
+}
+
 class SpikingStereoBlock : public StreamBlock {
 public:
     using Model = model::spiking_stereo::Model;
@@ -185,11 +195,7 @@ void SpikingStereoBlock::run() {
     const sc_time done = free_ + period() * double(params().depth);
     if (done > sc_time_stamp()) sc_core::wait(done - sc_time_stamp());
     last_ = net_->counters();
-    total_.events += last_.events;
-    total_.dropped += last_.dropped;
-    total_.cd_spikes += last_.cd_spikes;
-    total_.dd_spikes += last_.dd_spikes;
-    total_.outputs += last_.outputs;
+    total_.add(last_);
     count_registers();
     ++runs_;
     last_done_ = sc_time_stamp();
@@ -331,7 +337,7 @@ nlohmann::json SpikingStereoBlock::report() const {
                              {"ddr_bytes", in_bram_ ? 0 : state_neurons * timing_.neuron_bytes},
                              {"ddr_port_bytes_per_cycle", in_bram_ ? 0 : timing_.state_port_bytes},
                              {"neuron_bytes", timing_.neuron_bytes}};
-    return {{"kind", "events"},
+    nlohmann::json r = {{"kind", "events"},
             {"clock_hz", params().clock_hz},
             {"lanes", timing_.lanes},
             {"depth_cycles", params().depth},
@@ -341,13 +347,7 @@ nlohmann::json SpikingStereoBlock::report() const {
             {"running", running()},
             {"rejected_starts", s.rejected_starts},
             {"writes_while_running", s.writes_while_running},
-            {"events", last_.events},
-            {"dropped", last_.dropped},
-            {"cd_spikes", last_.cd_spikes},
-            {"dd_spikes", last_.dd_spikes},
-            {"outputs", last_.outputs},
-            {"total", {{"events", total_.events}, {"dropped", total_.dropped}, {"cd_spikes", total_.cd_spikes},
-                       {"dd_spikes", total_.dd_spikes}, {"outputs", total_.outputs}}},
+            {"total", counter_fields(total_)},
             {"busy_ps", busy_.value()},
             {"stall_in_ps", stall_in_.value()},
             {"stall_out_ps", stall_out_.value()},
@@ -362,6 +362,8 @@ nlohmann::json SpikingStereoBlock::report() const {
             {"state_memory", memory},
             {"bram18k", resources_.bram18k},
             {"resources", resources_.report()}};
+    r.update(counter_fields(last_));
+    return r;
 }
 
 }  // namespace

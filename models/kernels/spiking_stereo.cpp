@@ -73,6 +73,17 @@ void SpikingStereoCounters::add(const EventWork& w) {
   outputs += w.outputs;
 }
 
+void SpikingStereoCounters::add(const SpikingStereoCounters& run) {
+  events += run.events;
+  dropped += run.dropped;
+  cd_updates += run.cd_updates;
+  cd_spikes += run.cd_spikes;
+  dd_updates += run.dd_updates;
+  dd_spikes += run.dd_spikes;
+  dd_inhibited += run.dd_inhibited;
+  outputs += run.outputs;
+}
+
 SpikingStereo::SpikingStereo(const SpikingStereoParams& p)
     : p_((p.validate(), p)),
       decay_c_(p.tau_c_ps, (1u << p.potential_bits) - 1),

@@ -87,6 +87,7 @@ struct SpikingStereoCounters {
   std::uint64_t events = 0, dropped = 0;  ///< processed; outside the sensor
   std::uint64_t cd_updates = 0, cd_spikes = 0, dd_updates = 0, dd_spikes = 0, dd_inhibited = 0, outputs = 0;
   void add(const EventWork& w);
+  void add(const SpikingStereoCounters& run);
 };
 
 /// @brief The network's state and its event-driven update.
