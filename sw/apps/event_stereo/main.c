@@ -51,32 +51,38 @@
 #define AER_Y(w) ((unsigned)((w) >> 43) & 0x7FFu)
 #define AER_D(w) ((unsigned)((w) >> 54) & 0xFFu)
 
+/* The network's run parameters: each is an option and a register of the block. */
 struct parameter {
     const char *flag;
     uint32_t offset;
-    uint64_t value;  /* 0: keep the block's */
+    uint64_t max;
+    const char *help;
+    uint64_t value; /* 0: keep the block's */
 };
 
 static struct parameter parameters[] = {
-    {"--cd-weight", SNN_CD_WEIGHT_OFFSET, 0},   {"--cd-threshold", SNN_CD_THRESHOLD_OFFSET, 0},
-    {"--dd-threshold", SNN_DD_THRESHOLD_OFFSET, 0}, {"--w-exc", SNN_W_EXC_OFFSET, 0},
-    {"--w-inh", SNN_W_INH_OFFSET, 0},           {"--w-rec", SNN_W_REC_OFFSET, 0},
-    {"--filter-us", SNN_FILTER_US_OFFSET, 0},
+    {"--cd-weight", SNN_CD_WEIGHT_OFFSET, 0xFFFF, "coincidence detector input weight w (0: the block's)", 0},
+    {"--cd-threshold", SNN_CD_THRESHOLD_OFFSET, 0xFFFF, "coincidence threshold, w < theta_c <= 2w (0: the block's)", 0},
+    {"--dd-threshold", SNN_DD_THRESHOLD_OFFSET, 0xFFFF, "disparity detector threshold theta_d (0: the block's)", 0},
+    {"--w-exc", SNN_W_EXC_OFFSET, 0xFFFF, "excitatory weight (0: the block's)", 0},
+    {"--w-inh", SNN_W_INH_OFFSET, 0xFFFF, "inhibitory weight (0: the block's)", 0},
+    {"--w-rec", SNN_W_REC_OFFSET, 0xFFFF, "mutual inhibition weight (0: the block's)", 0},
+    {"--filter-us", SNN_FILTER_US_OFFSET, 0xFFFFFFFFu, "CD spike to DD spike window, us (0: the block's)", 0},
 };
 #define NUM_PARAMETERS (sizeof parameters / sizeof parameters[0])
 
 static uint64_t capacity = SOC_BUFFER_EVENTS_SIZE;
 
-static const option_t options[] = {
+/* --capacity, then one entry per parameter (filled by add_parameter_options). */
+static option_t options[1 + NUM_PARAMETERS] = {
     {"--capacity", &capacity, 8, SOC_BUFFER_EVENTS_SIZE, "bytes of the events buffer the S2MM may fill, whole words"},
-    {"--cd-weight", &parameters[0].value, 0, 0xFFFF, "coincidence detector input weight w (0: the block's)"},
-    {"--cd-threshold", &parameters[1].value, 0, 0xFFFF, "coincidence threshold, w < theta_c <= 2w (0: the block's)"},
-    {"--dd-threshold", &parameters[2].value, 0, 0xFFFF, "disparity detector threshold theta_d (0: the block's)"},
-    {"--w-exc", &parameters[3].value, 0, 0xFFFF, "excitatory weight (0: the block's)"},
-    {"--w-inh", &parameters[4].value, 0, 0xFFFF, "inhibitory weight (0: the block's)"},
-    {"--w-rec", &parameters[5].value, 0, 0xFFFF, "mutual inhibition weight (0: the block's)"},
-    {"--filter-us", &parameters[6].value, 0, 0xFFFFFFFFu, "CD spike to DD spike window, us (0: the block's)"},
 };
+
+static void add_parameter_options(void)
+{
+    for (unsigned i = 0; i < NUM_PARAMETERS; i++)
+        options[1 + i] = (option_t){parameters[i].flag, &parameters[i].value, 0, parameters[i].max, parameters[i].help};
+}
 
 static const hls_ctrl_layout_t snn_layout = HLS_CTRL_LAYOUT(SNN);
 static hls_block_t snn;
@@ -209,6 +215,7 @@ static void print_tally(const struct tally *t, uint32_t width, uint32_t height)
 
 int main(int argc, char **argv)
 {
+    add_parameter_options();
     int parsed = options_parse(argc, argv, options, sizeof options / sizeof options[0]);
     if (parsed != 0)
         return parsed > 0 ? 0 : BSP_EXIT_USAGE;
