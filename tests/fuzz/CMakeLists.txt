@@ -16,7 +16,10 @@ set(_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 add_custom_target(stereovp_fuzzers)
 
 function(stereovp_add_fuzzer name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;USES" ${ARGN})
+  cmake_parse_arguments(ARG "" "CONFIG" "SOURCES;DEPS;USES" ${ARGN})
+  if(NOT ARG_CONFIG)
+    set(ARG_CONFIG ${PROJECT_SOURCE_DIR}/configs/census_640x480.yaml)
+  endif()
   set(target fuzz_${name})
   if(STEREOVP_FUZZ)
     add_executable(${target} ${ARG_SOURCES} sc_main_unused.cpp)
@@ -27,7 +30,7 @@ function(stereovp_add_fuzzer name)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR} ${STEREOVP_GEN_CXX_DIR})
   target_compile_options(${target} PRIVATE ${STEREOVP_WARNINGS})
   target_compile_definitions(${target} PRIVATE
-    STEREOVP_FUZZ_CONFIG="${PROJECT_SOURCE_DIR}/configs/census_640x480.yaml")
+    STEREOVP_FUZZ_CONFIG="${ARG_CONFIG}")
   target_link_libraries(${target} PRIVATE ${ARG_DEPS})
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
   if(ARG_USES)
@@ -52,6 +55,10 @@ stereovp_add_fuzzer(elf SOURCES elf_fuzzer.cpp DEPS stereovp_cpu)
 stereovp_add_fuzzer(semihosting SOURCES semihosting_fuzzer.cpp DEPS stereovp_cpu)
 stereovp_add_fuzzer(image SOURCES image_fuzzer.cpp DEPS stereovp_platform opencv_core USES stereovp_opencv)
 stereovp_add_fuzzer(register_space SOURCES register_space_fuzzer.cpp
+  DEPS stereovp_platform stereovp_sc_test_support USES stereovp_python_package)
+# The same harness on the event-camera SoC (the DVS source and the spiking network).
+stereovp_add_fuzzer(register_space_events SOURCES register_space_fuzzer.cpp
+  CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/events_soc.yaml
   DEPS stereovp_platform stereovp_sc_test_support USES stereovp_python_package)
 
 # The validator (Python): an in-process mutator over the configs and bad configs.
