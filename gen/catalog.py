@@ -451,7 +451,7 @@ class _Loader:
             prefix = w.get("c_prefix", "")
             if regs and not C_NAME.match(str(prefix)):
                 self.err(wnode.loc, f"{path}.c_prefix", "a window with registers needs an UPPER_CASE c_prefix")
-            consts = tuple((k, int(v)) for k, v in (self.node.plain().get("constants") or {}).items())
+            consts = self._constants()
             reserved = w.get("reserved", "error")
             if reserved not in RESERVED_MODES:
                 self.err(wnode.loc, f"{path}.reserved",
@@ -481,7 +481,11 @@ class _Loader:
         if not C_NAME.match(prefix):
             self.err(self.node.get("c_prefix").loc, "c_prefix", "c_prefix must be UPPER_CASE")
         return Window(name=hls["window"]["name"], base_param=hls["window"]["base"], size=size,
-                      c_prefix=prefix, registers=regs)
+                      c_prefix=prefix, registers=regs, constants=self._constants())
+
+    def _constants(self) -> Tuple[Tuple[str, int], ...]:
+        """The type's `constants` (soc.h <C_PREFIX>_<NAME>, regs::<type>::<name>)."""
+        return tuple((k, int(v)) for k, v in (self.node.plain().get("constants") or {}).items())
 
     def _registers(self, node: Optional[Node], path: str, size: Any) -> Tuple[Register, ...]:
         if node is None:

@@ -14,6 +14,21 @@ description: >-
   it are dropped (counted). `lanes` neurons are updated per cycle; membrane
   potential and last-update time of every neuron live in BRAM or DDR
   (state_memory). The bit-exact kernel is models/kernels/spiking_stereo.
+# The AER word of its three streams (docs/EVENTS.md): [31:0] the time in us,
+# x, y and d (a control word's kind: 0 END, 1 TICK) at these shifts, the
+# polarity, bit 63 set in control words. soc.h gives them to firmware as
+# SNN_AER_*; models/kernels/aer.h is checked against them when the block's
+# model compiles (models/accel/spiking_stereo.cpp).
+constants:
+  aer_x_shift: 32
+  aer_y_shift: 43
+  aer_d_shift: 54
+  aer_polarity_shift: 62
+  aer_control_shift: 63
+  aer_coord_mask: 2047
+  aer_d_mask: 255
+  aer_kind_end: 0
+  aer_kind_tick: 1
 params:
   max_width: {default: 250, description: "widest sensor (the state memory's columns), at most 2048 (the AER words' 11-bit x)"}
   max_height: {default: 250, description: "tallest sensor, at most 2048"}

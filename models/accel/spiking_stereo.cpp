@@ -27,6 +27,13 @@ namespace stereovp {
 namespace {
 
 namespace sr = regs::spiking_stereo;
+
+// The kernel's word layout is the one the catalog gives firmware (soc.h SNN_AER_*).
+static_assert(kernels::aer::kXShift == sr::aer_x_shift && kernels::aer::kYShift == sr::aer_y_shift &&
+              kernels::aer::kDShift == sr::aer_d_shift && kernels::aer::kPolarityShift == sr::aer_polarity_shift &&
+              kernels::aer::kControlShift == sr::aer_control_shift && kernels::aer::kCoordMask == sr::aer_coord_mask &&
+              kernels::aer::kDMask == sr::aer_d_mask);
+static_assert(kernels::aer::kKindEnd == sr::aer_kind_end && kernels::aer::kKindTick == sr::aer_kind_tick);
 namespace aer = kernels::aer;
 using sc_core::sc_time;
 using sc_core::sc_time_stamp;

@@ -49,8 +49,8 @@ std::uint64_t disparity_word(const DisparityEvent& e) {
          (std::uint64_t{e.polarity & 1u} << kPolarityShift);
 }
 
-std::uint64_t end_word(std::uint64_t t_us) { return control_word(0, t_us); }
-std::uint64_t tick_word(std::uint64_t t_us) { return control_word(1, t_us); }
+std::uint64_t end_word(std::uint64_t t_us) { return control_word(kKindEnd, t_us); }
+std::uint64_t tick_word(std::uint64_t t_us) { return control_word(kKindTick, t_us); }
 
 Event word_event(std::uint64_t w, Eye eye) {
   Event e;

@@ -56,6 +56,7 @@ void sort_events(std::vector<Event>& events);
 //   kind 1 TICK: the source's clock reached t: no event of this stream before t follows.
 inline constexpr int kXShift = 32, kYShift = 43, kDShift = 54, kPolarityShift = 62, kControlShift = 63;
 inline constexpr std::uint64_t kCoordMask = 0x7FF, kDMask = 0xFF;
+inline constexpr std::uint64_t kKindEnd = 0, kKindTick = 1;
 
 enum class WordKind { event, end, tick };
 
@@ -66,7 +67,7 @@ std::uint64_t tick_word(std::uint64_t t_us);
 
 inline WordKind word_kind(std::uint64_t w) {
   if (!(w >> kControlShift)) return WordKind::event;
-  return ((w >> kDShift) & kDMask) == 1 ? WordKind::tick : WordKind::end;
+  return ((w >> kDShift) & kDMask) == kKindTick ? WordKind::tick : WordKind::end;
 }
 inline std::uint32_t word_time(std::uint64_t w) { return static_cast<std::uint32_t>(w); }
 /// The event of a DVS word (eye given by the stream it came on; no ground truth).

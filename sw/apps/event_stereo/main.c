@@ -43,13 +43,12 @@
 #define NO_DISPARITY 255u
 #define MAX_DISPARITIES 256u
 
-/* The AER words (docs/EVENTS.md). */
-#define AER_CONTROL (1ull << 63)
-#define AER_KIND(w) ((unsigned)((w) >> 54) & 0xFFu)
-#define AER_KIND_END 0u
-#define AER_X(w) ((unsigned)((w) >> 32) & 0x7FFu)
-#define AER_Y(w) ((unsigned)((w) >> 43) & 0x7FFu)
-#define AER_D(w) ((unsigned)((w) >> 54) & 0xFFu)
+/* The AER words (docs/EVENTS.md), laid out by the block's catalog entry. */
+#define AER_CONTROL (1ull << SNN_AER_CONTROL_SHIFT)
+#define AER_KIND(w) ((unsigned)((w) >> SNN_AER_D_SHIFT) & SNN_AER_D_MASK)
+#define AER_X(w) ((unsigned)((w) >> SNN_AER_X_SHIFT) & SNN_AER_COORD_MASK)
+#define AER_Y(w) ((unsigned)((w) >> SNN_AER_Y_SHIFT) & SNN_AER_COORD_MASK)
+#define AER_D(w) ((unsigned)((w) >> SNN_AER_D_SHIFT) & SNN_AER_D_MASK)
 
 /* The network's run parameters: each is an option and a register of the block. */
 struct parameter {
@@ -187,7 +186,7 @@ static void accumulate(const uint64_t *words, uint64_t count, uint32_t width, ui
         uint64_t w = words[i];
         t->words++;
         if (w & AER_CONTROL) {
-            t->end = AER_KIND(w) == AER_KIND_END;
+            t->end = AER_KIND(w) == SNN_AER_KIND_END;
             continue;
         }
         unsigned x = AER_X(w), y = AER_Y(w), d = AER_D(w);
