@@ -171,7 +171,7 @@ TEST(ArmCpu, UnmappedReadStopsWithPcAndAddress) {
 TEST(ArmCpu, StoreRetranslatesCodeOnAPageFirstStoredToAsData) {
     constexpr uint64_t kPage = 0x3000;
     const uint32_t movz_x2_2 = movz(2, 2);
-    ElfImage img = program({
+    std::vector<uint32_t> main_code = {
         movz(1, kPage),                     // 0x1000
         0xF9008022,                         // str x2, [x1, #0x100]: the page's TLB entry, no code on it yet
         movz(5, 0),                         // pass 0
@@ -182,14 +182,10 @@ TEST(ArmCpu, StoreRetranslatesCodeOnAPageFirstStoredToAsData) {
         0xB9000023,                         // str w3, [x1]: 0x3000 becomes movz x2, #2
         movz(5, 1),                         // pass 1
         0x140007F7,                         // b 0x3000
-    });
-    ASSERT_EQ(img.segments[0].bytes.size(), 0x28u);
-    std::vector<uint32_t> exit;
-    append_exit_with_x2(exit);  // 0x1028
-    auto& text = img.segments[0];
-    text.bytes.resize(text.bytes.size() + exit.size() * 4);
-    std::memcpy(text.bytes.data() + 0x28, exit.data(), exit.size() * 4);
-    text.memory_size = text.bytes.size();
+    };
+    ASSERT_EQ(main_code.size() * 4, 0x28u);  // the exit starts at 0x1028, where cbnz goes
+    append_exit_with_x2(main_code);
+    ElfImage img = program(main_code);
     const uint32_t callee[2] = {movz(2, 1), 0x17FFF803};  // movz x2, #1; b 0x1010
     ElfImage::Segment code{kPage, 8, true, std::vector<uint8_t>(8)};
     std::memcpy(code.bytes.data(), callee, 8);
